@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# formsim quick start: installs what is missing, configures, builds, then
+#   run   runs the obstacle-passage scenario (thesis Fig. 5.6) with frames and video
+#   test  runs the whole test suite with CTest
+#   build only builds
+# Usage: bash tools/quickstart.sh {run|test|build} [extra args for formsim run]
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$here"
+mode=${1:-build}
+shift || true
+build_dir=${FORMSIM_BUILD_DIR:-build}
+
+install_packages() {
+  local missing=()
+  while read -r pkg; do
+    [[ -z "$pkg" || "$pkg" == \#* ]] && continue
+    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
+  done < tools/debian-packages.txt
+  if ((${#missing[@]})); then
+    echo "quickstart: installing ${missing[*]}" >&2
+    local sudo=""
+    [[ $(id -u) -ne 0 ]] && sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  fi
+}
+
+build() {
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$build_dir" -j"$(nproc)"
+}
+
+case "$mode" in
+  build) install_packages; build ;;
+  test)
+    install_packages; build
+    ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)"
+    ;;
+  run)
+    install_packages; build
+    "$build_dir/tools/formsim" run scenarios/fig5_6_passage.yaml --out out/passage --frames --video "$@"
+    echo "quickstart: frames in out/passage/frames, video in out/passage/video.mp4" >&2
+    ;;
+  *) echo "usage: bash tools/quickstart.sh {run|test|build}" >&2; exit 2 ;;
+esac
