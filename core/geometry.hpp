@@ -4,6 +4,7 @@
 // by the renderer's scene snapshot. No Box2D here.
 
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -53,5 +54,22 @@ double signedDistance(const Obstacle& obstacle, const Vec2& p);
 
 /// Axis-aligned bounding box of the obstacle: (lower, upper) corners [m].
 std::pair<Vec2, Vec2> boundingBox(const Obstacle& obstacle);
+
+/// Signed area of a polygon (shoelace formula) [m²]: positive when the vertices are
+/// counter-clockwise, negative when clockwise, 0 for fewer than 3 vertices.
+double polygonArea(const std::vector<Vec2>& vertices);
+
+/// True when the polygon (>= 3 vertices, implicitly closed) is convex: every turn has the
+/// same orientation (collinear vertices allowed), it winds once, and it has non-zero area.
+/// Either orientation (CCW or CW) counts as convex.
+bool isConvex(const std::vector<Vec2>& vertices);
+
+/// True when the polygon (>= 3 vertices, implicitly closed) has no self-intersection:
+/// non-adjacent edges do not touch, adjacent edges share only their common vertex.
+/// O(n²); meant for validating user input, not for inner loops.
+bool isSimplePolygon(const std::vector<Vec2>& vertices);
+
+/// Closest point of the segment [a, b] to p [m] (a == b allowed).
+Vec2 closestPointOnSegment(const Vec2& a, const Vec2& b, const Vec2& p);
 
 }  // namespace formsim
