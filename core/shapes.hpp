@@ -60,14 +60,18 @@ Formation makeShape(const ShapeParams& params);
 ///  V        each arm a chain from the apex (the point furthest forward, +x): arms split by
 ///           the side (±y) of the apex, ordered by distance from it.
 ///  Diamond, Triangle, Grid  lattice neighbours: every pair whose distance is within
-///           1e-6 relative of the smallest pairwise distance (triangulated for Diamond and
-///           Triangle, hence rigid; 4-neighbours for Grid, not rigid).
+///           1e-6 relative of the smallest pairwise distance. Triangle and the rhombic
+///           Diamond (n = k²) are then triangulated, hence rigid; the elongated Diamond's
+///           middle band of squares and the Grid (4-neighbours) are not: use
+///           rigidNeighbors for the graph controller.
 /// Empty or single offsets → empty lists / one empty list.
 std::vector<std::vector<int>> defaultNeighbors(const std::vector<Vec2>& offsets, ShapeKind kind);
 
 /// A minimally rigid neighbour graph for the graph controller (2n − 3 undirected edges for
 /// n >= 2 in generic position, both directions): pairs taken shortest first (ties by
 /// index), each kept when it raises the rank of the rigidity matrix. Deterministic.
+/// Collinear offsets (a Line) cannot be infinitesimally rigid in the plane; the result is
+/// then the chain of n − 1 edges (as rigid as the positions allow).
 std::vector<std::vector<int>> rigidNeighbors(const std::vector<Vec2>& offsets);
 
 }  // namespace formsim

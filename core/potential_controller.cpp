@@ -1,0 +1,113 @@
+#include "core/potential_controller.hpp"
+
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace formsim {
+
+namespace {
+void requireNonNegative(double value, const char* name) {
+  if (!(value >= 0.0) || std::isinf(value))
+    throw std::invalid_argument(std::string("PotentialGains.") + name + " must be finite and >= 0, got " +
+                                std::to_string(value));
+}
+
+// −k_f w / √(1 + ‖w‖)  (eq. 3.18, with the sign of THESIS-NOTES §2: it opposes w).
+Vec2 dampingTerm(const Vec2& w, double k_f) { return -k_f * w / std::sqrt(1.0 + w.norm()); }
+}  // namespace
+
+void validatePotentialGains(const PotentialGains& g) {
+  requireNonNegative(g.k_vl, "k_vl");
+  requireNonNegative(g.k_iv, "k_iv");
+  requireNonNegative(g.k_ob, "k_ob");
+  requireNonNegative(g.k_f, "k_f");
+  requireNonNegative(g.k_rr, "k_rr");
+  requireNonNegative(g.robot_avoid_radius, "robot_avoid_radius");
+  if (!(g.saturation > 0.0))
+    throw std::invalid_argument("PotentialGains.saturation must be > 0 (inf = none), got " +
+                                std::to_string(g.saturation));
+}
+
+Vec2 rotateTowardLeader(const Vec2& f_ob, const Vec2& direction_to_leader) {
+  const double len = f_ob.norm();
+  const double dl = direction_to_leader.norm();
+  if (len == 0.0 || dl == 0.0) return f_ob;  // no force or no leader direction: nothing to rotate
+  // Bisector on the circle (3.10–3.14, THESIS-NOTES §2): the sum of the two unit vectors,
+  // i.e. atan2(sin θ_OB + sin θ_VL, cos θ_OB + cos θ_VL).
+  const Vec2 bis = f_ob / len + direction_to_leader / dl;
+  const double bn = bis.norm();
+  if (bn < 1e-12) {
+    // Exactly opposite: undefined bisector. Documented choice: +90° (counter-clockwise)
+    // from F_OB.
+    return Vec2(-f_ob.y(), f_ob.x());
+  }
+  return bis * (len / bn);
+}
+
+double leaderPotential(const Vec2& p_WH, const Vec2& place_W, double k_vl) {
+  return 0.5 * k_vl * (p_WH - place_W).squaredNorm();  // (3.1)
+}
+
+double neighborPotential(const Vec2& p_WH, std::span<const Vec2> neighbor_p_WH,
+                         std::span<const Vec2> neighbor_offset_W, const Vec2& offset_W, double k_iv) {
+  assert(neighbor_p_WH.size() == neighbor_offset_W.size());
+  double U = 0.0;
+  for (std::size_t j = 0; j < neighbor_p_WH.size(); ++j)
+    U += (neighbor_p_WH[j] - p_WH - (neighbor_offset_W[j] - offset_W)).squaredNorm();  // (3.4)
+  return 0.5 * k_iv * U;
+}
+
+double obstaclePotential(const Vec2& p_WH, std::span<const Vec2> obstacle_points_W, double k_ob) {
+  double U = 0.0;
+  for (const Vec2& q : obstacle_points_W) {
+    const double d = (p_WH - q).norm();
+    if (d > 0.0) U -= k_ob * std::log(d);
+  }
+  return U;
+}
+
+PotentialTerms potentialControl(const PotentialObservation& obs, const PotentialGains& g) {
+  assert(obs.neighbor_p_WH.size() == obs.neighbor_offset_W.size());
+  PotentialTerms t;
+  const Vec2& h = obs.p_WH;
+
+  // Leader attraction to the place q_VL + o_i (3.1–3.3).
+  t.f_vl = g.k_vl * (obs.p_WVL + obs.offset_W - h);
+
+  // Neighbour springs, one gain (3.4–3.7, THESIS-NOTES §2).
+  for (std::size_t j = 0; j < obs.neighbor_p_WH.size(); ++j)
+    t.f_iv += obs.neighbor_p_WH[j] - h - (obs.neighbor_offset_W[j] - obs.offset_W);
+  t.f_iv *= g.k_iv;
+
+  // Obstacles (3.8–3.9): k_ob (h − q)/‖h − q‖², magnitude k_ob/d, away from q.
+  for (const Vec2& q : obs.obstacle_points_W) {
+    const Vec2 r = h - q;
+    const double d2 = r.squaredNorm();
+    if (d2 > 0.0) t.f_ob_raw += g.k_ob * r / d2;  // a point exactly at h has no direction
+  }
+  t.f_ob = g.rotate_obstacle_force ? rotateTowardLeader(t.f_ob_raw, obs.p_WVL - h) : t.f_ob_raw;
+
+  // Robot–robot repulsion (beyond the thesis): k_rr (1/d − 1/R) along (h − h_k)/d, d < R.
+  if (g.k_rr > 0.0 && g.robot_avoid_radius > 0.0) {
+    const double R = g.robot_avoid_radius;
+    for (const Vec2& hk : obs.nearby_robot_p_WH) {
+      const Vec2 r = h - hk;
+      const double d = r.norm();
+      if (d > 0.0 && d < R) t.f_rr += g.k_rr * (1.0 / d - 1.0 / R) * (r / d);
+    }
+  }
+
+  // Damping (3.18) on the absolute or the leader-relative velocity.
+  const Vec2 w = g.damping == DampingMode::Absolute ? obs.v_WH : Vec2(obs.v_WH - obs.v_WVL);
+  t.f_d = dampingTerm(w, g.k_f);
+
+  if (g.leader_feedforward) t.f_ff = obs.a_WVL;
+
+  t.net = t.f_vl + t.f_iv + t.f_ob + t.f_rr + t.f_d + t.f_ff;  // (3.19–3.20), u = F_NET + F_D
+  t.u = saturate(t.net, g.saturation, g.saturation_mode);     // (3.21)
+  return t;
+}
+
+}  // namespace formsim
