@@ -1,0 +1,48 @@
+#pragma once
+// Private to physics/: casting one robot's fan of range rays against the obstacle fixtures
+// (THESIS-NOTES §2: "each robot senses, by range rays, the closest point of each obstacle").
+// Not installed.
+//
+// Cost: one broadphase query (b2World::QueryAABB) of the square that bounds all rays; when it
+// finds no obstacle fixture nothing is cast at all (the common case in open space). Otherwise
+// each ray is intersected only with the fixtures found, with the ray's maximum fraction
+// shrinking to the nearest hit so far. No allocation once the scratch vectors have grown.
+
+#include <box2d/box2d.h>
+
+#include <span>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace formsim::detail {
+
+/// The nearest obstacle hit of one ray.
+struct RayHit {
+  int obstacle = -1;      ///< obstacle index, -1 when the ray hits nothing within range
+  float fraction = 1.0f;  ///< hit distance / range, in [0, 1]
+};
+
+/// Rays of one robot at one instant: from `origin`, directions `rotation` · local_dirs[k],
+/// length `range`.
+struct RayFan {
+  b2Vec2 origin;
+  b2Rot rotation;
+  std::span<const Vec2> local_dirs;  ///< unit vectors in the robot frame, one per ray
+  float range = 0.0f;                ///< [m] > 0
+};
+
+/// Unit directions of K rays evenly spaced around the robot frame, ray 0 along +x (the
+/// heading): (cos 2πk/K, sin 2πk/K).
+std::vector<Vec2> evenRayDirections(int rays);
+
+/// Direction of ray k in the world, in double (from the same float rotation Box2D uses).
+Vec2 worldDirection(const RayFan& fan, int k);
+
+/// Fills hits[k] (hits.size() == fan.local_dirs.size()) with the nearest obstacle hit of ray
+/// k: a ray stops at the first surface it meets. Returns false, without casting, when no
+/// obstacle fixture is within range (then every hit is a miss). `candidates` is scratch.
+bool castRayFan(const b2World& world, const RayFan& fan, std::vector<const b2Fixture*>& candidates,
+                std::span<RayHit> hits);
+
+}  // namespace formsim::detail
