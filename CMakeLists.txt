@@ -20,13 +20,21 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 include(GNUInstallDirs)
 
-add_subdirectory(core)
-add_subdirectory(physics)
-add_subdirectory(render)
-add_subdirectory(tools)
-add_subdirectory(scenarios)
+# Modules in dependency order: core <- physics <- tools; render stands alone; tools
+# wires them; scenarios holds scenario files and C++ scenario programs. A subset can be
+# configured (e.g. -DFORMSIM_MODULES=core) to work on one module alone.
+set(FORMSIM_MODULES "core;physics;render;tools;scenarios" CACHE STRING "Modules to build")
+foreach(module IN LISTS FORMSIM_MODULES)
+  add_subdirectory(${module})
+endforeach()
 
 if(FORMSIM_BUILD_TESTS)
   enable_testing()
-  add_subdirectory(tests)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  foreach(module IN LISTS FORMSIM_MODULES)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${module}/CMakeLists.txt)
+      add_subdirectory(tests/${module})
+    endif()
+  endforeach()
 endif()
