@@ -1,0 +1,11 @@
+add_executable(formsim_physics_tests
+  test_contacts.cpp
+  test_determinism.cpp
+  test_limits_and_params.cpp
+  test_reference_dynamics.cpp
+  test_sensing.cpp
+  test_wheel_constraint.cpp
+)
+find_package(Threads REQUIRED)  # the concurrent-sensing test
+target_link_libraries(formsim_physics_tests PRIVATE formsim::physics GTest::gtest_main Threads::Threads formsim_warnings)
+gtest_discover_tests(formsim_physics_tests)
