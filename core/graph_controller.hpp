@@ -50,7 +50,7 @@ struct GraphTerms {
 /// contributes no avoidance.
 GraphTerms graphControl(const GraphObservation& obs, const GraphGains& gains);
 
-/// σ(y) = y / √(1 + ‖y‖²)  (4.11): ‖σ(y)‖ < 1, σ(y) ≈ y near 0.
+/// σ(y) = y / √(1 + ‖y‖²)  (4.11): ‖σ(y)‖ < 1 (rounds to 1 for huge y), σ(y) ≈ y near 0.
 Vec2 sigma(const Vec2& y);
 double sigma(double y);
 
