@@ -21,6 +21,7 @@ add_library(formsim_physics STATIC
   physics_world.cpp
   detail/contact_recorder.cpp
   detail/obstacle_bodies.cpp
+  detail/obstacle_index.cpp
   detail/ray_fan.cpp
 )
 add_library(formsim::physics ALIAS formsim_physics)

@@ -15,6 +15,7 @@
 #include "physics/detail/box2d_tags.hpp"
 #include "physics/detail/contact_recorder.hpp"
 #include "physics/detail/obstacle_bodies.hpp"
+#include "physics/detail/obstacle_index.hpp"
 #include "physics/detail/ray_fan.hpp"
 
 namespace formsim {
@@ -80,6 +81,7 @@ struct PhysicsWorld::Impl {
   // Declared before the world, so it outlives it (the world holds a pointer to it).
   detail::ContactRecorder recorder;
   b2World world;
+  std::unique_ptr<detail::ObstacleIndex> obstacle_index;  // built once the obstacles exist
   std::vector<RobotBody> robots;
   std::vector<ContactEvent> contacts;  // began during the last step
   double time = 0.0;
@@ -119,6 +121,7 @@ PhysicsWorld::PhysicsWorld(const PhysicsConfig& config, const std::vector<Obstac
   const detail::FixtureMaterial material{static_cast<float>(config.friction), static_cast<float>(config.restitution)};
   for (std::size_t i = 0; i < obstacles.size(); ++i)
     detail::createObstacleBody(world, obstacles[i], static_cast<int>(i), material);
+  impl_->obstacle_index = std::make_unique<detail::ObstacleIndex>(world);
 
   impl_->robots.reserve(robots.size());
   for (std::size_t i = 0; i < robots.size(); ++i) {
@@ -198,12 +201,12 @@ void PhysicsWorld::sense(int i, std::uint64_t step, std::vector<SensedObstacle>&
   const RobotBody& r = impl_->robot(i);
   // Per-thread scratch: sense() may run for many robots in parallel; after the first calls
   // these have their final capacity and the hot path does not allocate.
-  thread_local std::vector<const b2Fixture*> candidates;
+  thread_local std::vector<const detail::ObstacleChild*> candidates;
   thread_local std::vector<detail::RayHit> hits;
   hits.resize(r.ray_dirs.size());
 
   const detail::RayFan fan = impl_->fan(r);
-  if (!detail::castRayFan(impl_->world, fan, candidates, hits)) return;
+  if (!detail::castRayFan(*impl_->obstacle_index, fan, candidates, hits)) return;
 
   const double range = r.def.sensor.range;
   const double sigma = r.def.sensor.noise_stddev;
@@ -231,11 +234,11 @@ void PhysicsWorld::sense(int i, std::uint64_t step, std::vector<SensedObstacle>&
 
 void PhysicsWorld::senseRays(int i, std::vector<Vec2>& ray_ends_W) const {
   const RobotBody& r = impl_->robot(i);
-  thread_local std::vector<const b2Fixture*> candidates;
+  thread_local std::vector<const detail::ObstacleChild*> candidates;
   thread_local std::vector<detail::RayHit> hits;
   hits.resize(r.ray_dirs.size());
   const detail::RayFan fan = impl_->fan(r);
-  detail::castRayFan(impl_->world, fan, candidates, hits);  // misses everywhere when nothing is near
+  detail::castRayFan(*impl_->obstacle_index, fan, candidates, hits);  // misses everywhere when nothing is near
 
   const Vec2 origin = toVec2(fan.origin);
   ray_ends_W.clear();
@@ -248,9 +251,11 @@ void PhysicsWorld::applyInputs(std::span<const WheelInput> inputs) {
   if (inputs.size() != impl_->robots.size())
     throw std::invalid_argument("PhysicsWorld::applyInputs: got " + std::to_string(inputs.size()) + " inputs for " +
                                 std::to_string(impl_->robots.size()) + " robots");
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
+  // All checked before any is applied: a refused call leaves the world untouched.
+  for (std::size_t i = 0; i < inputs.size(); ++i)
     if (!std::isfinite(inputs[i].force) || !std::isfinite(inputs[i].torque))
       throw std::invalid_argument("PhysicsWorld::applyInputs: non-finite input for robot " + std::to_string(i));
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
     RobotBody& r = impl_->robots[i];
     // Motor limits (clamping, not scaling: F and T come from separate motors' sum and difference).
     r.applied.force = std::clamp(inputs[i].force, -r.def.max_force, r.def.max_force);

@@ -105,6 +105,7 @@ class PhysicsWorld {
   ~PhysicsWorld();
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+  /// Movable (a moved-from world may only be destroyed or assigned to).
   PhysicsWorld(PhysicsWorld&&) noexcept;
   PhysicsWorld& operator=(PhysicsWorld&&) noexcept;
 
@@ -132,9 +133,10 @@ class PhysicsWorld {
   /// hit, or the full range), without noise. Clears and fills `ray_ends_W` (size K).
   void senseRays(int i, std::vector<Vec2>& ray_ends_W) const;
 
-  /// inputs[i] for robot i (size robotCount(), else std::invalid_argument): clamps |F| to
-  /// max_force and |T| to max_torque, then applies F along the current heading at the axle
-  /// and T about it, for the next step() only.
+  /// inputs[i] for robot i (size robotCount(), all finite, else std::invalid_argument and
+  /// nothing applied): clamps |F| to max_force and |T| to max_torque, then applies F along the
+  /// current heading at the axle (b2Body::ApplyForceToCenter) and T about it (ApplyTorque),
+  /// for the next step() only.
   void applyInputs(std::span<const WheelInput> inputs);
 
   /// Adds a world-frame force f_W [N] at robot i's axle for the next step() only (for tests,

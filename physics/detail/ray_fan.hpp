@@ -3,10 +3,11 @@
 // (THESIS-NOTES §2: "each robot senses, by range rays, the closest point of each obstacle").
 // Not installed.
 //
-// Cost: one broadphase query (b2World::QueryAABB) of the square that bounds all rays; when it
-// finds no obstacle fixture nothing is cast at all (the common case in open space). Otherwise
-// each ray is intersected only with the fixtures found, with the ray's maximum fraction
-// shrinking to the nearest hit so far. No allocation once the scratch vectors have grown.
+// Cost: one broadphase query (of the obstacles-only tree, obstacle_index.hpp) of the square
+// that bounds all rays; when it finds no obstacle nothing is cast at all (the common case in
+// open space). Otherwise each ray is intersected only with the obstacle children found
+// (b2Fixture::RayCast), its maximum fraction shrinking to the nearest hit so far. No
+// allocation once the scratch vectors have grown.
 
 #include <box2d/box2d.h>
 
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "physics/detail/obstacle_index.hpp"
 
 namespace formsim::detail {
 
@@ -41,8 +43,8 @@ Vec2 worldDirection(const RayFan& fan, int k);
 
 /// Fills hits[k] (hits.size() == fan.local_dirs.size()) with the nearest obstacle hit of ray
 /// k: a ray stops at the first surface it meets. Returns false, without casting, when no
-/// obstacle fixture is within range (then every hit is a miss). `candidates` is scratch.
-bool castRayFan(const b2World& world, const RayFan& fan, std::vector<const b2Fixture*>& candidates,
+/// obstacle is within range (then every hit is a miss). `candidates` is scratch.
+bool castRayFan(const ObstacleIndex& obstacles, const RayFan& fan, std::vector<const ObstacleChild*>& candidates,
                 std::span<RayHit> hits);
 
 }  // namespace formsim::detail
