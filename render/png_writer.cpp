@@ -1,0 +1,136 @@
+#include "render/png_writer.hpp"
+
+#include <png.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+namespace formsim::render {
+
+namespace {
+
+// libpng reports errors through a callback that must not return; throwing a C++
+// exception through libpng's C frames is what its own C++ users do, but longjmp is the
+// documented way, so the writer uses setjmp and keeps the message here.
+struct PngError {
+  char message[256] = "unknown libpng error";
+};
+
+[[noreturn]] void onPngError(png_structp png, png_const_charp msg) {
+  auto* err = static_cast<PngError*>(png_get_error_ptr(png));
+  if (err != nullptr) std::snprintf(err->message, sizeof err->message, "%s", msg);
+  png_longjmp(png, 1);
+}
+
+void onPngWarning(png_structp, png_const_charp) {}  // warnings are not errors
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+bool allOpaque(const Image& img) {
+  const std::size_t n = img.rgba.size();
+  for (std::size_t i = 3; i < n; i += 4)
+    if (img.rgba[i] != 255) return false;
+  return true;
+}
+
+// Encodes into an open file; returns an empty string on success, else the reason.
+// Kept free of C++ objects with destructors between setjmp and the libpng calls.
+std::string encode(std::FILE* f, const Image& img, int level, const png_bytep* rows) {
+  PngError err;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &err, onPngError, onPngWarning);
+  if (png == nullptr) return "libpng could not allocate a writer";
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr) {
+    png_destroy_write_struct(&png, nullptr);
+    return "libpng could not allocate a writer";
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return err.message;
+  }
+  png_init_io(png, f);
+  const bool opaque = allOpaque(img);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(img.width),
+               static_cast<png_uint_32>(img.height), 8,
+               opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, level);
+  // The SUB filter alone: rendered frames are mostly flat colour, where SUB makes long
+  // zero runs cheaply; adaptive filtering (libpng's default) costs ~2× the time.
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_write_info(png, info);
+  if (opaque) png_set_filler(png, 0, PNG_FILLER_AFTER);  // drop the A byte of RGBA rows
+  png_write_image(png, const_cast<png_bytepp>(rows));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return {};
+}
+
+}  // namespace
+
+void writePng(const std::string& path, const Image& img, const PngOptions& options) {
+  if (img.width <= 0 || img.height <= 0 ||
+      img.rgba.size() != static_cast<std::size_t>(img.width) * img.height * 4) {
+    throw std::invalid_argument("writePng " + path + ": image is empty or its rgba size does "
+                                "not match " + std::to_string(img.width) + "x" +
+                                std::to_string(img.height) + "x4");
+  }
+  if (options.compression_level < 0 || options.compression_level > 9) {
+    throw std::invalid_argument("writePng: compression_level must be in [0, 9]");
+  }
+  const std::string tmp = path + ".tmp";
+  std::unique_ptr<std::FILE, FileCloser> f(std::fopen(tmp.c_str(), "wb"));
+  if (!f) {
+    throw std::runtime_error("writePng: cannot create " + path + ": " + std::strerror(errno));
+  }
+  std::vector<char> buffer(1 << 18);
+  std::setvbuf(f.get(), buffer.data(), _IOFBF, buffer.size());
+  std::vector<png_bytep> rows(static_cast<std::size_t>(img.height));
+  for (int r = 0; r < img.height; ++r)
+    rows[static_cast<std::size_t>(r)] = const_cast<png_bytep>(img.rgba.data() + img.offset(0, r));
+  std::string reason = encode(f.get(), img, options.compression_level, rows.data());
+  if (reason.empty() && std::fflush(f.get()) != 0) reason = std::strerror(errno);
+  if (reason.empty() && std::ferror(f.get())) reason = "write error";
+  const int close_rc = std::fclose(f.release());
+  if (reason.empty() && close_rc != 0) reason = std::strerror(errno);
+  std::error_code ec;
+  if (reason.empty()) {
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) reason = "cannot rename " + tmp + ": " + ec.message();
+  }
+  if (!reason.empty()) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("writePng: cannot write " + path + ": " + reason);
+  }
+}
+
+Image readPng(const std::string& path) {
+  png_image pi;
+  std::memset(&pi, 0, sizeof pi);
+  pi.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&pi, path.c_str())) {
+    const std::string reason = pi.message;
+    png_image_free(&pi);
+    throw std::runtime_error("readPng: cannot read " + path + ": " + reason);
+  }
+  pi.format = PNG_FORMAT_RGBA;
+  Image img;
+  img.width = static_cast<int>(pi.width);
+  img.height = static_cast<int>(pi.height);
+  img.rgba.resize(PNG_IMAGE_SIZE(pi));
+  if (!png_image_finish_read(&pi, nullptr, img.rgba.data(), 0, nullptr)) {
+    const std::string reason = pi.message;
+    png_image_free(&pi);
+    throw std::runtime_error("readPng: cannot decode " + path + ": " + reason);
+  }
+  return img;
+}
+
+}  // namespace formsim::render

@@ -1,0 +1,29 @@
+#pragma once
+// PNG files of rendered frames (libpng), and a background writer for frame sequences.
+
+#include <string>
+
+#include "render/frame_sink.hpp"
+#include "render/image.hpp"
+
+namespace formsim::render {
+
+/// PNG encoding settings. The defaults favour speed (frames of a long run) over size.
+struct PngOptions {
+  int compression_level = 3;  ///< zlib level 0..9 (0 = store, 9 = smallest, slowest)
+};
+
+/// Writes img as an 8-bit PNG: colour type RGB when every pixel is opaque (alpha 255, as
+/// every Renderer frame is), RGBA otherwise; readPng gives back the same RGBA pixels.
+/// The file appears atomically (written to "<path>.tmp", then renamed).
+/// Throws std::invalid_argument for an image whose rgba size does not match
+/// width × height × 4 or that is empty, std::runtime_error with the path and the reason
+/// when the file cannot be written.
+void writePng(const std::string& path, const Image& img, const PngOptions& options = {});
+
+/// Reads any PNG (any bit depth, palette, grey or colour, with or without alpha) as 8-bit
+/// RGBA, row 0 at the top; opaque images get alpha 255. Throws std::runtime_error with
+/// the path and the reason.
+Image readPng(const std::string& path);
+
+}  // namespace formsim::render

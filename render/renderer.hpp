@@ -1,0 +1,62 @@
+#pragma once
+// Off-screen frames of a Scene with OSMesa (software OpenGL, no display needed).
+
+#include <array>
+#include <memory>
+
+#include "render/image.hpp"
+#include "render/scene.hpp"
+
+namespace formsim::render {
+
+struct RenderOptions {
+  int width = 1280;  ///< output width [pixels], even (H.264/yuv420p needs it), 16..8192
+  int height = 720;  ///< output height [pixels], even, 16..8192
+  /// Anti-aliasing: the frame is drawn at supersample× the size and box-filtered down.
+  /// 1..4 (1 = no anti-aliasing; 2 is a good default; width·supersample and
+  /// height·supersample must not exceed OSMesa's 16384).
+  int supersample = 2;
+  bool show_rays = false;      ///< draw Scene::rays (sensed points are drawn whenever given)
+  bool show_scale_bar = true;  ///< a labelled scale bar of a round number of metres, bottom-left
+};
+
+/// Throws std::invalid_argument naming the first bad field of `o` (see RenderOptions).
+void validate(const RenderOptions& o);
+
+/// Draws scenes into an RGBA Image. Owns an OSMesa context and a FreeType face: use one
+/// Renderer per thread (one at a time may use it; it makes its context current on each
+/// call). The construction throws std::invalid_argument on bad options and
+/// std::runtime_error if OSMesa or the font (see locateFont) cannot be set up.
+///
+/// Layers, bottom to top: background, metre grid, leader path, trails, sensor rays,
+/// obstacles (fill, outline), walls, sensed points, formation places, neighbour links,
+/// collision halos, robots (chassis outline and fill, wheels, heading mark, handle dot),
+/// collision marks, leader marker, the title panel and the scale bar. Nothing from the
+/// scene is drawn over a robot except collision marks and the leader, so the pixel at a
+/// robot's centre is palette::robot(group) exactly when no other robot, mark or leader
+/// covers it and the handle dot does not (handle dot radius is 0.13 × radius plus a
+/// thin ring; the heading mark starts at 0.4 × radius).
+class Renderer {
+ public:
+  explicit Renderer(const RenderOptions& options);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  const RenderOptions& options() const;
+
+  /// Draws one frame. view.meters_per_pixel must be finite and > 0 (else
+  /// std::invalid_argument). The returned Image is options().width × height, fully
+  /// opaque, and stays valid (and unchanged) until the next call of render.
+  const Image& render(const Scene& scene, const CameraView& view);
+
+  /// Output pixel (col, row) containing the world point p, row 0 at the top; may lie
+  /// outside the picture. The view's centre maps to (width/2, height/2).
+  std::array<int, 2> worldToPixel(const CameraView& view, Point p) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace formsim::render
