@@ -32,23 +32,22 @@ LeaderSample sampleAtArcLength(const LeaderPath& path, double s, double speed) {
   out.p_WVL = w.front();
   out.heading = 0.0;  // +x for a single point (or all-coincident waypoints)
 
-  // Walk the non-degenerate segments; remember the first one's heading for s = 0 and the
-  // last one's for the end.
+  // Walk the non-degenerate segments; the leader is on the first whose end lies beyond s
+  // (so at a corner it already has the next segment's velocity); past them all it has
+  // stopped with the last one's heading.
   double start = 0.0;
-  bool first = true;
   for (std::size_t k = 1; k < w.size(); ++k) {
     const Vec2 seg = w[k] - w[k - 1];
     const double len = seg.norm();
     if (len == 0.0) continue;  // repeated waypoint
     const Vec2 dir = seg / len;
     const double heading = std::atan2(dir.y(), dir.x());
-    if (s < start + len || (first && s == 0.0)) {
+    if (s < start + len) {
       out.p_WVL = w[k - 1] + (s - start) * dir;
       out.v_WVL = speed * dir;  // piecewise-constant velocity: zero acceleration on segments
       out.heading = heading;
       return out;
     }
-    first = false;
     start += len;
     out.heading = heading;
   }
@@ -62,8 +61,7 @@ LeaderSample sampleLeader(const LeaderPath& path, double t) {
   validatePath(path, path.speed);
   if (!(t > path.start_time)) {
     // Waiting at the first waypoint: position of s = 0 with zero velocity.
-    LeaderSample out = sampleAtArcLength(path, 0.0, 0.0);
-    return out;
+    return sampleAtArcLength(path, 0.0, 0.0);
   }
   return sampleAtArcLength(path, path.speed * (t - path.start_time), path.speed);
 }

@@ -13,6 +13,7 @@
 
 #include "core/formation_graph.hpp"
 #include "core/graph_controller.hpp"
+#include "core/leader_path.hpp"
 #include "core/metrics.hpp"
 #include "core/potential_controller.hpp"
 #include "core/rigidity.hpp"
@@ -156,6 +157,68 @@ TEST(ClosedLoop, PotentialDiamondOfSixWithThesisGains) {
   RecordProperty("convergence_time_s", std::to_string(t));
   EXPECT_LT(err, 0.01);
   EXPECT_GT(t, 60.0);  // these gains really are slow
+}
+
+// Moving leader, thesis gains (THESIS-NOTES §2 "Lag behind a moving leader"): with the
+// absolute damping (3.18) every robot settles e = k_f s / (k_VL √(1 + s)) behind its place
+// (3.65 m at s = 0.2 m/s) with a perfect shape; with the leader-relative damping the lag
+// vanishes. Robots start at their places, at rest, heading +x.
+void runMovingLeader(DampingMode mode, double& formation_err, double& shape_err) {
+  ShapeParams sp;
+  sp.kind = ShapeKind::Diamond;
+  sp.count = 6;
+  sp.spacing = 10.0;
+  const Formation f = makeShape(sp);
+  PotentialGains g;  // thesis gains
+  g.k_ob = 0.0;
+  g.damping = mode;
+  LeaderPath path;
+  path.waypoints = {Vec2(0, 0), Vec2(1000, 0)};
+  path.speed = 0.2;
+  Swarm swarm;
+  for (const Vec2& o : f.offsets) swarm.robots.push_back(unicycleFromHandle(o, Vec2::Zero(), 0.0, 0.2));
+  const double dt = 0.05;
+  LeaderSample leader;
+  for (int k = 0; k < 8000; ++k) {  // 400 s
+    leader = sampleLeader(path, k * dt);
+    const auto h = swarm.handles();
+    std::vector<Vec2> u(h.size());
+    for (std::size_t i = 0; i < h.size(); ++i) {
+      std::vector<Vec2> hj, oj;
+      for (int j : f.neighbors[i]) {
+        hj.push_back(h[static_cast<std::size_t>(j)].p_WH);
+        oj.push_back(f.offsets[static_cast<std::size_t>(j)]);
+      }
+      PotentialObservation obs;
+      obs.p_WH = h[i].p_WH;
+      obs.v_WH = h[i].v_WH;
+      obs.p_WVL = leader.p_WVL;
+      obs.v_WVL = leader.v_WVL;
+      obs.offset_W = f.offsets[i];
+      obs.neighbor_p_WH = hj;
+      obs.neighbor_offset_W = oj;
+      u[i] = potentialControl(obs, g).u;
+    }
+    swarm.step(u, dt);
+  }
+  leader = sampleLeader(path, 8000 * dt);
+  formation_err = formationError(swarm.handlePositions(), leader.p_WVL, f.offsets);
+  shape_err = shapeError(swarm.handlePositions(), f.offsets);
+}
+
+TEST(ClosedLoop, PotentialLagBehindMovingLeaderMatchesSteadyState) {
+  const double s = 0.2, k_f = 0.2, k_vl = 0.01;
+  const double expected = k_f * s / (k_vl * std::sqrt(1.0 + s));  // 3.651 m
+  double fe = 0.0, se = 0.0;
+  runMovingLeader(DampingMode::Absolute, fe, se);
+  std::printf("[measure] moving leader 0.2 m/s, absolute damping: formation error %.4f m (predicted %.4f), shape %.1e m\n",
+              fe, expected, se);
+  EXPECT_NEAR(fe, expected, 1e-3);
+  EXPECT_LT(se, 0.01);
+  runMovingLeader(DampingMode::RelativeToLeader, fe, se);
+  std::printf("[measure] moving leader 0.2 m/s, relative damping: formation error %.1e m, shape %.1e m\n", fe, se);
+  EXPECT_LT(fe, 0.01);
+  EXPECT_LT(se, 0.01);
 }
 
 // 7 robots 3 m apart from random starts in a 16 m square. The V (Fig. 5.7) gets the

@@ -1,6 +1,7 @@
 // Obstacle geometry: closest points, signed distances, bounding boxes, polygon checks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
