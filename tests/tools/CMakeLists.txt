@@ -1,0 +1,7 @@
+# ---- scenario loader tests (owner: scenario format) -------------------------------------
+add_executable(test_scenario_loader test_scenario_loader.cpp)
+target_link_libraries(test_scenario_loader PRIVATE formsim_scenario GTest::gtest_main formsim_warnings)
+# The test reads tests/scenarios_bad and tests/scenarios_good from the source tree.
+target_compile_definitions(test_scenario_loader PRIVATE FORMSIM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests")
+gtest_discover_tests(test_scenario_loader)
+# ---- end of scenario loader tests --------------------------------------------------------

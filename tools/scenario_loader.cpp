@@ -1,0 +1,231 @@
+// The scenario file as a whole: parsing, overrides, the top-level keys and the small
+// sections (sim, leader, output, expect). docs/scenario-format.md is the reference.
+
+#include "tools/scenario_loader.hpp"
+
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "tools/scenario_overrides.hpp"
+#include "tools/scenario_sections.hpp"
+
+namespace formsim {
+namespace scenario_yaml {
+
+Value absent(const Source& source, const std::string& path, const YAML::Mark& mark) {
+  return Value(source, YAML::Node(), path, mark);
+}
+
+SimSpec readSim(const Value& section) {
+  MapReader map = section.map({"dt", "duration", "velocity_iterations", "position_iterations"});
+  SimSpec sim;
+  sim.dt = map.number("dt", sim.dt, Range{0.0, 1.0, true, false, false});
+  sim.duration = map.number("duration", sim.duration, Range::positive());
+  if (sim.dt > sim.duration) {
+    Value where = map.find("dt").value_or(map.find("duration").value_or(section));
+    where.fail("expected dt <= duration, found dt " + numberText(sim.dt) + " s > duration " +
+               numberText(sim.duration) + " s");
+  }
+  // Box2D's solver iterations: >= 1; beyond 1000 a step costs seconds for no gain.
+  sim.velocity_iterations = static_cast<int>(map.integer("velocity_iterations", sim.velocity_iterations, 1, 1000));
+  sim.position_iterations = static_cast<int>(map.integer("position_iterations", sim.position_iterations, 1, 1000));
+  return sim;
+}
+
+LeaderPath readLeader(const Value& section) {
+  if (!section.isMap()) section.expected("a map with path (or position), speed, start_time");
+  MapReader map = section.map({"path", "position", "speed", "start_time"});
+  map.exclusive("path", "position");
+  LeaderPath leader;
+  if (auto path = map.find("path")) {
+    if (!path->isList() || path->node().size() == 0) path->expected("a list of at least 1 waypoint [x, y]");
+    for (const Value& item : path->list(1)) leader.waypoints.push_back(item.point());
+  } else if (auto position = map.find("position")) {
+    leader.waypoints.push_back(position->point());
+    // A fixed leader has nothing to pace: a speed here would be a misunderstanding.
+    if (map.has("speed")) map.notUsed("speed", "with a fixed leader (position); give a path to move it");
+    if (map.has("start_time")) map.notUsed("start_time", "with a fixed leader (position); give a path to move it");
+    return leader;
+  } else {
+    section.source().fail(joinPath(section.path(), "path"), section.mark(),
+                          "missing required key 'path' (or 'position' for a fixed leader) in leader");
+  }
+  bool moves = false;
+  for (std::size_t k = 1; k < leader.waypoints.size(); ++k)
+    moves = moves || leader.waypoints[k] != leader.waypoints[k - 1];
+  // A path that goes somewhere needs its pace stated (0 is allowed: the leader stays).
+  if (moves) {
+    leader.speed = map.require("speed").number(Range::nonNegative());
+  } else {
+    leader.speed = map.number("speed", 0.0, Range::nonNegative());
+  }
+  leader.start_time = map.number("start_time", 0.0, Range::nonNegative());
+  return leader;
+}
+
+OutputSpec readOutput(const Value& section) {
+  MapReader map = section.map({"trajectory_every", "convergence_tolerance", "frames", "fps", "speedup", "size",
+                               "video", "follow", "rays", "trail", "plots"});
+  OutputSpec out;
+  out.trajectory_every = static_cast<int>(map.integer("trajectory_every", out.trajectory_every, 1, 1000000000));
+  out.convergence_tolerance = map.number("convergence_tolerance", out.convergence_tolerance, Range::positive());
+  out.frames = map.boolean("frames", out.frames);
+  out.fps = map.number("fps", out.fps, Range{0.0, 240.0, true, false, false});
+  out.speedup = map.number("speedup", out.speedup, Range::positive());
+  if (auto size = map.find("size")) {
+    if (!size->isList() || size->node().size() != 2) size->expected("a frame size [width, height] in pixels");
+    auto parts = size->list(2, 2);
+    int dims[2];
+    for (int k = 0; k < 2; ++k) {
+      // Even sizes: ffmpeg's yuv420p (the format every player reads) needs them.
+      const std::string what = "an even integer in 64..7680";
+      if (!parts[k].isScalar() || parts[k].isNull()) parts[k].expected(what);
+      long long value = 0;
+      try {
+        value = parts[k].integer(64, 7680);
+      } catch (const ScenarioError&) {
+        parts[k].expected(what);
+      }
+      if (value % 2 != 0) parts[k].expected(what);
+      dims[k] = static_cast<int>(value);
+    }
+    out.width = dims[0];
+    out.height = dims[1];
+  }
+  out.video = map.boolean("video", out.video);
+  out.follow = map.boolean("follow", out.follow);
+  out.rays = map.boolean("rays", out.rays);
+  out.trail_seconds = map.number("trail", out.trail_seconds, Range::nonNegative());
+  out.plots = map.boolean("plots", out.plots);
+  return out;
+}
+
+std::vector<Expectation> readExpect(const Value& section) {
+  std::vector<Expectation> checks;
+  for (const auto& [metric, value] : section.entries()) {
+    // A dotted path of metrics.json: identifiers joined by dots.
+    bool valid = !metric.empty() && metric.front() != '.' && metric.back() != '.' &&
+                 metric.find("..") == std::string::npos;
+    for (char c : metric)
+      valid = valid && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.');
+    if (!valid)
+      value.fail("expected a metric name like collisions.robot_obstacle (letters, digits, _ and dots), found '" +
+                 metric + "'");
+    Expectation check;
+    check.metric = metric;
+    check.where = section.source().where(value.path(), value.mark());
+    if (value.isMap()) {
+      MapReader bounds = value.map({"min", "max"});
+      if (!bounds.has("min") && !bounds.has("max")) value.expected("a number (exact value) or {min, max} bounds");
+      if (auto v = bounds.find("min")) check.min = v->number();
+      if (auto v = bounds.find("max")) check.max = v->number();
+      if (check.min && check.max && *check.min > *check.max)
+        bounds.find("max")->fail("expected max >= min, found min " + numberText(*check.min) + " > max " +
+                                 numberText(*check.max));
+    } else {
+      check.equals = value.number(Range::finite(), "a number (exact value) or {min, max} bounds");
+    }
+    checks.push_back(std::move(check));
+  }
+  return checks;
+}
+
+namespace {
+
+const std::vector<std::string> kTopKeys = {"name",       "seed",   "sim",     "robot",     "robots", "formation",
+                                           "controller", "leader", "obstacles", "output",  "expect"};
+
+Value sectionOrAbsent(const MapReader& map, const std::string& key) {
+  if (auto value = map.find(key)) return *value;
+  return absent(map.self().source(), key, map.self().mark());
+}
+
+ScenarioSpec readScenario(const Value& top, const LoadOptions& options) {
+  MapReader map = top.map(kTopKeys);
+  ScenarioSpec spec;
+  spec.source = top.source().file();
+  {
+    Value name = map.require("name");
+    if (!name.isScalar() || name.text().empty()) name.expected("a non-empty name");
+    spec.name = name.text();
+  }
+  if (auto seed = map.find("seed")) spec.seed = seed->unsignedInteger();
+  if (options.seed) spec.seed = *options.seed;
+
+  spec.sim = readSim(sectionOrAbsent(map, "sim"));
+  spec.robot = readRobot(sectionOrAbsent(map, "robot"));
+
+  Value robots_value = map.require("robots");
+  if (!robots_value.isMap()) robots_value.expected("a map with count and start");
+  MapReader robots = robots_value.map({"count", "start"});
+  spec.count = static_cast<int>(robots.require("count").integer(1, ScenarioSpec::kMaxRobots));
+
+  Value controller = map.require("controller");
+  if (!controller.isMap()) controller.expected("a map with type and gains");
+  spec.controller = readController(controller, spec.warnings);
+
+  Value formation = map.require("formation");
+  if (!formation.isMap()) formation.expected("a map with shape and its parameters");
+  spec.formation = readFormation(formation, spec.count, spec.controller.type, spec.warnings);
+
+  spec.leader = readLeader(map.require("leader"));
+  spec.obstacles = readObstacles(sectionOrAbsent(map, "obstacles"));
+  spec.start = readStart(robots.require("start"), spec.count, spec.robot, spec.obstacles, spec.seed);
+  spec.output = readOutput(sectionOrAbsent(map, "output"));
+  spec.expect = readExpect(sectionOrAbsent(map, "expect"));
+  return spec;
+}
+
+}  // namespace
+}  // namespace scenario_yaml
+
+ScenarioSpec loadScenarioString(const std::string& yaml_text, const std::string& source_name,
+                                const LoadOptions& options) {
+  using namespace scenario_yaml;
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError("YAML syntax error: " + e.msg, source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                        e.mark.column >= 0 ? e.mark.column + 1 : 0, "");
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError("YAML error: " + e.msg, source_name, 0, 0, "");
+  }
+  if (documents.empty() || (documents.size() == 1 && documents[0].IsNull()))
+    throw ScenarioError("the file is empty: expected a map of scenario keys (name, robots, formation, ...)",
+                        source_name, 0, 0, "");
+  if (documents.size() > 1)
+    throw ScenarioError("expected one YAML document, found " + std::to_string(documents.size()) +
+                            " (separated by ---)",
+                        source_name, documents[1].Mark().line + 1, documents[1].Mark().column + 1, "");
+  YAML::Node root = documents[0];
+  Source source(source_name);
+  if (!root.IsMap()) {
+    Value top(source, root, "", root.Mark());
+    throw ScenarioError("expected a map of scenario keys (name, robots, formation, ...), found " + top.describe(),
+                        source_name, root.Mark().line + 1, root.Mark().column + 1, "");
+  }
+  applyOverrides(root, options.overrides, source);
+  return readScenario(Value(source, root, "", root.Mark()), options);
+}
+
+ScenarioSpec loadScenarioFile(const std::string& path, const LoadOptions& options) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ScenarioError("cannot read the file: it is a directory", path, 0, 0, "");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(std::string("cannot open the file: ") + std::strerror(errno), path, 0, 0, "");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ScenarioError(std::string("cannot read the file: ") + std::strerror(errno), path, 0, 0, "");
+  return loadScenarioString(text.str(), path, options);
+}
+
+}  // namespace formsim

@@ -1,0 +1,102 @@
+#pragma once
+// The immutable description of one run, as read from a scenario file (docs/scenario-format.md)
+// and its --set overrides. Everything is resolved and validated by the loader: random starts
+// are already drawn from the seed, shapes already turned into offsets and neighbour sets, so the
+// runner only reads. SI units throughout (degrees exist only in the file format).
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/formation.hpp"
+#include "core/formation_graph.hpp"
+#include "core/geometry.hpp"
+#include "core/graph_controller.hpp"
+#include "core/leader_path.hpp"
+#include "core/potential_controller.hpp"
+#include "physics/physics_world.hpp"
+
+namespace formsim {
+
+struct SimSpec {
+  double dt = 1.0 / 60.0;         ///< step [s], in (0, 1]
+  double duration = 60.0;         ///< simulated time [s], > 0
+  int velocity_iterations = 8;    ///< Box2D solver iterations, >= 1
+  int position_iterations = 3;    ///< >= 1
+};
+
+/// Where robots start: the loader fills `states` in both cases.
+struct StartSpec {
+  bool random = false;
+  Vec2 region_min = Vec2::Zero();   ///< random: lower corner of the start region [m]
+  Vec2 region_max = Vec2::Zero();   ///< random: upper corner [m]
+  double min_separation = 0.0;      ///< random: minimum distance between start axles [m]
+  std::optional<double> heading;    ///< random: fixed heading [rad], or uniform in [−π, π) when empty
+  std::vector<UnicycleState> states;  ///< resolved initial states, one per robot
+};
+
+enum class OffsetFrame {
+  World,   ///< offsets are fixed in the world (the thesis's d_i,VL0 are constants)
+  Leader,  ///< offsets turn with the leader's path heading (columns and V's)
+};
+
+struct FormationSpec {
+  std::string shape;                 ///< the shape's name in the file (diamond, circle, ..., offsets)
+  Formation formation;               ///< offsets o_i [m] and neighbour sets J_i
+  std::vector<Edge> edges;           ///< graph controller edges (i aligns to j, d_ij [m])
+  OffsetFrame frame = OffsetFrame::World;
+};
+
+enum class ControllerType { Potential, Graph };
+
+struct ControllerSpec {
+  ControllerType type = ControllerType::Potential;
+  PotentialGains potential;          ///< used when type == Potential
+  GraphGains graph;                  ///< used when type == Graph
+};
+
+struct OutputSpec {
+  int trajectory_every = 1;          ///< record trajectory.csv every N steps, >= 1
+  double convergence_tolerance = 0.1;///< [m]: converged_time is the first time after which the
+                                     ///< formation error stays below this, > 0
+  bool frames = false;               ///< write DIR/frames/frame_NNNNNN.png
+  double fps = 30.0;                 ///< frames per second of video time, in (0, 240]
+  double speedup = 1.0;              ///< sim seconds per video second, > 0
+  int width = 1280, height = 720;    ///< frame size [px], even, 64..7680
+  bool video = false;                ///< DIR/video.mp4 through ffmpeg
+  bool follow = false;               ///< camera follows the leader instead of fitting the scene
+  bool rays = false;                 ///< draw sensor rays
+  double trail_seconds = 5.0;        ///< trail length drawn [s], >= 0
+  bool plots = false;                ///< make the plots at the end of the run
+};
+
+/// One check on the run's metrics (`expect:` section): the metric at a dotted path of
+/// metrics.json compared with bounds.
+struct Expectation {
+  std::string metric;                ///< dotted path, e.g. "collisions.robot_obstacle"
+  std::optional<double> equals, min, max;
+  std::string where;                 ///< "file:line" of the check, for messages
+};
+
+struct ScenarioSpec {
+  std::string name;
+  std::string source;                ///< the file it came from (for messages)
+  std::uint64_t seed = 1;
+  SimSpec sim;
+  RobotBodyDef robot;                ///< defaults for every robot (initial state unused)
+  int count = 0;                     ///< number of robots, 1..kMaxRobots
+  StartSpec start;
+  FormationSpec formation;
+  ControllerSpec controller;
+  LeaderPath leader;
+  std::vector<Obstacle> obstacles;
+  OutputSpec output;
+  std::vector<Expectation> expect;
+  std::vector<std::string> warnings; ///< non-fatal findings of validation (e.g. a non-rigid graph)
+
+  static constexpr int kMaxRobots = 100000;
+};
+
+}  // namespace formsim
