@@ -72,12 +72,33 @@ void validateConfig(const PhysicsConfig& c) {
 Vec2 heading(const b2Body& b) { return Vec2(b.GetTransform().q.c, b.GetTransform().q.s); }
 Vec2 leftNormal(const b2Body& b) { return Vec2(-b.GetTransform().q.s, b.GetTransform().q.c); }
 
+// Robot fixtures whose broadphase box overlaps a query box (one fixture per robot).
+class RobotCollector final : public b2QueryCallback {
+ public:
+  explicit RobotCollector(std::vector<int>& out) : out_(out) {}
+  bool ReportFixture(b2Fixture* fixture) override {
+    if (detail::isRobot(*fixture)) out_.push_back(detail::tagIndex(*fixture));
+    return true;
+  }
+
+ private:
+  std::vector<int>& out_;
+};
+
+b2AABB squareAround(const Vec2& p, double half) {
+  b2AABB box;
+  box.lowerBound = toB2(p - Vec2(half, half));
+  box.upperBound = toB2(p + Vec2(half, half));
+  return box;
+}
+
 }  // namespace
 
 struct PhysicsWorld::Impl {
   explicit Impl(const PhysicsConfig& c) : config(c), world(b2Vec2(0.0f, 0.0f)) {}
 
   PhysicsConfig config;
+  std::vector<Obstacle> obstacles;  // as given: exact distances for obstaclesNear
   // Declared before the world, so it outlives it (the world holds a pointer to it).
   detail::ContactRecorder recorder;
   b2World world;
@@ -112,6 +133,7 @@ PhysicsWorld::PhysicsWorld(const PhysicsConfig& config, const std::vector<Obstac
   for (std::size_t i = 0; i < robots.size(); ++i) validateRobot(robots[i], i);
 
   impl_ = std::make_unique<Impl>(config);
+  impl_->obstacles = obstacles;
   b2World& world = impl_->world;
   // Slow robots must not be frozen: the thesis's gains give speeds of millimetres per second,
   // well under Box2D's sleep tolerance (1 cm/s), and a sleeping body's velocity is zeroed.
@@ -245,6 +267,30 @@ void PhysicsWorld::senseRays(int i, std::vector<Vec2>& ray_ends_W) const {
   for (std::size_t k = 0; k < hits.size(); ++k)
     ray_ends_W.push_back(origin + static_cast<double>(hits[k].fraction) * r.def.sensor.range *
                                       detail::worldDirection(fan, static_cast<int>(k)));
+}
+
+void PhysicsWorld::robotsNear(const Vec2& p_W, double radius, std::vector<int>& out) const {
+  out.clear();
+  if (!(radius >= 0.0)) throw std::invalid_argument("PhysicsWorld::robotsNear: radius must be >= 0");
+  RobotCollector collector(out);
+  // Box2D's boxes are fattened and in float: the box query gives candidates, the distance
+  // check (in double, from the float positions) decides.
+  impl_->world.QueryAABB(&collector, squareAround(p_W, radius + 1e-3));
+  const auto far = [&](int j) { return (toVec2(impl_->robots[static_cast<std::size_t>(j)].body->GetPosition()) - p_W).norm() > radius; };
+  out.erase(std::remove_if(out.begin(), out.end(), far), out.end());
+  std::sort(out.begin(), out.end());
+}
+
+void PhysicsWorld::obstaclesNear(const Vec2& p_W, double radius, std::vector<int>& out) const {
+  out.clear();
+  if (!(radius >= 0.0)) throw std::invalid_argument("PhysicsWorld::obstaclesNear: radius must be >= 0");
+  thread_local std::vector<const detail::ObstacleChild*> candidates;
+  impl_->obstacle_index->query(squareAround(p_W, radius + 1e-3), candidates);
+  for (const detail::ObstacleChild* c : candidates) out.push_back(c->obstacle);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());  // a wall has one child per segment
+  const auto far = [&](int m) { return signedDistance(impl_->obstacles[static_cast<std::size_t>(m)], p_W) > radius; };
+  out.erase(std::remove_if(out.begin(), out.end(), far), out.end());
 }
 
 void PhysicsWorld::applyInputs(std::span<const WheelInput> inputs) {

@@ -133,6 +133,16 @@ class PhysicsWorld {
   /// hit, or the full range), without noise. Clears and fills `ray_ends_W` (size K).
   void senseRays(int i, std::vector<Vec2>& ray_ends_W) const;
 
+  /// Indices of the robots whose axle centre is within `radius` [m] (>= 0) of p_W (distance
+  /// <= radius; a robot standing at p_W included), ascending. Clears and fills `out`. A
+  /// broadphase query, so cheap for a small radius in a large swarm. const and thread-safe.
+  void robotsNear(const Vec2& p_W, double radius, std::vector<int>& out) const;
+
+  /// Indices of the obstacles within `radius` [m] (>= 0) of p_W, by core's signedDistance
+  /// (<= radius; obstacles containing p_W included), ascending. Clears and fills `out`. A
+  /// query of the obstacles' bounding-box tree, then the exact distance. const and thread-safe.
+  void obstaclesNear(const Vec2& p_W, double radius, std::vector<int>& out) const;
+
   /// inputs[i] for robot i (size robotCount(), all finite, else std::invalid_argument and
   /// nothing applied): clamps |F| to max_force and |T| to max_torque, then applies F along the
   /// current heading at the axle (b2Body::ApplyForceToCenter) and T about it (ApplyTorque),

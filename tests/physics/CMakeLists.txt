@@ -2,6 +2,7 @@ add_executable(formsim_physics_tests
   test_contacts.cpp
   test_determinism.cpp
   test_limits_and_params.cpp
+  test_proximity.cpp
   test_reference_dynamics.cpp
   test_sensing.cpp
   test_wheel_constraint.cpp
