@@ -1,0 +1,43 @@
+#pragma once
+// Streaming CSV output for the per-step files (trajectory.csv, leader.csv, metrics.csv).
+// Numbers are written with std::to_chars: the shortest text that reads back to the same
+// double, with no locale and no per-row allocation, so outputs are byte-identical run to run.
+
+#include <charconv>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace formsim {
+
+class CsvWriter {
+ public:
+  /// Opens `path` for writing (truncates). Throws std::runtime_error naming the path.
+  CsvWriter(const std::string& path, const std::vector<std::string>& header);
+  ~CsvWriter();
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+
+  CsvWriter& field(double value);
+  CsvWriter& field(long long value);
+  CsvWriter& field(int value) { return field(static_cast<long long>(value)); }
+  CsvWriter& empty();  ///< an empty field (a missing value)
+  void endRow();
+  /// Writes everything buffered to the file and flushes it; throws on a write error
+  /// (e.g. a full disk) naming the path.
+  void flush();
+  /// flush() and close; throws like flush().
+  void close();
+  const std::string& path() const { return path_; }
+
+ private:
+  void separator();
+  void spill();
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  std::vector<char> buffer_;
+  std::size_t used_ = 0;
+  bool row_start_ = true;
+};
+
+}  // namespace formsim

@@ -1,0 +1,123 @@
+// formsim: the command line. Subcommands:
+//   run SCENARIO --out DIR   simulate a scenario file and write its outputs
+//   validate SCENARIO        check a scenario file only (exit 0 valid, 2 invalid)
+// Exit codes: 0 success, 1 failure while running, 2 bad input, 3 an `expect:` check failed.
+
+#include <cstdio>
+#include <exception>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "tools/run_command.hpp"
+#include "tools/scenario_loader.hpp"
+
+namespace {
+
+using formsim::kExitBadInput;
+
+struct ScenarioArgs {
+  std::string path;
+  std::vector<std::string> overrides;
+  std::optional<std::uint64_t> seed;
+};
+
+void addScenarioArgs(CLI::App& cmd, ScenarioArgs& args) {
+  cmd.add_option("scenario", args.path, "scenario file (YAML, see docs/scenario-format.md)")->required();
+  cmd.add_option("--set", args.overrides, "override a scenario key: KEY=VALUE (dotted path, YAML value); repeatable")
+      ->type_name("KEY=VALUE");
+  cmd.add_option("--seed", args.seed, "replace the scenario's seed (integer >= 0)");
+}
+
+formsim::ScenarioSpec load(const ScenarioArgs& args) {
+  formsim::LoadOptions options;
+  options.overrides = args.overrides;
+  options.seed = args.seed;
+  return formsim::loadScenarioFile(args.path, options);
+}
+
+void printWarnings(const formsim::ScenarioSpec& spec) {
+  for (const std::string& w : spec.warnings) std::fprintf(stderr, "formsim: warning: %s: %s\n", spec.source.c_str(), w.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"formsim: formation control of differential-drive robot swarms (Box2D)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "formsim 0.1.0");
+
+  ScenarioArgs run_args;
+  std::string out_dir;
+  bool quiet = false, frames = false, video = false, follow = false, rays = false;
+  std::optional<double> fps, speedup;
+  std::string size;
+  CLI::App* run = app.add_subcommand("run", "simulate a scenario and write trajectory.csv, leader.csv, series.csv, metrics.json");
+  addScenarioArgs(*run, run_args);
+  run->add_option("--out", out_dir, "output directory (created if missing)")->required();
+  run->add_flag("--quiet", quiet, "no progress or summary on stderr");
+  run->add_flag("--frames", frames, "write DIR/frames/frame_NNNNNN.png (same as --set output.frames=true)");
+  run->add_flag("--video", video, "write DIR/video.mp4 through ffmpeg (H.264, yuv420p)");
+  run->add_flag("--follow", follow, "camera follows the leader instead of fitting the scenario");
+  run->add_flag("--rays", rays, "draw the sensor rays");
+  run->add_option("--fps", fps, "frames per second of video time (0 < fps <= 240)");
+  run->add_option("--speedup", speedup, "simulated seconds per video second (> 0)");
+  run->add_option("--size", size, "frame size WIDTHxHEIGHT in pixels, even numbers, e.g. 1280x720");
+
+  ScenarioArgs validate_args;
+  CLI::App* validate = app.add_subcommand("validate", "check a scenario file; print what is wrong");
+  addScenarioArgs(*validate, validate_args);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+
+  try {
+    if (*validate) {
+      const formsim::ScenarioSpec spec = load(validate_args);
+      printWarnings(spec);
+      std::printf("%s: valid (%d robots, %s controller, %.6g s)\n", spec.source.c_str(), spec.count,
+                  spec.controller.type == formsim::ControllerType::Potential ? "potential" : "graph",
+                  spec.sim.duration);
+      return 0;
+    }
+    // Command-line output flags are overrides too, applied after --set, so they pass the
+    // same validation as the file.
+    ScenarioArgs args = run_args;
+    if (frames) args.overrides.push_back("output.frames=true");
+    if (video) args.overrides.push_back("output.video=true");
+    if (follow) args.overrides.push_back("output.follow=true");
+    if (rays) args.overrides.push_back("output.rays=true");
+    if (fps) args.overrides.push_back("output.fps=" + std::to_string(*fps));
+    if (speedup) args.overrides.push_back("output.speedup=" + std::to_string(*speedup));
+    if (!size.empty()) {
+      static const std::regex kSize("([0-9]{1,5})x([0-9]{1,5})");
+      std::smatch m;
+      if (!std::regex_match(size, m, kSize)) {
+        std::fprintf(stderr, "formsim: --size: expected WIDTHxHEIGHT in pixels (e.g. 1280x720), found '%s'\n", size.c_str());
+        return kExitBadInput;
+      }
+      args.overrides.push_back("output.size=[" + m[1].str() + ", " + m[2].str() + "]");
+    }
+    const formsim::ScenarioSpec spec = load(args);
+    printWarnings(spec);
+    formsim::RunOptions options;
+    options.out_dir = out_dir;
+    options.quiet = quiet;
+    try {
+      return formsim::runScenario(spec, options);
+    } catch (const std::exception& e) {
+      // Unusable output directory, missing ffmpeg: nothing was simulated.
+      std::fprintf(stderr, "formsim: %s\n", e.what());
+      return kExitBadInput;
+    }
+  } catch (const formsim::ScenarioError& e) {
+    std::fprintf(stderr, "formsim: %s\n", e.what());
+    return kExitBadInput;
+  }
+}

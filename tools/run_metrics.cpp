@@ -1,0 +1,147 @@
+#include "tools/run_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/metrics.hpp"
+
+namespace formsim {
+
+using nlohmann::json;
+
+RunMetrics::RunMetrics(const ScenarioSpec& spec) : spec_(spec) {
+  // Two robots farther apart than a few chassis diameters are of no interest to a
+  // collision measure; the horizon keeps the search local (broadphase) at any robot count.
+  horizon_ = std::max(3.0, 6.0 * spec.robot.params.radius);
+}
+
+MetricsSample RunMetrics::sample(const Simulation& sim) {
+  MetricsSample s;
+  s.t = sim.time();
+  const auto p_WH = sim.handlePositions();
+  if (spec_.controller.type == ControllerType::Potential) {
+    s.formation_error = formationError(p_WH, sim.leader().p_WVL, sim.offsetsW());
+  } else {
+    s.formation_error = edgeDistanceError(p_WH, spec_.formation.edges);
+  }
+  s.shape_error = shapeError(p_WH, sim.offsetsW());
+
+  const auto snap = sim.snapshot();
+  const double radius = spec_.robot.params.radius;
+  const double range = spec_.robot.sensor.range;
+  const PhysicsWorld& world = sim.world();
+  for (int i = 0; i < spec_.count; ++i) {
+    const Vec2& p_i = snap[static_cast<std::size_t>(i)].state.p_WA;
+    world.robotsNear(p_i, horizon_, ids_);
+    for (int j : ids_) {
+      if (j <= i) continue;  // each pair once
+      const double d = (snap[static_cast<std::size_t>(j)].state.p_WA - p_i).norm();
+      if (d <= horizon_ && (!s.min_robot_distance || d < *s.min_robot_distance)) s.min_robot_distance = d;
+    }
+    world.obstaclesNear(p_i, range, ids_);
+    for (int m : ids_) {
+      const double c = signedDistance(spec_.obstacles[static_cast<std::size_t>(m)], p_i) - radius;
+      if (!s.min_obstacle_clearance || c < *s.min_obstacle_clearance) s.min_obstacle_clearance = c;
+    }
+  }
+
+  ++samples_;
+  sum_sq_error_ += s.formation_error * s.formation_error;
+  if (!any_sample_ || s.formation_error > max_error_) {
+    max_error_ = s.formation_error;
+    max_error_time_ = s.t;
+  }
+  max_shape_error_ = std::max(max_shape_error_, s.shape_error);
+  final_error_ = s.formation_error;
+  final_shape_error_ = s.shape_error;
+  if (s.formation_error >= spec_.output.convergence_tolerance) last_violation_time_ = s.t;
+  last_time_ = s.t;
+  any_sample_ = true;
+  if (s.min_robot_distance && (!min_robot_distance_ || *s.min_robot_distance < *min_robot_distance_)) {
+    min_robot_distance_ = s.min_robot_distance;
+    min_robot_distance_time_ = s.t;
+  }
+  if (s.min_obstacle_clearance && (!min_obstacle_clearance_ || *s.min_obstacle_clearance < *min_obstacle_clearance_)) {
+    min_obstacle_clearance_ = s.min_obstacle_clearance;
+    min_obstacle_clearance_time_ = s.t;
+  }
+  return s;
+}
+
+void RunMetrics::addContacts(const Simulation& sim) {
+  for (const ContactEvent& e : sim.newContacts()) {
+    events_.push_back(e);
+    events_.back().time = sim.time();  // k·dt exactly, the time of the snapshot after the step
+    if (e.kind == ContactKind::RobotRobot) {
+      ++robot_robot_;
+    } else {
+      ++robot_obstacle_;
+    }
+  }
+}
+
+namespace {
+json optionalNumber(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json vec(const Vec2& v) { return json::array({v.x(), v.y()}); }
+}  // namespace
+
+json RunMetrics::toJson(const Simulation& sim, double wall_seconds, const std::string& status,
+                        const std::string& message) const {
+  json j;
+  j["scenario"] = spec_.name;
+  j["seed"] = spec_.seed;
+  j["status"] = status;
+  j["complete"] = status == "complete";
+  if (!message.empty()) j["message"] = message;
+  j["controller"] = spec_.controller.type == ControllerType::Potential ? "potential" : "graph";
+  j["robots"] = spec_.count;
+
+  json events = json::array();
+  for (const ContactEvent& e : events_) {
+    const bool rr = e.kind == ContactKind::RobotRobot;
+    events.push_back({{"time", e.time}, {"kind", rr ? "robot_robot" : "robot_obstacle"},
+                      {rr ? "robots" : "robot_obstacle", json::array({e.a, e.b})}});
+  }
+  j["collisions"] = {{"robot_robot", robot_robot_}, {"robot_obstacle", robot_obstacle_}, {"events", events}};
+
+  j["min_robot_distance"] = optionalNumber(min_robot_distance_);
+  j["min_robot_distance_time"] = min_robot_distance_ ? json(min_robot_distance_time_) : json(nullptr);
+  j["robot_distance_horizon"] = horizon_;
+  j["min_obstacle_clearance"] = optionalNumber(min_obstacle_clearance_);
+  j["min_obstacle_clearance_time"] = min_obstacle_clearance_ ? json(min_obstacle_clearance_time_) : json(nullptr);
+
+  const double rms = samples_ > 0 ? std::sqrt(sum_sq_error_ / static_cast<double>(samples_)) : 0.0;
+  j["formation_error"] = {{"final", final_error_}, {"max", max_error_}, {"max_time", max_error_time_}, {"rms", rms},
+                          {"definition", spec_.controller.type == ControllerType::Potential
+                                             ? "RMS over robots of |h_i - (q_VL + o_i)| [m]"
+                                             : "RMS over edges of (|h_i - h_j| - d_ij) [m]"}};
+  j["shape_error"] = {{"final", final_shape_error_}, {"max", max_shape_error_}};
+  j["convergence_tolerance"] = spec_.output.convergence_tolerance;
+  if (!any_sample_ || final_error_ >= spec_.output.convergence_tolerance) {
+    j["converged_time"] = nullptr;
+  } else {
+    // First sample after the last violation; 0 if it never violated.
+    j["converged_time"] = last_violation_time_ ? std::min(*last_violation_time_ + spec_.sim.dt, last_time_) : 0.0;
+  }
+
+  const auto snap = sim.snapshot();
+  const Vec2 p_WVL = sim.leader().p_WVL;
+  json offsets = json::array();
+  for (const RobotSnapshot& r : snap) offsets.push_back(vec(r.handle.p_WH - p_WVL));
+  j["final_offsets"] = offsets;
+  j["final_leader"] = vec(p_WVL);
+
+  if (spec_.controller.type == ControllerType::Graph) {
+    const PlacementFit fit = fitPlacement(sim.handlePositions(), spec_.formation.formation.offsets);
+    j["placement"] = {{"centroid", vec(fit.centroid)}, {"orientation", fit.orientation}};
+    j["max_relative_edge_error"] = maxRelativeEdgeError(sim.handlePositions(), spec_.formation.edges);
+  }
+  j["max_lateral_speed"] = sim.world().maxLateralSpeed();
+  j["steps"] = sim.stepIndex();
+  j["sim_seconds"] = sim.time();
+  j["wall_seconds"] = wall_seconds;
+  if (!spec_.warnings.empty()) j["warnings"] = spec_.warnings;
+  return j;
+}
+
+}  // namespace formsim

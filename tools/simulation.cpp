@@ -1,0 +1,162 @@
+#include "tools/simulation.hpp"
+
+#include <cassert>
+#include <cmath>
+
+#include "core/metrics.hpp"
+#include "core/robot_model.hpp"
+
+namespace formsim {
+namespace {
+
+PhysicsConfig physicsConfig(const ScenarioSpec& spec) {
+  PhysicsConfig config;
+  config.velocity_iterations = spec.sim.velocity_iterations;
+  config.position_iterations = spec.sim.position_iterations;
+  config.seed = spec.seed;
+  return config;
+}
+
+std::vector<RobotBodyDef> robotDefs(const ScenarioSpec& spec) {
+  std::vector<RobotBodyDef> defs(static_cast<std::size_t>(spec.count), spec.robot);
+  for (std::size_t i = 0; i < defs.size(); ++i) defs[i].initial = spec.start.states[i];
+  return defs;
+}
+
+}  // namespace
+
+Simulation::Simulation(const ScenarioSpec& spec)
+    : spec_(spec), world_(physicsConfig(spec), spec.obstacles, robotDefs(spec)) {
+  const auto n = static_cast<std::size_t>(spec.count);
+  assert(spec.start.states.size() == n);
+  total_steps_ = static_cast<std::int64_t>(std::llround(spec.sim.duration / spec.sim.dt));
+  params_.reserve(n);
+  for (int i = 0; i < spec.count; ++i) params_.push_back(world_.effectiveParams(i));
+
+  // Flatten the neighbour sets once: J_i for the potential controller, the edges i -> j for
+  // the graph controller (both one-way and fixed for the whole run, THESIS-NOTES §2–3).
+  nbr_begin_.assign(n + 1, 0);
+  if (spec.controller.type == ControllerType::Potential) {
+    const auto& neighbors = spec.formation.formation.neighbors;
+    for (std::size_t i = 0; i < n; ++i) {
+      nbr_begin_[i] = static_cast<int>(nbr_.size());
+      for (int j : neighbors[i]) nbr_.push_back(j);
+    }
+  } else {
+    std::vector<std::vector<std::pair<int, double>>> by_robot(n);
+    for (const Edge& e : spec.formation.edges) by_robot[static_cast<std::size_t>(e.i)].push_back({e.j, e.distance});
+    for (std::size_t i = 0; i < n; ++i) {
+      nbr_begin_[i] = static_cast<int>(nbr_.size());
+      for (const auto& [j, d] : by_robot[i]) {
+        nbr_.push_back(j);
+        nbr_distance_.push_back(d);
+      }
+    }
+  }
+  nbr_begin_[n] = static_cast<int>(nbr_.size());
+
+  snapshot_.resize(n);
+  p_WH_.resize(n);
+  v_WH_.resize(n);
+  offset_W_.resize(n);
+  sensed_.resize(n);
+  potential_terms_.resize(n);
+  inputs_.resize(n);
+}
+
+void Simulation::senseAndControl() {
+  if (sensed_step_ == step_) return;
+  const double t = time();
+  const int n = spec_.count;
+  leader_ = sampleLeader(spec_.leader, t);
+  const double frame_angle = spec_.formation.frame == OffsetFrame::Leader ? leader_.heading : 0.0;
+  const auto& offsets = spec_.formation.formation.offsets;
+
+  // Phase 1: sense. Every robot is read before any command exists.
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    RobotSnapshot& snap = snapshot_[k];
+    snap.state = world_.robotState(i);
+    snap.handle = handleState(snap.state, params_[k].handle_length);
+    p_WH_[k] = snap.handle.p_WH;
+    v_WH_[k] = snap.handle.v_WH;
+    offset_W_[k] = frame_angle == 0.0 ? offsets[k] : rotate(offsets[k], frame_angle);
+    snap.place_W = leader_.p_WVL + offset_W_[k];
+    world_.sense(i, static_cast<std::uint64_t>(step_), sensed_[k]);
+    snap.sensed = static_cast<int>(sensed_[k].size());
+  }
+
+  // Phase 2: control, a const function of the snapshot for each robot.
+  std::vector<Vec2> points, nearby;
+  std::vector<int> ids;
+  for (int i = 0; i < n; ++i) controlRobot(i, points, nearby, ids);
+  sensed_step_ = step_;
+}
+
+void Simulation::controlRobot(int i, std::vector<Vec2>& points, std::vector<Vec2>& nearby, std::vector<int>& ids) {
+  const auto k = static_cast<std::size_t>(i);
+  RobotSnapshot& snap = snapshot_[k];
+  const auto begin = static_cast<std::size_t>(nbr_begin_[k]);
+  const auto end = static_cast<std::size_t>(nbr_begin_[k + 1]);
+
+  // Neighbours' handle points (and offsets) gathered in J_i order.
+  points.clear();
+  for (std::size_t e = begin; e < end; ++e) points.push_back(p_WH_[static_cast<std::size_t>(nbr_[e])]);
+
+  // Dynamic neighbourhood (beyond the thesis): handle points of any robot within the radius.
+  const double avoid_radius = spec_.controller.type == ControllerType::Potential
+                                  ? spec_.controller.potential.robot_avoid_radius
+                                  : spec_.controller.graph.robot_avoid_radius;
+  nearby.clear();
+  if (avoid_radius > 0.0) {
+    world_.robotsNear(snap.handle.p_WH, avoid_radius + params_[k].handle_length, ids);
+    for (int j : ids) {
+      if (j == i) continue;
+      const Vec2& h_j = p_WH_[static_cast<std::size_t>(j)];
+      if ((h_j - snap.handle.p_WH).norm() < avoid_radius) nearby.push_back(h_j);
+    }
+  }
+
+  if (spec_.controller.type == ControllerType::Potential) {
+    // The neighbours' offsets follow their handle points in the same scratch vector.
+    const std::size_t m = points.size();
+    for (std::size_t e = begin; e < end; ++e) points.push_back(offset_W_[static_cast<std::size_t>(nbr_[e])]);
+    const std::size_t obstacle_begin = points.size();
+    for (const SensedObstacle& s : sensed_[k]) points.push_back(s.p_W);
+
+    PotentialObservation obs;
+    obs.p_WH = snap.handle.p_WH;
+    obs.v_WH = snap.handle.v_WH;
+    obs.p_WVL = leader_.p_WVL;
+    obs.v_WVL = leader_.v_WVL;
+    obs.a_WVL = leader_.a_WVL;
+    obs.offset_W = offset_W_[k];
+    obs.neighbor_p_WH = std::span<const Vec2>(points.data(), m);
+    obs.neighbor_offset_W = std::span<const Vec2>(points.data() + m, m);
+    obs.obstacle_points_W = std::span<const Vec2>(points.data() + obstacle_begin, points.size() - obstacle_begin);
+    obs.nearby_robot_p_WH = nearby;
+    potential_terms_[k] = potentialControl(obs, spec_.controller.potential);
+    snap.u = potential_terms_[k].u;
+  } else {
+    GraphObservation obs;
+    obs.p_WH = snap.handle.p_WH;
+    obs.v_WH = snap.handle.v_WH;
+    obs.neighbor_p_WH = points;
+    obs.desired_distance = std::span<const double>(nbr_distance_.data() + begin, end - begin);
+    obs.nearby_robot_p_WH = nearby;
+    snap.u = graphControl(obs, spec_.controller.graph).u;
+  }
+  // Eq. 2.5: the wheel input that makes the handle point a double integrator with ḧ = u.
+  snap.input = feedbackLinearize(snap.state, params_[k], snap.u);
+  inputs_[k] = snap.input;
+}
+
+void Simulation::advance() {
+  assert(!finished());
+  senseAndControl();
+  world_.applyInputs(inputs_);     // phase 3 (motor limits are the robot's: physics clamps)
+  world_.step(spec_.sim.dt);       // phases 4–5
+  ++step_;
+}
+
+}  // namespace formsim

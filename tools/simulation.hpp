@@ -1,0 +1,88 @@
+#pragma once
+// One run's mutable state and its world step.
+//
+// The step reads top to bottom (like Box2D v3's world step or ARGoS's tick):
+//   1. sense    every robot's state, handle point and range sensor are read from the same
+//               snapshot of the world (nothing is applied yet);
+//   2. control  every robot's command is computed from that snapshot by a const controller
+//               function (so results never depend on robot order: RVO2's two-phase step);
+//   3. apply    the commands become wheel inputs (feedback linearization, eq. 2.5);
+//   4. step     Box2D steps, then the wheels' lateral constraint is enforced (physics/);
+//   5. drain    contacts that began in the step are collected; callbacks only recorded them.
+// The snapshot of step k (time t_k = k·dt) stays readable after the step for recording.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/leader_path.hpp"
+#include "core/potential_controller.hpp"
+#include "core/graph_controller.hpp"
+#include "physics/physics_world.hpp"
+#include "tools/scenario_spec.hpp"
+
+namespace formsim {
+
+/// What every robot saw and commanded at one step (the two-phase snapshot).
+struct RobotSnapshot {
+  UnicycleState state;            ///< axle state read from the physics world
+  HandleState handle;             ///< handle point h and ḣ (THESIS-NOTES §1)
+  Vec2 place_W = Vec2::Zero();    ///< q_VL + o_i in the world (potential controller)
+  Vec2 u = Vec2::Zero();          ///< commanded handle acceleration [m/s²]
+  WheelInput input;               ///< (F, T) from feedback linearization, before motor limits
+  int sensed = 0;                 ///< number of obstacles sensed
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const ScenarioSpec& spec);
+
+  /// Phases 1–2 (sense, control) for the current time: fills snapshot(). Idempotent for a
+  /// given step; advance() calls it if it was not called.
+  void senseAndControl();
+  /// Phases 3–5: apply the snapshot's commands, step the world, drain contacts; time advances by dt.
+  void advance();
+
+  const ScenarioSpec& spec() const { return spec_; }
+  const PhysicsWorld& world() const { return world_; }
+  std::int64_t stepIndex() const { return step_; }
+  std::int64_t totalSteps() const { return total_steps_; }
+  double time() const { return static_cast<double>(step_) * spec_.sim.dt; }
+  bool finished() const { return step_ >= total_steps_; }
+
+  std::span<const RobotSnapshot> snapshot() const { return snapshot_; }
+  const LeaderSample& leader() const { return leader_; }
+  /// World-frame offsets o_i at the current step (rotated with the leader for OffsetFrame::Leader).
+  std::span<const Vec2> offsetsW() const { return offset_W_; }
+  std::span<const Vec2> handlePositions() const { return p_WH_; }
+  /// Contacts that began during the last advance().
+  std::span<const ContactEvent> newContacts() const { return world_.newContacts(); }
+  /// The obstacle points robot i sensed at the current step (for drawing).
+  std::span<const SensedObstacle> sensedBy(int i) const { return sensed_[static_cast<std::size_t>(i)]; }
+  /// Potential-field terms of robot i at the current step (potential controller only).
+  const PotentialTerms& potentialTerms(int i) const { return potential_terms_[static_cast<std::size_t>(i)]; }
+
+ private:
+  void controlRobot(int i, std::vector<Vec2>& scratch_points, std::vector<Vec2>& scratch_nearby,
+                    std::vector<int>& scratch_ids);
+
+  const ScenarioSpec& spec_;
+  PhysicsWorld world_;
+  std::vector<RobotParams> params_;  ///< effective (body) parameters used by feedback linearization
+  std::int64_t step_ = 0;
+  std::int64_t total_steps_ = 0;
+  std::int64_t sensed_step_ = -1;
+
+  // Neighbour structure, flattened (CSR): robot i's neighbours are nbr_[nbr_begin_[i] .. nbr_begin_[i+1]).
+  std::vector<int> nbr_begin_, nbr_;
+  std::vector<double> nbr_distance_;  ///< graph controller: d_ij per entry
+
+  LeaderSample leader_;
+  std::vector<RobotSnapshot> snapshot_;
+  std::vector<Vec2> p_WH_, v_WH_, offset_W_;
+  std::vector<std::vector<SensedObstacle>> sensed_;
+  std::vector<PotentialTerms> potential_terms_;
+  std::vector<WheelInput> inputs_;
+};
+
+}  // namespace formsim
