@@ -534,6 +534,30 @@ TEST(ScenarioLoader, MissingFileIsAnErrorNamingIt) {
 
 // ------------------------------------------------------------- files on disk
 
+// The ```yaml blocks of docs/scenario-format.md that are whole scenarios (begin with name:).
+std::vector<std::string> docExamples() {
+  const std::string doc = readFile(kDataDir.parent_path() / "docs" / "scenario-format.md");
+  std::vector<std::string> blocks;
+  const std::string open = "```yaml\n", close = "```";
+  for (std::size_t at = doc.find(open); at != std::string::npos; at = doc.find(open, at)) {
+    const std::size_t begin = at + open.size(), end = doc.find(close, begin);
+    if (end == std::string::npos) break;
+    const std::string block = doc.substr(begin, end - begin);
+    if (block.rfind("name:", 0) == 0) blocks.push_back(block);
+    at = end + close.size();
+  }
+  return blocks;
+}
+
+TEST(ScenarioFormatDoc, ExamplesLoadAndTheCompleteOneIsTheTestedFile) {
+  const std::vector<std::string> blocks = docExamples();
+  ASSERT_GE(blocks.size(), 2u);
+  for (const std::string& block : blocks) EXPECT_NO_THROW(loadScenarioString(block, "doc.yaml")) << block;
+  // The complete example is full.yaml below its comment lines, so its tested values are the doc's.
+  const std::string full = readFile(kDataDir / "scenarios_good" / "full.yaml");
+  EXPECT_EQ(full.substr(full.find("name: passage_full")), blocks[0]);
+}
+
 std::vector<std::string> yamlFiles(const std::string& dir) {
   std::vector<std::string> names;
   for (const auto& entry : fs::directory_iterator(kDataDir / dir))
