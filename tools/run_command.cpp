@@ -16,6 +16,7 @@
 #include "tools/csv_writer.hpp"
 #include "tools/frame_recorder.hpp"
 #include "tools/run_metrics.hpp"
+#include "tools/run_spec_json.hpp"
 #include "tools/simulation.hpp"
 
 namespace formsim {
@@ -135,6 +136,7 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   for (const char* stale : {"/metrics.json", "/trajectory.csv", "/leader.csv", "/series.csv", "/video.mp4"}) {
     std::remove((dir + stale).c_str());
   }
+  writeFileAtomically(dir + "/scenario.json", runSpecJson(spec).dump(2) + "\n");
   std::unique_ptr<FrameRecorder> frames;
   if (spec.output.frames || spec.output.video) frames = std::make_unique<FrameRecorder>(spec, dir);
 
