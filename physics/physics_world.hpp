@@ -154,7 +154,8 @@ class PhysicsWorld {
   void applyExternalForce(int i, const Vec2& f_W);
 
   /// Advances the world by dt [s] (> 0 and finite, else std::invalid_argument); see the top
-  /// of this file for the order of what happens.
+  /// of this file for the order of what happens. Box2D caps a body's motion per step at 2 m
+  /// and π/2 rad (b2_maxTranslation, b2_maxRotation): keep speed·dt well below that.
   void step(double dt);
 
   /// The contacts that began during the last step(), sorted by (kind, a, b). A robot–obstacle
