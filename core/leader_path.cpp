@@ -59,8 +59,9 @@ LeaderSample sampleAtArcLength(const LeaderPath& path, double s, double speed) {
 
 LeaderSample sampleLeader(const LeaderPath& path, double t) {
   validatePath(path, path.speed);
-  if (!(t > path.start_time)) {
-    // Waiting at the first waypoint: position of s = 0 with zero velocity.
+  if (!(t >= path.start_time)) {
+    // Waiting at the first waypoint: position of s = 0 with zero velocity. From start_time
+    // on it moves (velocity is right-continuous: at t = start_time it already has its speed).
     return sampleAtArcLength(path, 0.0, 0.0);
   }
   return sampleAtArcLength(path, path.speed * (t - path.start_time), path.speed);

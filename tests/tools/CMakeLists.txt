@@ -5,3 +5,9 @@ target_link_libraries(test_scenario_loader PRIVATE formsim_scenario GTest::gtest
 target_compile_definitions(test_scenario_loader PRIVATE FORMSIM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests")
 gtest_discover_tests(test_scenario_loader)
 # ---- end of scenario loader tests --------------------------------------------------------
+
+# ---- run loop tests (owner: runner) -------------------------------------------------------
+add_executable(test_runner test_runner.cpp)
+target_link_libraries(test_runner PRIVATE formsim_runner formsim_scenario GTest::gtest_main formsim_warnings)
+gtest_discover_tests(test_runner)
+# ---- end of run loop tests ---------------------------------------------------------------
