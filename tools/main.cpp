@@ -21,20 +21,20 @@ using formsim::kExitBadInput;
 struct ScenarioArgs {
   std::string path;
   std::vector<std::string> overrides;
-  std::optional<std::uint64_t> seed;
+  std::optional<long long> seed;
 };
 
 void addScenarioArgs(CLI::App& cmd, ScenarioArgs& args) {
   cmd.add_option("scenario", args.path, "scenario file (YAML, see docs/scenario-format.md)")->required();
   cmd.add_option("--set", args.overrides, "override a scenario key: KEY=VALUE (dotted path, YAML value); repeatable")
       ->type_name("KEY=VALUE");
-  cmd.add_option("--seed", args.seed, "replace the scenario's seed (integer >= 0)");
+  cmd.add_option("--seed", args.seed, "replace the scenario's seed (integer >= 0)")->check(CLI::NonNegativeNumber);
 }
 
 formsim::ScenarioSpec load(const ScenarioArgs& args) {
   formsim::LoadOptions options;
   options.overrides = args.overrides;
-  options.seed = args.seed;
+  if (args.seed) options.seed = static_cast<std::uint64_t>(*args.seed);
   return formsim::loadScenarioFile(args.path, options);
 }
 

@@ -11,3 +11,12 @@ add_executable(test_runner test_runner.cpp)
 target_link_libraries(test_runner PRIVATE formsim_runner formsim_scenario GTest::gtest_main formsim_warnings)
 gtest_discover_tests(test_runner)
 # ---- end of run loop tests ---------------------------------------------------------------
+
+# ---- command-line tests (owner: runner) ---------------------------------------------------
+add_executable(test_cli test_cli.cpp)
+target_link_libraries(test_cli PRIVATE GTest::gtest_main formsim_warnings)
+target_compile_definitions(test_cli PRIVATE FORMSIM_BIN="$<TARGET_FILE:formsim>"
+                                            FORMSIM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests")
+add_dependencies(test_cli formsim)
+gtest_discover_tests(test_cli)
+# ---- end of command-line tests -----------------------------------------------------------
