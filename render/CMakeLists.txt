@@ -13,6 +13,9 @@ set(FORMSIM_RENDER_HEADERS
   image.hpp
   triangulate.hpp
   triangle_batch.hpp
+  robot_sprites.hpp
+  background.hpp
+  resolve.hpp
   text.hpp
   renderer.hpp
   png_writer.hpp
@@ -21,6 +24,9 @@ set(FORMSIM_RENDER_HEADERS
 )
 
 add_library(formsim_render STATIC
+  robot_sprites.cpp
+  background.cpp
+  resolve.cpp
   scene.cpp
   palette.cpp
   triangulate.cpp

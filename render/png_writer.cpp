@@ -64,7 +64,7 @@ std::string encode(std::FILE* f, const Image& img, int level, const png_bytep* r
   png_set_compression_level(png, level);
   // The SUB filter alone: rendered frames are mostly flat colour, where SUB makes long
   // zero runs cheaply; adaptive filtering (libpng's default) costs ~2× the time.
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_write_info(png, info);
   if (opaque) png_set_filler(png, 0, PNG_FILLER_AFTER);  // drop the A byte of RGBA rows
   png_write_image(png, const_cast<png_bytepp>(rows));

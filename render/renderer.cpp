@@ -1,7 +1,9 @@
 #include "render/renderer.hpp"
 
-#include <GL/osmesa.h>
+#define GL_GLEXT_PROTOTYPES 1  // glBlendFuncSeparate (GL 1.4)
 #include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +13,10 @@
 #include <string>
 #include <vector>
 
+#include "render/background.hpp"
 #include "render/palette.hpp"
+#include "render/resolve.hpp"
+#include "render/robot_sprites.hpp"
 #include "render/text.hpp"
 #include "render/triangle_batch.hpp"
 #include "render/triangulate.hpp"
@@ -50,35 +55,18 @@ std::string formatMetres(double m) {
   return buf;
 }
 
-// Box filter of ss × ss framebuffer pixels into one output pixel, alpha forced opaque.
-template <int SS>
-void downsample(const std::uint8_t* fb, int out_w, int out_h, std::uint8_t* out) {
-  const int fb_w = out_w * SS;
-  std::vector<std::uint32_t> acc(static_cast<std::size_t>(out_w) * 3);
-  constexpr std::uint32_t n = SS * SS;
-  for (int y = 0; y < out_h; ++y) {
-    std::fill(acc.begin(), acc.end(), 0u);
-    for (int sy = 0; sy < SS; ++sy) {
-      const std::uint8_t* row = fb + (static_cast<std::size_t>(y) * SS + sy) * fb_w * 4;
-      for (int x = 0; x < out_w; ++x) {
-        std::uint32_t* a = &acc[static_cast<std::size_t>(x) * 3];
-        const std::uint8_t* px = row + static_cast<std::size_t>(x) * SS * 4;
-        for (int sx = 0; sx < SS; ++sx) {
-          a[0] += px[sx * 4 + 0];
-          a[1] += px[sx * 4 + 1];
-          a[2] += px[sx * 4 + 2];
-        }
-      }
-    }
-    std::uint8_t* o = out + static_cast<std::size_t>(y) * out_w * 4;
-    for (int x = 0; x < out_w; ++x) {
-      const std::uint32_t* a = &acc[static_cast<std::size_t>(x) * 3];
-      o[x * 4 + 0] = static_cast<std::uint8_t>((a[0] + n / 2) / n);
-      o[x * 4 + 1] = static_cast<std::uint8_t>((a[1] + n / 2) / n);
-      o[x * 4 + 2] = static_cast<std::uint8_t>((a[2] + n / 2) / n);
-      o[x * 4 + 3] = 255;
-    }
-  }
+// Draws a batch with the fixed-function pipeline from client-side vertex arrays.
+void drawBatch(const TriangleBatch& batch) {
+  const auto& v = batch.vertices();
+  if (v.empty()) return;
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(2, GL_FLOAT, sizeof(BatchVertex), &v[0].x);
+  glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(BatchVertex), &v[0].rgba[0]);
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(batch.indices().size()), GL_UNSIGNED_INT,
+                 batch.indices().data());
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
 }
 
 }  // namespace
@@ -121,7 +109,11 @@ struct Renderer::Impl {
   OSMesaContext ctx = nullptr;
   std::vector<std::uint8_t> fb;
   Image image;
-  TriangleBatch batch;
+  Image background;        // grid and background colour for background_view
+  CameraView background_view{{0, 0}, 0};  // mpp 0: not painted yet
+  TriangleBatch under;  // layers below the robots
+  TriangleBatch over;   // collision marks, leader, title and scale bar
+  std::unique_ptr<RobotSprites> sprites;  // needs the context: made in Renderer()
   FontFace font;
   std::vector<PixelPoint> pts;  // scratch for polylines
 
@@ -153,12 +145,22 @@ Renderer::Renderer(const RenderOptions& options) {
     throw std::runtime_error("Renderer: OSMesa could not bind a " + std::to_string(m.fb_w) +
                              "x" + std::to_string(m.fb_h) + " framebuffer");
   }
+  try {
+    m.sprites = std::make_unique<RobotSprites>();
+  } catch (...) {
+    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    OSMesaDestroyContext(m.ctx);
+    m.ctx = nullptr;
+    throw;
+  }
 }
 
 Renderer::~Renderer() {
   if (impl_ && impl_->ctx != nullptr) {
-    if (OSMesaGetCurrentContext() == impl_->ctx)
-      OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    // The shader program is deleted in its own context, which may not be current here.
+    OSMesaMakeCurrent(impl_->ctx, impl_->fb.data(), GL_UNSIGNED_BYTE, impl_->fb_w, impl_->fb_h);
+    impl_->sprites.reset();
+    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(impl_->ctx);
   }
 }
@@ -176,8 +178,10 @@ void Renderer::Impl::drawScene(const Scene& s, const CameraView& view) {
   const Transform X{view.center.x, view.center.y, ss / view.meters_per_pixel, 0.5 * fb_w,
                     0.5 * fb_h};
   const float px = static_cast<float>(ss);  // one output pixel in framebuffer pixels
-  TriangleBatch& b = batch;
+  TriangleBatch& b = under;
   b.clear();
+  over.clear();
+  sprites->clear();
   using palette::toRgba8;
 
   // Marker sizes follow the robots' size on screen so that a dense swarm and a sparse one
@@ -190,48 +194,23 @@ void Renderer::Impl::drawScene(const Scene& s, const CameraView& view) {
       r_count > 0 ? r_sum / r_count / view.meters_per_pixel : 8.0, 4.0, 30.0));
 
   auto polyline = [&](const std::vector<Point>& world, float width, palette::Rgba8 c,
-                      bool closed, float a0 = 1.0f, float a1 = 1.0f) {
+                      bool closed, float a0 = 1.0f, float a1 = 1.0f, float min_step = 0.0f) {
     pts.clear();
-    for (const auto& p : world)
-      if (finite(p)) pts.push_back(X(p));
-    b.polyline(pts, width, c, closed, a0, a1);
+    for (const auto& p : world) pts.push_back(X(p));  // non-finite points are skipped there
+    b.polyline(pts, width, c, closed, a0, a1, min_step);
   };
-
-  // Grid: one line per metre (coarsened ×10 while lines would be closer than 8 px), every
-  // 10th line darker. Lines are one output pixel wide.
-  {
-    double step = 1.0;
-    while (step / view.meters_per_pixel < 8.0) step *= 10.0;
-    const double half_w_m = 0.5 * opt.width * view.meters_per_pixel;
-    const double half_h_m = 0.5 * opt.height * view.meters_per_pixel;
-    const double x0 = std::ceil((view.center.x - half_w_m) / step);
-    const double x1 = std::floor((view.center.x + half_w_m) / step);
-    const double y0 = std::ceil((view.center.y - half_h_m) / step);
-    const double y1 = std::floor((view.center.y + half_h_m) / step);
-    const auto minor = toRgba8(palette::kGridMinor), major = toRgba8(palette::kGridMajor);
-    if (x1 - x0 < 4000 && y1 - y0 < 4000) {
-      for (double k = x0; k <= x1; k += 1.0) {
-        const float x = X({k * step, 0.0}).x;
-        const bool is_major = std::fmod(std::fabs(k), 10.0) == 0.0;
-        b.rect(x - 0.5f * px, 0.0f, x + 0.5f * px, static_cast<float>(fb_h), is_major ? major : minor);
-      }
-      for (double k = y0; k <= y1; k += 1.0) {
-        const float y = X({0.0, k * step}).y;
-        const bool is_major = std::fmod(std::fabs(k), 10.0) == 0.0;
-        b.rect(0.0f, y - 0.5f * px, static_cast<float>(fb_w), y + 0.5f * px, is_major ? major : minor);
-      }
-    }
-  }
 
   // Leader path: thin, under everything that moves.
   if (s.leader_path.size() >= 2) polyline(s.leader_path, 1.5f * px, toRgba8(palette::kLeaderPath), false);
 
-  // Trails: fading from transparent (oldest) to the trail colour (newest).
+  // Trails: fading from transparent (oldest) to the trail colour (newest). Points closer
+  // than 4 output px to the previous kept one are skipped: invisible on a smooth path, and
+  // llvmpipe's cost is per triangle (a 1,000-robot run with dense trails is mostly trails).
   {
     const float w = std::clamp(0.3f * r_typ, 1.5f, 5.0f) * px;
     for (std::size_t i = 0; i < s.trails.size(); ++i) {
       const int group = i < s.robots.size() ? s.robots[i].group : 0;
-      polyline(s.trails[i], w, toRgba8(palette::trail(group)), false, 0.0f, 1.0f);
+      polyline(s.trails[i], w, toRgba8(palette::trail(group)), false, 0.0f, 1.0f, 4.0f * px);
     }
   }
 
@@ -328,49 +307,30 @@ void Renderer::Impl::drawScene(const Scene& s, const CameraView& view) {
       b.ring(c, rr, 1.35f * rr + 2.0f * px, TriangleBatch::segmentsFor(1.35f * rr + 2.0f * px), halo);
     }
   }
-  const auto wheel = toRgba8(palette::kWheel);
-  const auto dot = toRgba8(palette::kHandleDot);
   const auto collision = toRgba8(palette::kCollision);
   for (const auto& r : s.robots) {
     if (!finite(r.p_WA) || !std::isfinite(r.theta) || !(r.radius > 0) || !std::isfinite(r.radius))
       continue;
-    const float rr = static_cast<float>(r.radius * X.scale);
-    const PixelPoint c = X(r.p_WA);
-    if (!visible(c, 1.2f * rr)) continue;
-    const auto fill = toRgba8(palette::robot(r.group));
-    const auto dark = toRgba8(palette::robotOutline(r.group));
-    const int n = TriangleBatch::segmentsFor(rr);
-    // Outline ring, 10 % of the radius clamped to 1..3 output px (thinner on tiny robots).
-    const float ow = std::min(std::clamp(0.1f * rr, 1.0f * px, 3.0f * px), 0.5f * rr);
-    b.ring(c, rr - ow, rr, n, r.colliding ? collision : dark);
-    b.disk(c, rr - ow, n, fill);
-    // Heading u and left normal l in framebuffer coordinates (y down, so sin flips).
-    const float ux = static_cast<float>(std::cos(r.theta));
-    const float uy = -static_cast<float>(std::sin(r.theta));
-    const float lx = uy, ly = -ux;  // u rotated +90° on screen = world left
-    auto at = [&](float fwd, float left) {
-      return PixelPoint{c.x + fwd * ux + left * lx, c.y + fwd * uy + left * ly};
-    };
-    // Wheels: on the axle (through the centre, perpendicular to the heading) at ±radius.
-    const float wl = 0.28f * rr, ww = std::max(0.11f * rr, 0.5f * px);
-    for (const float side : {1.0f, -1.0f}) {
-      const float o = side * rr;
-      b.quad(at(-wl, o - ww), at(wl, o - ww), at(wl, o + ww), at(-wl, o + ww), wheel);
-    }
-    // Heading mark: a wedge from 0.4 r (leaving the centre in the fill colour) to 0.95 r.
-    b.triangle(at(0.4f * rr, 0.3f * rr), at(0.95f * rr, 0.0f), at(0.4f * rr, -0.3f * rr), dark);
-    // Handle point: a white dot with a dark ring.
-    if (finite(r.p_WH)) {
-      const PixelPoint h = X(r.p_WH);
-      const float hr = std::max(0.13f * rr, 1.2f * px);
-      const float hring = std::max(0.05f * rr, 0.6f * px);
-      const int hn = TriangleBatch::segmentsFor(hr + hring);
-      b.disk(h, hr, hn, dot);
-      b.ring(h, hr, hr + hring, hn, dark);
-    }
+    RobotSprite g;
+    g.radius = static_cast<float>(r.radius * X.scale);
+    g.center = X(r.p_WA);
+    if (!visible(g.center, 1.2f * g.radius)) continue;
+    g.theta = static_cast<float>(r.theta);
+    g.handle = finite(r.p_WH) ? X(r.p_WH) : g.center;
+    g.fill = toRgba8(palette::robot(r.group));
+    g.mark = toRgba8(palette::robotOutline(r.group));
+    g.outline = r.colliding ? collision : g.mark;
+    // Rim: 10 % of the radius clamped to 1..3 output px (and at most half the radius).
+    g.outline_width = std::min(std::clamp(0.1f * g.radius, 1.0f * px, 3.0f * px), 0.5f * g.radius);
+    g.wheel_half_width = std::max(0.11f * g.radius, 0.5f * px);
+    g.handle_radius = std::max(0.1f * g.radius, 1.2f * px);
+    g.handle_ring = std::max(0.04f * g.radius, 0.5f * px);
+    if (!finite(r.p_WH)) g.handle_radius = g.handle_ring = 0.0f;  // no handle to show
+    sprites->add(g);
   }
 
   // Collision marks: a red ring with a red dot, over the robots so they stay visible.
+  TriangleBatch& top = over;
   {
     const float rr = std::max(4.0f, 0.45f * r_typ) * px;
     const float w = std::max(1.5f * px, 0.12f * rr);
@@ -378,8 +338,8 @@ void Renderer::Impl::drawScene(const Scene& s, const CameraView& view) {
     for (const auto& p : s.collision_marks) {
       if (!finite(p)) continue;
       const PixelPoint q = X(p);
-      b.ring(q, rr - w, rr, n, collision);
-      b.disk(q, 0.35f * rr, n, collision);
+      top.ring(q, rr - w, rr, n, collision);
+      top.disk(q, 0.35f * rr, n, collision);
     }
   }
 
@@ -394,7 +354,7 @@ void Renderer::Impl::drawScene(const Scene& s, const CameraView& view) {
         const double a0 = std::numbers::pi / 2 + k * std::numbers::pi / 5;
         const double a1 = a0 + std::numbers::pi / 5;
         const float r0 = (k % 2 == 0) ? ro : ri, r1 = (k % 2 == 0) ? ri : ro;
-        b.triangle(c,
+        top.triangle(c,
                    {c.x + r0 * static_cast<float>(std::cos(a0)), c.y - r0 * static_cast<float>(std::sin(a0))},
                    {c.x + r1 * static_cast<float>(std::cos(a1)), c.y - r1 * static_cast<float>(std::sin(a1))},
                    col);
@@ -431,31 +391,29 @@ const Image& Renderer::render(const Scene& scene, const CameraView& view) {
   glDisable(GL_CULL_FACE);
   glDisable(GL_DITHER);
   glShadeModel(GL_SMOOTH);
+  // Layers are drawn onto transparent black with "over" blending that leaves
+  // premultiplied colour and coverage alpha; resolveOver() then composites the box-filtered
+  // result over the CPU-painted background and grid.
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  const Color bg = palette::kBackground;
-  glClearColor(bg.r, bg.g, bg.b, 1.0f);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   glClear(GL_COLOR_BUFFER_BIT);
 
-  const auto& v = m.batch.vertices();
-  if (!v.empty()) {
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glEnableClientState(GL_COLOR_ARRAY);
-    glVertexPointer(2, GL_FLOAT, sizeof(BatchVertex), &v[0].x);
-    glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(BatchVertex), &v[0].rgba[0]);
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(v.size()));
-    glDisableClientState(GL_COLOR_ARRAY);
-    glDisableClientState(GL_VERTEX_ARRAY);
-  }
+  drawBatch(m.under);
+  // Every robot pixel the shader keeps is opaque: no blending (saves llvmpipe a read
+  // of the destination per fragment).
+  glDisable(GL_BLEND);
+  m.sprites->draw(palette::toRgba8(palette::kWheel), palette::toRgba8(palette::kHandleDot));
+  glEnable(GL_BLEND);
+  drawBatch(m.over);
   glFinish();
 
-  switch (m.opt.supersample) {
-    case 1: downsample<1>(m.fb.data(), m.opt.width, m.opt.height, m.image.rgba.data()); break;
-    case 2: downsample<2>(m.fb.data(), m.opt.width, m.opt.height, m.image.rgba.data()); break;
-    case 3: downsample<3>(m.fb.data(), m.opt.width, m.opt.height, m.image.rgba.data()); break;
-    case 4: downsample<4>(m.fb.data(), m.opt.width, m.opt.height, m.image.rgba.data()); break;
-    default: throw std::logic_error("Renderer: supersample out of range");  // validated
+  if (m.background_view.center.x != view.center.x || m.background_view.center.y != view.center.y ||
+      m.background_view.meters_per_pixel != view.meters_per_pixel) {
+    paintBackground(m.background, m.opt.width, m.opt.height, view);
+    m.background_view = view;
   }
+  resolveOver(m.fb.data(), m.opt.supersample, m.background, m.image);
 
   m.drawOverlayText(ov);  // at output resolution, over its panels
   return m.image;
@@ -503,7 +461,7 @@ void Renderer::Impl::drawOverlayPanels(const Overlay& ov) {
   const float ss = static_cast<float>(opt.supersample);
   const auto panel = palette::toRgba8(palette::kTextPanel);
   auto rect = [&](const int r[4], palette::Rgba8 c) {
-    batch.rect(r[0] * ss, r[1] * ss, r[2] * ss, r[3] * ss, c);
+    over.rect(r[0] * ss, r[1] * ss, r[2] * ss, r[3] * ss, c);
   };
   rect(ov.title_panel, panel);
   if (!ov.scale_bar) return;
@@ -513,9 +471,9 @@ void Renderer::Impl::drawOverlayPanels(const Overlay& ov) {
   const float bottom = ov.bar_bottom * ss, top = (ov.bar_bottom - ov.bar_thickness) * ss;
   const float tick_top = ov.tick_top * ss;
   const float tick_w = std::max(1.0f, 0.5f * ov.bar_thickness) * ss;
-  batch.rect(x0, top, x1, bottom, c);                    // the bar
-  batch.rect(x0, tick_top, x0 + tick_w, bottom, c);      // end ticks
-  batch.rect(x1 - tick_w, tick_top, x1, bottom, c);
+  over.rect(x0, top, x1, bottom, c);                    // the bar
+  over.rect(x0, tick_top, x0 + tick_w, bottom, c);      // end ticks
+  over.rect(x1 - tick_w, tick_top, x1, bottom, c);
 }
 
 void Renderer::Impl::drawOverlayText(const Overlay& ov) {

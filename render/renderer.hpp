@@ -34,7 +34,7 @@ void validate(const RenderOptions& o);
 /// collision marks, leader marker, the title panel and the scale bar. Nothing from the
 /// scene is drawn over a robot except collision marks and the leader, so the pixel at a
 /// robot's centre is palette::robot(group) exactly when no other robot, mark or leader
-/// covers it and the handle dot does not (handle dot radius is 0.13 × radius plus a
+/// covers it and the handle dot does not (handle dot radius is 0.1 × radius plus a
 /// thin ring; the heading mark starts at 0.4 × radius).
 class Renderer {
  public:

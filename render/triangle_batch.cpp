@@ -25,9 +25,9 @@ int TriangleBatch::segmentsFor(float r, float tolerance) {
 const std::vector<PixelPoint>& TriangleBatch::unitCircle(int segments) {
   auto it = circles_.find(segments);
   if (it != circles_.end()) return it->second;
-  std::vector<PixelPoint> table(static_cast<std::size_t>(segments) + 1);
-  for (int k = 0; k <= segments; ++k) {
-    const double a = 2.0 * std::numbers::pi * (k % segments) / segments;
+  std::vector<PixelPoint> table(static_cast<std::size_t>(segments));
+  for (int k = 0; k < segments; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / segments;
     table[static_cast<std::size_t>(k)] = {static_cast<float>(std::cos(a)),
                                           static_cast<float>(std::sin(a))};
   }
@@ -35,15 +35,20 @@ const std::vector<PixelPoint>& TriangleBatch::unitCircle(int segments) {
 }
 
 void TriangleBatch::triangle(PixelPoint a, PixelPoint b, PixelPoint c, palette::Rgba8 color) {
-  push(a, color);
+  const std::uint32_t i = push(a, color);
   push(b, color);
   push(c, color);
+  tri(i, i + 1, i + 2);
 }
 
 void TriangleBatch::quad(PixelPoint a, PixelPoint b, PixelPoint c, PixelPoint d,
                          palette::Rgba8 color) {
-  triangle(a, b, c, color);
-  triangle(a, c, d, color);
+  const std::uint32_t i = push(a, color);
+  push(b, color);
+  push(c, color);
+  push(d, color);
+  tri(i, i + 1, i + 2);
+  tri(i, i + 2, i + 3);
 }
 
 void TriangleBatch::rect(float x0, float y0, float x1, float y1, palette::Rgba8 color) {
@@ -53,39 +58,57 @@ void TriangleBatch::rect(float x0, float y0, float x1, float y1, palette::Rgba8 
 void TriangleBatch::disk(PixelPoint center, float r, int segments, palette::Rgba8 color) {
   assert(segments >= 3);
   const auto& u = unitCircle(segments);
-  for (int k = 0; k < segments; ++k) {
-    const PixelPoint p0{center.x + r * u[k].x, center.y + r * u[k].y};
-    const PixelPoint p1{center.x + r * u[k + 1].x, center.y + r * u[k + 1].y};
-    triangle(center, p0, p1, color);
-  }
+  const std::uint32_t c = push(center, color);
+  for (int k = 0; k < segments; ++k) push({center.x + r * u[k].x, center.y + r * u[k].y}, color);
+  const auto n = static_cast<std::uint32_t>(segments);
+  for (std::uint32_t k = 0; k < n; ++k) tri(c, c + 1 + k, c + 1 + (k + 1) % n);
 }
 
 void TriangleBatch::ring(PixelPoint center, float r_in, float r_out, int segments,
                          palette::Rgba8 color) {
   assert(segments >= 3);
   const auto& u = unitCircle(segments);
+  const auto base = static_cast<std::uint32_t>(vertices_.size());
   for (int k = 0; k < segments; ++k) {
-    const PixelPoint o0{center.x + r_out * u[k].x, center.y + r_out * u[k].y};
-    const PixelPoint o1{center.x + r_out * u[k + 1].x, center.y + r_out * u[k + 1].y};
-    const PixelPoint i0{center.x + r_in * u[k].x, center.y + r_in * u[k].y};
-    const PixelPoint i1{center.x + r_in * u[k + 1].x, center.y + r_in * u[k + 1].y};
-    quad(i0, o0, o1, i1, color);
+    push({center.x + r_in * u[k].x, center.y + r_in * u[k].y}, color);    // 2k: inner
+    push({center.x + r_out * u[k].x, center.y + r_out * u[k].y}, color);  // 2k+1: outer
+  }
+  const auto n = static_cast<std::uint32_t>(segments);
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const std::uint32_t i0 = base + 2 * k, o0 = i0 + 1;
+    const std::uint32_t i1 = base + 2 * ((k + 1) % n), o1 = i1 + 1;
+    tri(i0, o0, o1);
+    tri(i0, o1, i1);
   }
 }
 
 void TriangleBatch::polyline(const std::vector<PixelPoint>& points, float width,
                              palette::Rgba8 color, bool closed, float alpha_first,
-                             float alpha_last) {
+                             float alpha_last, float min_step) {
   // Distinct consecutive points, keeping each point's original index for the alpha ramp.
   std::vector<PixelPoint> p;
   std::vector<float> t;  // position along the original list, 0..1
   p.reserve(points.size());
   t.reserve(points.size());
   const float denom = points.size() > 1 ? static_cast<float>(points.size() - 1) : 1.0f;
+  min_step = std::max(min_step, 1e-3f);
+  std::size_t last_finite = points.size();
+  for (std::size_t i = points.size(); i-- > 0;) {
+    if (std::isfinite(points[i].x) && std::isfinite(points[i].y)) { last_finite = i; break; }
+  }
   for (std::size_t i = 0; i < points.size(); ++i) {
     const PixelPoint q = points[i];
     if (!std::isfinite(q.x) || !std::isfinite(q.y)) continue;
-    if (!p.empty() && std::hypot(q.x - p.back().x, q.y - p.back().y) < 1e-3f) continue;
+    if (!p.empty()) {
+      const float step = std::hypot(q.x - p.back().x, q.y - p.back().y);
+      if (step < 1e-3f) continue;
+      if (step < min_step && i != last_finite) continue;
+      if (step < min_step && p.size() > 1) {  // the last point replaces a too-close one
+        p.back() = q;
+        t.back() = static_cast<float>(i) / denom;
+        continue;
+      }
+    }
     p.push_back(q);
     t.push_back(static_cast<float>(i) / denom);
   }
@@ -126,22 +149,18 @@ void TriangleBatch::polyline(const std::vector<PixelPoint>& points, float width,
     const float len = std::min(hw / std::max(cos_half, 1e-4f), 2.0f * hw);
     off[i] = {m.x * len, m.y * len};
   }
+  // Two vertices per point (left, right of the line), shared by adjacent segments.
+  const auto base = static_cast<std::uint32_t>(vertices_.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const palette::Rgba8 c = scaleAlpha(color, alpha_first + (alpha_last - alpha_first) * t[i]);
+    push({p[i].x + off[i].x, p[i].y + off[i].y}, c);
+    push({p[i].x - off[i].x, p[i].y - off[i].y}, c);
+  }
   for (std::size_t s = 0; s < segs; ++s) {
-    const std::size_t i = s, j = (s + 1) % n;
-    const palette::Rgba8 ci =
-        scaleAlpha(color, alpha_first + (alpha_last - alpha_first) * t[i]);
-    const palette::Rgba8 cj =
-        scaleAlpha(color, alpha_first + (alpha_last - alpha_first) * t[j]);
-    const PixelPoint li{p[i].x + off[i].x, p[i].y + off[i].y};
-    const PixelPoint ri{p[i].x - off[i].x, p[i].y - off[i].y};
-    const PixelPoint lj{p[j].x + off[j].x, p[j].y + off[j].y};
-    const PixelPoint rj{p[j].x - off[j].x, p[j].y - off[j].y};
-    push(li, ci);
-    push(ri, ci);
-    push(rj, cj);
-    push(li, ci);
-    push(rj, cj);
-    push(lj, cj);
+    const auto i = base + 2 * static_cast<std::uint32_t>(s);
+    const auto j = base + 2 * static_cast<std::uint32_t>((s + 1) % n);
+    tri(i, i + 1, j + 1);  // left_i, right_i, right_j
+    tri(i, j + 1, j);      // left_i, right_j, left_j
   }
 }
 

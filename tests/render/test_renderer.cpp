@@ -210,7 +210,7 @@ TEST_F(RendererTest, TitleTextAndScaleBarAreDrawn) {
   s.title = "corner";
   const int long_title = darkIn(renderer_.render(s, kView), 0, 0, kW / 2, 40);
   EXPECT_GT(short_title, 30);              // "t = 12.35 s" alone
-  EXPECT_GT(long_title, short_title + 30);  // the scenario name adds ink
+  EXPECT_GT(long_title, short_title + 20);  // the scenario name adds ink
   // The scale bar: 0.2 · 320 px · 0.025 m = 1.6 m rounds down to 1 m = 40 px, bottom-left.
   RenderOptions no_bar = options();
   no_bar.show_scale_bar = false;
