@@ -62,8 +62,10 @@ std::string encode(std::FILE* f, const Image& img, int level, const png_bytep* r
                opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, level);
-  // The SUB filter alone: rendered frames are mostly flat colour, where SUB makes long
-  // zero runs cheaply; adaptive filtering (libpng's default) costs ~2× the time.
+  // No row filter: on rendered frames (flat colour, thin anti-aliased shapes) filter NONE
+  // gave both the smallest files and the fastest encodes in a comparison of NONE, SUB, UP,
+  // PAETH and adaptive filtering at zlib levels 1-3 with the default, RLE and FILTERED
+  // strategies (adaptive filtering costs ~2×; 84 % of the time is deflate itself).
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_write_info(png, info);
   if (opaque) png_set_filler(png, 0, PNG_FILLER_AFTER);  // drop the A byte of RGBA rows

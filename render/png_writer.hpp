@@ -10,7 +10,10 @@ namespace formsim::render {
 
 /// PNG encoding settings. The defaults favour speed (frames of a long run) over size.
 struct PngOptions {
-  int compression_level = 3;  ///< zlib level 0..9 (0 = store, 9 = smallest, slowest)
+  /// zlib level 0..9 (0 = store, 9 = smallest, slowest). 2 is as fast as 1 on rendered
+  /// frames (about 16 ms for a dense 1280×720 frame here) and 6 % smaller; 3 is ~10 %
+  /// slower for 8 % less; 0 is ~6× faster but writes the raw 2.7 MB.
+  int compression_level = 2;
 };
 
 /// Writes img as an 8-bit PNG: colour type RGB when every pixel is opaque (alpha 255, as

@@ -28,14 +28,20 @@ void validate(const RenderOptions& o);
 /// call). The construction throws std::invalid_argument on bad options and
 /// std::runtime_error if OSMesa or the font (see locateFont) cannot be set up.
 ///
-/// Layers, bottom to top: background, metre grid, leader path, trails, sensor rays,
-/// obstacles (fill, outline), walls, sensed points, formation places, neighbour links,
-/// collision halos, robots (chassis outline and fill, wheels, heading mark, handle dot),
-/// collision marks, leader marker, the title panel and the scale bar. Nothing from the
-/// scene is drawn over a robot except collision marks and the leader, so the pixel at a
-/// robot's centre is palette::robot(group) exactly when no other robot, mark or leader
-/// covers it and the handle dot does not (handle dot radius is 0.1 × radius plus a
-/// thin ring; the heading mark starts at 0.4 × radius).
+/// Layers, bottom to top: background colour and metre grid (see paintBackground), leader
+/// path, trails, sensor rays, obstacles (fill, outline), walls, sensed points, formation
+/// places, neighbour links, collision halos, robots (chassis fill and rim, wheels, heading
+/// wedge, handle dot; see robot_sprites.hpp), collision marks, leader marker, the title
+/// panel and the scale bar, then the text. Nothing from the scene is drawn over a robot
+/// except collision marks and the leader, so the pixel at a robot's centre is
+/// palette::robot(group) exactly when no other robot, mark or leader covers it and the
+/// handle dot does not (handle dot radius is 0.1 × radius plus a thin ring; the heading
+/// wedge starts at 0.4 × radius).
+///
+/// How: the layers are drawn at supersample× size onto transparent black (premultiplied
+/// alpha), box-filtered down and composited over the CPU-painted background
+/// (resolveOver); robots are one shader-drawn quad each; everything else is one indexed
+/// triangle batch below the robots and one above.
 class Renderer {
  public:
   explicit Renderer(const RenderOptions& options);

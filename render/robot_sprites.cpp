@@ -156,11 +156,15 @@ void RobotSprites::add(const RobotSprite& r) {
   const float hu = (dx * ux + dy * uy) * inv, hv = (dx * lx + dy * ly) * inv;
   const float hr = r.handle_radius * inv, hring = r.handle_ring * inv;
   const float ww = r.wheel_half_width * inv;
-  // Half size of the quad [radii]: the wheels stick out past the rim, the handle may too.
-  const float e = std::max({1.0f + ww, std::hypot(robot_glyph::kWheelHalfLength, 1.0f + ww),
-                            std::hypot(hu, hv) + hr + hring}) + 0.01f;
+  // Half sizes of the quad along the heading and across it [radii]: the disk, the wheels
+  // (which stick out sideways only: they are shorter than the radius along the heading)
+  // and the handle dot, which may lie outside the disk. Fragments are llvmpipe's cost
+  // here, so the quad is kept tight.
+  const float hd = hr + hring;
+  const float eu = std::max({1.0f, robot_glyph::kWheelHalfLength, std::fabs(hu) + hd}) + 0.01f;
+  const float ev = std::max(1.0f + ww, std::fabs(hv) + hd) + 0.01f;
   const auto base = static_cast<std::uint32_t>(vertices_.size());
-  const float su[4] = {-e, e, e, -e}, sv[4] = {-e, -e, e, e};
+  const float su[4] = {-eu, eu, eu, -eu}, sv[4] = {-ev, -ev, ev, ev};
   for (int k = 0; k < 4; ++k) {
     Vertex v;
     v.x = r.center.x + R * (su[k] * ux + sv[k] * lx);

@@ -6,6 +6,7 @@ add_executable(formsim_render_tests
   test_triangulate.cpp
   test_triangle_batch.cpp
   test_text.cpp
+  test_background_resolve.cpp
   test_renderer.cpp
   test_png.cpp
   test_frame_sink.cpp
