@@ -46,7 +46,8 @@ target_include_directories(formsim_render PUBLIC
 target_link_libraries(formsim_render
   PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype $<BUILD_INTERFACE:formsim_warnings>
   PUBLIC Threads::Threads)
-set_target_properties(formsim_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Imported as formsim::render from the installed package (cmake/formsim_install.cmake).
+set_target_properties(formsim_render PROPERTIES EXPORT_NAME render POSITION_INDEPENDENT_CODE ON)
 
 install(TARGETS formsim_render EXPORT formsimTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

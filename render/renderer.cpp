@@ -407,6 +407,11 @@ const Image& Renderer::render(const Scene& scene, const CameraView& view) {
   glEnable(GL_BLEND);
   drawBatch(m.over);
   glFinish();
+  if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
+    char code[16];
+    std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(err));
+    throw std::runtime_error(std::string("Renderer::render: OpenGL error ") + code);
+  }
 
   if (m.background_view.center.x != view.center.x || m.background_view.center.y != view.center.y ||
       m.background_view.meters_per_pixel != view.meters_per_pixel) {

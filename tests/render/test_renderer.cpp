@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <thread>
 
 #include "render/palette.hpp"
 #include "render/renderer.hpp"
@@ -235,6 +236,28 @@ TEST_F(RendererTest, DeterministicAcrossCallsAndInstances) {
   const Image& c = other.render(s, kView);
   EXPECT_EQ(a.rgba, b.rgba);
   EXPECT_EQ(a.rgba, c.rgba);
+}
+
+TEST_F(RendererTest, RenderersInTwoThreadsAgreeWithOneThread) {
+  Scene s;
+  s.title = "threads";
+  for (int i = 0; i < 30; ++i)
+    s.robots.push_back(robotAt({-3.5 + 0.25 * i, std::cos(i) * 2}, 0.3 * i, 0.15, i));
+  s.trails = {{{-3, 2}, {0, 2.5}, {3, 2}}};
+  const Image reference = renderer_.render(s, kView);
+  Image a, b;
+  std::thread ta([&] {
+    Renderer r(options());
+    for (int k = 0; k < 3; ++k) a = r.render(s, kView);
+  });
+  std::thread tb([&] {
+    Renderer r(options());
+    for (int k = 0; k < 3; ++k) b = r.render(s, kView);
+  });
+  ta.join();
+  tb.join();
+  EXPECT_EQ(a.rgba, reference.rgba);
+  EXPECT_EQ(b.rgba, reference.rgba);
 }
 
 TEST_F(RendererTest, CentreColourIsExactAtEverySupersampling) {
