@@ -12,7 +12,7 @@ target_link_libraries(formsim_scenario PUBLIC formsim_core formsim_physics PRIVA
 
 # The run: simulation step, metrics, outputs, frames.
 add_library(formsim_runner STATIC
-  simulation.cpp run_metrics.cpp csv_writer.cpp atomic_file.cpp frame_recorder.cpp run_spec_json.cpp run_command.cpp)
+  simulation.cpp run_metrics.cpp csv_writer.cpp atomic_file.cpp frame_recorder.cpp run_spec_json.cpp run_command.cpp reproduce_command.cpp)
 add_library(formsim::runner ALIAS formsim_runner)
 target_include_directories(formsim_runner PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/formsim>)
 target_link_libraries(formsim_runner PUBLIC formsim_core formsim_physics formsim_render nlohmann_json::nlohmann_json
@@ -20,3 +20,5 @@ target_link_libraries(formsim_runner PUBLIC formsim_core formsim_physics formsim
 
 add_executable(formsim main.cpp)
 target_link_libraries(formsim PRIVATE formsim_runner formsim_scenario CLI11::CLI11 formsim_warnings)
+# `formsim reproduce` finds the thesis scenarios of this source tree unless --scenarios says otherwise.
+target_compile_definitions(formsim PRIVATE FORMSIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

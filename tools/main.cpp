@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "tools/reproduce_command.hpp"
 #include "tools/run_command.hpp"
 #include "tools/scenario_loader.hpp"
 
@@ -70,6 +71,14 @@ int main(int argc, char** argv) {
   CLI::App* validate = app.add_subcommand("validate", "check a scenario file; print what is wrong");
   addScenarioArgs(*validate, validate_args);
 
+  formsim::ReproduceOptions repro;
+  repro.scenario_dir = FORMSIM_SCENARIO_DIR;
+  CLI::App* reproduce = app.add_subcommand("reproduce", "run every thesis scenario, check each claim, write DIR/REPORT.md");
+  reproduce->add_option("--out", repro.out_dir, "output directory (created if missing)")->required();
+  reproduce->add_option("--scenarios", repro.scenario_dir, "folder of the fig*.yaml scenario files")->capture_default_str();
+  reproduce->add_option("--jobs", repro.jobs, "runs at once (1..64)")->check(CLI::Range(1, 64))->capture_default_str();
+  reproduce->add_flag("--quiet", repro.quiet, "no progress on stderr");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -78,6 +87,16 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*reproduce) {
+      try {
+        return formsim::reproduce(repro);
+      } catch (const formsim::ScenarioError&) {
+        throw;
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "formsim: %s\n", e.what());
+        return kExitBadInput;
+      }
+    }
     if (*validate) {
       const formsim::ScenarioSpec spec = load(validate_args);
       printWarnings(spec);

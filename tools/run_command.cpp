@@ -231,7 +231,8 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   if (!spec.expect.empty()) {
     std::string report;
     const bool ok = checkExpectations(spec, doc, report);
-    std::fprintf(stderr, "formsim: expectations of %s:\n%s", spec.name.c_str(), report.c_str());
+    // --quiet keeps the output for what needs attention: failed checks only.
+    if (!options.quiet || !ok) std::fprintf(stderr, "formsim: expectations of %s:\n%s", spec.name.c_str(), report.c_str());
     if (!ok) return kExitExpectationFailed;
   }
   return kExitOk;

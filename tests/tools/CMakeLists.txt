@@ -20,3 +20,17 @@ target_compile_definitions(test_cli PRIVATE FORMSIM_BIN="$<TARGET_FILE:formsim>"
 add_dependencies(test_cli formsim)
 gtest_discover_tests(test_cli)
 # ---- end of command-line tests -----------------------------------------------------------
+
+# ---- the thesis's claims (owner: reproduce) ----------------------------------------------
+# Each scenario of scenarios/ states its claims in its `expect:` section; `formsim run` exits
+# 3 if one fails. `formsim reproduce` also checks the claims that compare two runs (corner
+# with and without rotation, two random starts ending at different placements).
+file(GLOB FORMSIM_THESIS_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/fig*.yaml)
+foreach(scenario IN LISTS FORMSIM_THESIS_SCENARIOS)
+  get_filename_component(name ${scenario} NAME_WE)
+  add_test(NAME thesis.${name}
+           COMMAND formsim run ${scenario} --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/thesis/${name})
+endforeach()
+add_test(NAME thesis.reproduce_report
+         COMMAND formsim reproduce --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce)
+# ---- end of the thesis's claims ----------------------------------------------------------

@@ -1,0 +1,234 @@
+#include "tools/reproduce_command.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tools/atomic_file.hpp"
+#include "tools/run_command.hpp"
+#include "tools/scenario_loader.hpp"
+
+namespace formsim {
+namespace {
+
+using nlohmann::json;
+
+/// One run of the reproduction: a scenario file of scenarios/.
+struct RunEntry {
+  std::string file;  ///< e.g. "fig5_6_passage.yaml"
+  int code = -1;     ///< formsim run's exit code
+  json metrics;
+  std::string expectations;  ///< the expect: report
+};
+
+/// One claim of the thesis: the runs it needs and how the measurements decide it.
+struct Claim {
+  std::string figure;
+  std::string thesis;  ///< the thesis's claim, in one line
+  std::vector<std::string> runs;
+  /// Fills `measured` (what decides it) and returns whether it holds.
+  std::function<bool(const std::vector<const RunEntry*>&, std::string& measured)> check;
+};
+
+std::string num(double v, int digits = 3) {
+  std::ostringstream s;
+  s.precision(digits);
+  s << v;
+  return s.str();
+}
+
+double get(const json& m, const char* a, const char* b = nullptr) {
+  const json& v = b ? m.at(a).at(b) : m.at(a);
+  return v.is_null() ? NAN : v.get<double>();
+}
+
+/// Expectations of the run's own scenario file held (exit code 0), with the measured values.
+bool expectationsHeld(const RunEntry& r) { return r.code == kExitOk; }
+
+std::string formedSummary(const RunEntry& r) {
+  return "formation error " + num(get(r.metrics, "formation_error", "final")) + " m at the end (converged at t = " +
+         (r.metrics.at("converged_time").is_null() ? std::string("never") : num(get(r.metrics, "converged_time"), 4) + " s") +
+         "), shape error " + num(get(r.metrics, "shape_error", "final")) + " m";
+}
+
+bool formsAround(const std::vector<const RunEntry*>& r, std::string& measured) {
+  const RunEntry& run = *r[0];
+  // Final offsets h_i − q_VL as specified: compare with the scenario's offsets.
+  measured = formedSummary(run) + "; robot–robot contacts " + std::to_string(run.metrics["collisions"]["robot_robot"].get<int>());
+  return expectationsHeld(run) && get(run.metrics, "formation_error", "final") < 0.1;
+}
+
+bool edgesWithinOnePercent(const RunEntry& run, std::string& measured) {
+  const double e = get(run.metrics, "max_relative_edge_error");
+  measured += run.file + ": largest edge error " + num(100 * e, 2) + " % (centroid (" +
+              num(run.metrics["placement"]["centroid"][0].get<double>()) + ", " +
+              num(run.metrics["placement"]["centroid"][1].get<double>()) + ") m, orientation " +
+              num(run.metrics["placement"]["orientation"].get<double>() * 180 / M_PI, 3) + "°); ";
+  return expectationsHeld(run) && e <= 0.01;
+}
+
+/// Two random starts end at different places and orientations (Fig. 4.2).
+bool differentPlacements(const RunEntry& a, const RunEntry& b, std::string& measured) {
+  const auto& pa = a.metrics["placement"];
+  const auto& pb = b.metrics["placement"];
+  const double dx = pa["centroid"][0].get<double>() - pb["centroid"][0].get<double>();
+  const double dy = pa["centroid"][1].get<double>() - pb["centroid"][1].get<double>();
+  double dtheta = std::remainder(pa["orientation"].get<double>() - pb["orientation"].get<double>(), 2 * M_PI);
+  const double shift = std::hypot(dx, dy);
+  measured += "the two ends differ by " + num(shift) + " m and " + num(std::abs(dtheta) * 180 / M_PI, 3) + "°";
+  // A different place (more than a chassis) and a different orientation (more than 5°).
+  return shift > 0.8 && std::abs(dtheta) > 5 * M_PI / 180;
+}
+
+std::vector<Claim> thesisClaims() {
+  std::vector<Claim> claims;
+  claims.push_back({"5.1–5.3", "Six vehicles from arbitrary starts flock into a diamond around the virtual leader (k_VL 0.01, k_IV 0.005, k_f 0.2).",
+                    {"fig5_1_diamond.yaml"}, formsAround});
+  claims.push_back({"5.4 (a)", "Vehicles from arbitrary starts form a line around the virtual leader.", {"fig5_4a_line.yaml"}, formsAround});
+  claims.push_back({"5.4 (b)", "Vehicles from arbitrary starts form a triangle around the virtual leader.", {"fig5_4b_triangle.yaml"}, formsAround});
+  claims.push_back({"5.5 (a)", "Without the rotation of the obstacle force the vehicles at the back cannot follow the leader around a sharp corner and hit the obstacle.",
+                    {"fig5_5a_corner_no_rotation.yaml", "fig5_5b_corner_rotation.yaml"},
+                    [](const std::vector<const RunEntry*>& r, std::string& measured) {
+                      const json& a = r[0]->metrics;
+                      const double max_a = get(a, "formation_error", "max"), max_b = get(r[1]->metrics, "formation_error", "max");
+                      const int hits = a["collisions"]["robot_obstacle"].get<int>();
+                      measured = "robot–obstacle contacts " + std::to_string(hits) + "; largest formation error " + num(max_a) +
+                                 " m, " + num(max_a / max_b, 2) + "× the rotated run's " + num(max_b) + " m";
+                      return expectationsHeld(*r[0]) && (hits > 0 || max_a > 2 * max_b);
+                    }});
+  claims.push_back({"5.5 (b)", "With the obstacle force rotated toward the leader all vehicles follow around the corner in the same configuration.",
+                    {"fig5_5b_corner_rotation.yaml"},
+                    [](const std::vector<const RunEntry*>& r, std::string& measured) {
+                      const json& m = r[0]->metrics;
+                      const int rr = m["collisions"]["robot_robot"].get<int>(), ro = m["collisions"]["robot_obstacle"].get<int>();
+                      measured = "contacts: robot–obstacle " + std::to_string(ro) + ", robot–robot " + std::to_string(rr) +
+                                 "; largest formation error " + num(get(m, "formation_error", "max")) + " m; " +
+                                 formedSummary(*r[0]) + "; closest approach to the wall " +
+                                 num(get(m, "min_obstacle_clearance")) + " m";
+                      return expectationsHeld(*r[0]) && rr == 0 && ro == 0 && get(m, "formation_error", "final") < 0.1;
+                    }});
+  claims.push_back({"5.6", "Twelve vehicles in a circle pass between obstacles without collisions; the circle narrows and deforms in the passage and re-forms after it.",
+                    {"fig5_6_passage.yaml"},
+                    [](const std::vector<const RunEntry*>& r, std::string& measured) {
+                      const json& m = r[0]->metrics;
+                      const int rr = m["collisions"]["robot_robot"].get<int>(), ro = m["collisions"]["robot_obstacle"].get<int>();
+                      measured = "contacts: robot–obstacle " + std::to_string(ro) + ", robot–robot " + std::to_string(rr) +
+                                 "; in the passage formation error up to " + num(get(m, "formation_error", "max")) +
+                                 " m, shape error up to " + num(get(m, "shape_error", "max")) + " m; at the end " +
+                                 num(get(m, "formation_error", "final")) + " m; clearance ≥ " +
+                                 num(get(m, "min_obstacle_clearance")) + " m";
+                      return expectationsHeld(*r[0]) && rr == 0 && ro == 0 && get(m, "shape_error", "max") > 1.0 &&
+                             get(m, "formation_error", "final") < 0.1;
+                    }});
+  auto two_starts = [](const std::vector<const RunEntry*>& r, std::string& measured) {
+    bool ok = edgesWithinOnePercent(*r[0], measured);
+    ok = edgesWithinOnePercent(*r[1], measured) && ok;
+    return differentPlacements(*r[0], *r[1], measured) && ok;
+  };
+  claims.push_back({"4.2", "Seven vehicles from two random starts reach the desired distances but end at different places and orientations.",
+                    {"fig4_2_graph_a.yaml", "fig4_2_graph_b.yaml"}, two_starts});
+  claims.push_back({"5.7", "Seven vehicles from random starts form a V under the formation-graph controller.", {"fig5_7_v.yaml"},
+                    [](const std::vector<const RunEntry*>& r, std::string& measured) { return edgesWithinOnePercent(*r[0], measured); }});
+  claims.push_back({"5.8", "Vehicles form a square from two different random starts.", {"fig5_8_square_a.yaml", "fig5_8_square_b.yaml"}, two_starts});
+  claims.push_back({"5.9", "Five vehicles form a line from two different random starts.", {"fig5_9_line_a.yaml", "fig5_9_line_b.yaml"}, two_starts});
+  return claims;
+}
+
+std::string stem(const std::string& file) { return file.substr(0, file.rfind('.')); }
+
+}  // namespace
+
+int reproduce(const ReproduceOptions& options) {
+  prepareOutputDirectory(options.out_dir);
+  const std::vector<Claim> claims = thesisClaims();
+
+  // Every run once, in a fixed order; the results do not depend on which worker ran what.
+  std::vector<std::string> files;
+  for (const Claim& c : claims) {
+    for (const std::string& f : c.runs) {
+      if (std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f);
+    }
+  }
+  std::vector<ScenarioSpec> specs;
+  for (const std::string& f : files) specs.push_back(loadScenarioFile(options.scenario_dir + "/" + f));
+  std::vector<RunEntry> runs(files.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex print;
+  auto worker = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < files.size();) {
+      RunEntry& r = runs[i];
+      r.file = files[i];
+      RunOptions ro;
+      ro.out_dir = options.out_dir + "/" + stem(files[i]);
+      ro.quiet = true;
+      r.code = runScenario(specs[i], ro);
+      const std::string doc = [&] {
+        std::ifstream in(ro.out_dir + "/metrics.json");
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+      }();
+      r.metrics = json::parse(doc);
+      checkExpectations(specs[i], doc, r.expectations);
+      if (!options.quiet) {
+        std::lock_guard<std::mutex> lock(print);
+        std::fprintf(stderr, "formsim reproduce: %-34s %s\n", files[i].c_str(),
+                     r.code == kExitOk ? "expectations hold" : "EXPECTATIONS FAIL");
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::max(1, options.jobs); ++j) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+
+  std::map<std::string, const RunEntry*> by_file;
+  for (const RunEntry& r : runs) by_file[r.file] = &r;
+  bool all = true, failed_run = false;
+  for (const RunEntry& r : runs) failed_run = failed_run || r.code == kExitRunFailed;
+
+  std::ostringstream md;
+  md << "# formsim reproduces the thesis\n\n"
+     << "Every simulation of the thesis's chapter 5 (and Fig. 4.2), run by `formsim reproduce`. Each row is one\n"
+     << "claim of the thesis, the figures from the runs' `metrics.json` that decide it, and whether it holds.\n"
+     << "Each run's folder (trajectory.csv, metrics.json, plots/) is beside this file; each scenario file in\n"
+     << "`scenarios/` says why each of its values is what it is.\n\n"
+     << "| Figure | The thesis says | formsim measured | Holds |\n| --- | --- | --- | --- |\n";
+  for (const Claim& c : claims) {
+    std::vector<const RunEntry*> rs;
+    for (const std::string& f : c.runs) rs.push_back(by_file.at(f));
+    std::string measured;
+    bool holds = false;
+    try {
+      holds = c.check(rs, measured);
+    } catch (const std::exception& e) {
+      measured = std::string("could not be measured: ") + e.what();
+    }
+    all = all && holds;
+    md << "| " << c.figure << " | " << c.thesis << " | " << measured << " | " << (holds ? "yes" : "**no**") << " |\n";
+  }
+  md << "\n## The runs\n\n| Run | Scenario | Steps | Sim time [s] | Wall time [s] | Its `expect:` checks |\n| --- | --- | --- | --- | --- | --- |\n";
+  for (const RunEntry& r : runs) {
+    std::string checks = r.expectations;
+    std::replace(checks.begin(), checks.end(), '\n', ';');
+    md << "| [" << stem(r.file) << "](" << stem(r.file) << "/) | `scenarios/" << r.file << "` | " << r.metrics.value("steps", 0)
+       << " | " << num(r.metrics.value("sim_seconds", 0.0), 4) << " | " << num(r.metrics.value("wall_seconds", 0.0), 3) << " | "
+       << checks << " |\n";
+  }
+  md << "\nRe-run with `formsim reproduce --out DIR`; each run alone with `formsim run scenarios/FILE --out DIR`.\n";
+  writeFileAtomically(options.out_dir + "/REPORT.md", md.str());
+  if (!options.quiet) std::fprintf(stderr, "formsim reproduce: %s; report in %s/REPORT.md\n", all ? "every claim holds" : "SOME CLAIMS DO NOT HOLD", options.out_dir.c_str());
+  if (failed_run) return kExitRunFailed;
+  return all ? kExitOk : kExitExpectationFailed;
+}
+
+}  // namespace formsim

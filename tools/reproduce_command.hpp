@@ -1,0 +1,23 @@
+#pragma once
+// `formsim reproduce`: runs every thesis scenario of scenarios/ (ch. 5 and Fig. 4.2), checks
+// each claim of the thesis against the measured metrics, and writes DIR/REPORT.md with one
+// row per claim (the thesis's sentence, what formsim measured, whether it holds), plus each
+// run's folder (and plots when gnuplot is there) beside it.
+
+#include <string>
+
+namespace formsim {
+
+struct ReproduceOptions {
+  std::string out_dir;         ///< where REPORT.md and the run folders go
+  std::string scenario_dir;    ///< where the fig*.yaml files are
+  int jobs = 2;                ///< runs at once (each run is single-threaded and deterministic)
+  bool plots = true;           ///< make each run's plots (needs gnuplot)
+  bool quiet = false;
+};
+
+/// Returns 0 when every claim holds, 3 when one does not, 1 when a run failed; throws
+/// std::runtime_error for an unusable output directory or a missing scenario file.
+int reproduce(const ReproduceOptions& options);
+
+}  // namespace formsim
