@@ -22,3 +22,13 @@ add_executable(formsim main.cpp)
 target_link_libraries(formsim PRIVATE formsim_runner formsim_scenario CLI11::CLI11 formsim_warnings)
 # `formsim reproduce` finds the thesis scenarios of this source tree unless --scenarios says otherwise.
 target_compile_definitions(formsim PRIVATE FORMSIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+
+# `formsim plot`: gnuplot plots of a finished run folder (tools/plot_command.hpp).
+add_library(formsim_plot STATIC
+  plot_csv_reader.cpp plot_run_reader.cpp plot_options.cpp plot_scripts.cpp plot_gnuplot.cpp plot_command.cpp)
+add_library(formsim::plot ALIAS formsim_plot)
+target_include_directories(formsim_plot PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/formsim>)
+target_link_libraries(formsim_plot PUBLIC formsim_core nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:formsim_warnings>)
+if(FORMSIM_BUILD_TESTS)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/plot ${CMAKE_BINARY_DIR}/tests/plot)
+endif()
