@@ -13,10 +13,11 @@ namespace formsim {
 
 namespace {
 
-// Robot colours: robot k (1-based) uses gnuplot line type ((k − 1) mod 12) + 1. No blue
-// among them: blue is the leader's, as in the thesis's figures.
-constexpr const char* kRobotColors[] = {"#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2",
-                                        "#17becf", "#bcbd22", "#7f7f7f", "#a50f15", "#006d2c", "#6a3d9a"};
+// Robot colours: robot k (1-based) uses gnuplot line type ((k − 1) mod 12) + 1. Twelve
+// colours that stay apart on white (after S. Trubetskoy's list of distinct colours), with no
+// dark blue among them: blue is the leader's, as in the thesis's figures.
+constexpr const char* kRobotColors[] = {"#e6194b", "#3cb44b", "#f58231", "#911eb4", "#42d4f4", "#f032e6",
+                                        "#9a6324", "#808000", "#469990", "#800000", "#000000", "#a9a9a9"};
 constexpr int kColorCount = static_cast<int>(std::size(kRobotColors));
 constexpr const char* kLeaderColor = "#1f3fbf";
 constexpr const char* kObstacleColor = "#b8b8b8";
@@ -154,14 +155,17 @@ std::string leaderFinalDat(const RunData& data) {
 }
 
 std::string obstaclesDat(const RunData& data) {
-  std::string s = "# Solid obstacles (boxes, circles as 96-gons, polygons) as closed outlines, x [m]  y [m],\n"
+  std::string s = "# Solid obstacles (boxes, circles as 96-gons, polygons) as closed outlines (first vertex repeated\n"
+                  "# at the end), x [m]  y [m],\n"
                   "# one block per obstacle separated by a blank line (gnuplot: with filledcurves closed).\n";
   for (const Obstacle& o : data.info.obstacles) {
     const std::vector<Vec2> outline = obstacleOutline(o);
     if (outline.empty()) continue;
     s += "# " + (o.name.empty() ? std::string("(unnamed)") : cut(o.name, 60)) + "\n";
+    // The first vertex again at the end: filledcurves fills either way, but draws the
+    // border only along the rows given.
     for (const Vec2& p : outline) s += num(p.x()) + " " + num(p.y()) + "\n";
-    s += "\n";
+    s += num(outline.front().x()) + " " + num(outline.front().y()) + "\n\n";
   }
   return s;
 }
@@ -239,8 +243,9 @@ std::string trajectoryGp(const RunData& data, const PlotOptions& o) {
     << "set size ratio -1  # equal scales on both axes\n"
     << "set lmargin at screen " << kTrajLeft << "\nset rmargin at screen " << kTrajRight << "\n"
     << "set bmargin at screen " << kTrajBottom << "\nset tmargin at screen " << kTrajTop << "\n"
-    << "set grid lc rgb \"#e0e0e0\" lw 1\n"
+    << "set grid lt 1 lc rgb \"#e8e8e8\" lw 1\n"
     << "set tics out\n"
+    << "set clip two  # draw segments whose two ends are both outside the ranges (long walls)\n"
     << "set key at screen " << kTrajRight + 0.015 << ", screen " << kTrajTop
     << " left top Left reverse samplen 2.5 spacing 1.3 box lc rgb \"#c0c0c0\"\n";
   // A few lines about the run under the key; joined with gnuplot's string concatenation so
@@ -258,14 +263,16 @@ std::string trajectoryGp(const RunData& data, const PlotOptions& o) {
   std::vector<std::string> items;
   if (anySolid(info)) {
     items.push_back("'obstacles.dat' with filledcurves closed fc rgb \"" + std::string(kObstacleColor) +
-                    "\" fs solid 1.0 noborder notitle");
+                    "\" fs solid 1.0 border lc rgb \"#808080\" notitle");
   }
   if (anyWall(info)) items.push_back("'walls.dat' with lines lw 4 lc rgb \"" + std::string(kWallColor) + "\" notitle");
   if (anySolid(info)) {
-    items.push_back("keyentry with boxes fc rgb \"" + std::string(kObstacleColor) + "\" fs solid 1.0 noborder title \"obstacles\"");
+    items.push_back("keyentry with boxes fc rgb \"" + std::string(kObstacleColor) + "\" fs solid 1.0 border lc rgb \"#808080\" title \"obstacles\"");
   }
   if (anyWall(info)) items.push_back("keyentry with lines lw 4 lc rgb \"" + std::string(kWallColor) + "\" title \"walls\"");
-  items.push_back("'leader_path.dat' with lines lw 2.5 lc rgb \"" + std::string(kLeaderColor) + "\" title \"leader path\"");
+  if (info.leader_path.size() >= 2) {  // a single waypoint is a fixed leader: its star says it all
+    items.push_back("'leader_path.dat' with lines lw 2.5 lc rgb \"" + std::string(kLeaderColor) + "\" title \"leader path\"");
+  }
   items.push_back("for [i=0:" + std::to_string(n - 1) + "] 'paths.dat' index i using 2:3 with lines lt (i+1) notitle");
   items.push_back("keyentry with lines lw 1.5 lc rgb \"#707070\" title \"robot paths (handle points)\"");
   if (!info.links.empty()) {
@@ -292,16 +299,16 @@ std::string timeRange(double t0, double t1) {
   return "set xrange [" + num(t0) + ":" + num(t1) + "]\n";
 }
 
-// Margins of a panel i of `count` stacked panels, in screen fractions; the key (if any) to
-// the right of the graph area.
+// Margins of panel i of `count` stacked panels, in screen fractions; the graph area ends at
+// `right`, the key (if any) sits to the right of it.
 struct Panel {
   double left, right, bottom, top;
 };
-Panel stacked(int i, int count, bool key_outside) {
-  const double top = 0.91, bottom = 0.08, gap = 0.075;
+Panel stacked(int i, int count, double right) {
+  const double top = 0.89, bottom = 0.08, gap = 0.095;
   const double h = (top - bottom - gap * (count - 1)) / count;
   const double t = top - i * (h + gap);
-  return {0.08, key_outside ? 0.83 : 0.96, t - h, t};
+  return {0.08, right, t - h, t};
 }
 std::string margins(const Panel& p) {
   std::ostringstream s;
@@ -310,36 +317,54 @@ std::string margins(const Panel& p) {
   return s.str();
 }
 
+std::string keyRightOf(const Panel& p, const std::string& extra = "") {
+  std::ostringstream s;
+  s << "set key at screen " << p.right + 0.012 << ", screen " << p.top
+    << " left top Left reverse samplen 2.5 spacing 1.15 box lc rgb \"#c0c0c0\"" << extra << "\n";
+  return s.str();
+}
+
+std::string plotCommand(const std::vector<std::string>& items) {
+  std::string s = "plot ";
+  for (std::size_t k = 0; k < items.size(); ++k) s += items[k] + (k + 1 < items.size() ? ", \\\n  " : "\n");
+  return s;
+}
+
+std::string multiplotStart(const std::string& title, double t0, double t1) {
+  return "set multiplot\n"
+         "set label 100 " + quoted(title) + " at screen 0.5, screen 0.965 center noenhanced font \",14\"\n" +
+         timeRange(t0, t1) + "set grid lt 1 lc rgb \"#e8e8e8\" lw 1\nset tics out\n";
+}
+
 std::string offsetsGp(const RunData& data, const PlotOptions& o) {
   const RunInfo& info = data.info;
   const int n = info.count;
   const bool legend = n <= o.legend_max_robots;
   std::ostringstream s;
   s << header("offsets of the handle points to the virtual leader", "offsets", data, o);
-  s << "# Data: offsets.dat (block i = robot i+1: t [s], hx - x_VL [m], hy - y_VL [m]).\n"
-    << "# Robots are numbered from 1: robot k is row robot = k-1 of trajectory.csv.\n";
+  s << "# Data: offsets.dat (block i = robot i+1: t [s], hx - x_VL [m], hy - y_VL [m]), as in the thesis's\n"
+    << "# Figs. 5.2 and 5.3. Robots are numbered from 1: robot k is row robot = k-1 of trajectory.csv.\n";
   std::string title = info.name + ": distance of each robot's handle point to the virtual leader";
   if (!statusNote(info).empty()) title += " (" + statusNote(info) + ")";
-  s << "set multiplot\n"
-    << "set label 100 " << quoted(title) << " at screen 0.5, screen 0.965 center noenhanced font \",14\"\n"
-    << timeRange(data.trajectory.front().t, data.trajectory.back().t)
-    << "set grid lc rgb \"#e0e0e0\" lw 1\nset tics out\nset xlabel \"t [s]\"\n"
-    << "set xzeroaxis lt -1 lw 1 lc rgb \"#909090\"\n";
+  s << multiplotStart(title, data.trajectory.front().t, data.trajectory.back().t)
+    << "set xzeroaxis lt 1 lw 1 lc rgb \"#909090\"\n";
+  // The key, or the note saying why there is none, in the column right of the graphs.
+  const double right = 0.84;
   if (legend) {
-    s << "set key at screen 0.845, screen 0.91 left top Left reverse samplen 2.5 box lc rgb \"#c0c0c0\" title \"robot (1-based)\"\n";
+    s << keyRightOf(stacked(0, 2, right), " title \"robot (1-based)\"");
   } else {
     s << "unset key\n"
-      << "set label 101 \"" << n << " robots: legend left out (more than " << o.legend_max_robots
-      << "); robot k has the colour of path k in trajectory.png (colours repeat every " << kColorCount
-      << ")\" at screen 0.5, screen 0.925 center font \",10\"\n";
+      << "set label 101 \"" << n << " robots:\\nlegend left out\\n(more than " << o.legend_max_robots
+      << ").\\n\\nRobot k has the\\ncolour of path k\\nin trajectory.png\\n(colours repeat\\nevery " << kColorCount
+      << ").\" at screen " << right + 0.015 << ", screen " << stacked(0, 2, right).top - 0.01 << " left font \",10\"\n";
   }
   const char* panels[2][3] = {{"horizontal distance to the leader", "h_x - x_{VL} [m]", "2"},
                               {"vertical distance to the leader", "h_y - y_{VL} [m]", "3"}};
   for (int p = 0; p < 2; ++p) {
-    s << "# ---- " << panels[p][0] << "\n" << margins(stacked(p, 2, legend))
+    s << "# ---- " << panels[p][0] << "\n" << margins(stacked(p, 2, right))
       << "set title \"" << panels[p][0] << "\"\n"
       << "set ylabel \"" << panels[p][1] << "\"\n";
-    if (p == 1) s << "unset label 100\nunset label 101\n" << (legend ? "unset key\n" : "");
+    if (p == 1) s << "unset label 100\nunset label 101\n" << (legend ? "unset key\n" : "") << "set xlabel \"t [s]\"\n";
     s << "plot for [i=0:" << n - 1 << "] 'offsets.dat' index i using 1:" << panels[p][2]
       << " with lines lt (i+1) title sprintf(\"robot %d\", i+1)\n";
   }
@@ -363,6 +388,7 @@ std::string seriesGp(const RunData& data, const PlotOptions& o) {
   // A formation error that decays by orders of magnitude (exponential convergence) is read
   // on a log scale; the tolerance line stays visible there. Linear when values touch zero.
   const bool log_error = positive && hi >= 100.0 * lo;
+  constexpr double kRight = 0.73;  // the keys sit to the right of the graphs
 
   std::ostringstream s;
   s << header("formation error, robot distance and obstacle clearance over time", "series", data, o);
@@ -370,14 +396,11 @@ std::string seriesGp(const RunData& data, const PlotOptions& o) {
     << "# min robot distance [m], min obstacle clearance [m]; NaN where series.csv has no value.\n";
   std::string title = info.name + ": formation error, robot distance and obstacle clearance";
   if (!statusNote(info).empty()) title += " (" + statusNote(info) + ")";
-  s << "set multiplot\n"
-    << "set label 100 " << quoted(title) << " at screen 0.5, screen 0.965 center noenhanced font \",14\"\n"
-    << timeRange(data.series.front().t, data.series.back().t)
-    << "set grid lc rgb \"#e0e0e0\" lw 1\nset tics out\n"
-    << "set key inside right top Left reverse samplen 2.5 box lc rgb \"#c0c0c0\" opaque\n";
+  s << multiplotStart(title, data.series.front().t, data.series.back().t);
 
   // Panel 1: errors and the convergence tolerance (metrics.json convergence_tolerance).
-  s << "# ---- formation error\n" << margins(stacked(0, 3, false))
+  Panel panel = stacked(0, 3, kRight);
+  s << "# ---- formation error\n" << margins(panel) << keyRightOf(panel)
     << "tolerance = " << num(info.convergence_tolerance) << "  # [m], metrics.json convergence_tolerance\n"
     << "set title \"" << (info.controller == "potential" ? "formation error: RMS over robots of |h_i - (q_{VL} + o_i)|"
                                                          : "formation error: RMS over edges of (|h_i - h_j| - d_{ij})")
@@ -387,68 +410,68 @@ std::string seriesGp(const RunData& data, const PlotOptions& o) {
   std::vector<std::string> items = {"'series.dat' using 1:2 with lines lw 2 lc rgb \"#c03020\" title \"formation error\"",
                                     "'series.dat' using 1:3 with lines lw 1.5 dt 4 lc rgb \"#606060\" title \"shape error\""};
   if (info.convergence_tolerance > 0 || !log_error) {
-    items.push_back("tolerance with lines dt 2 lw 1.5 lc rgb \"black\" title sprintf(\"convergence tolerance %g m\", tolerance)");
+    items.push_back("tolerance with lines dt 2 lw 1.5 lc rgb \"black\" title sprintf(\"tolerance %g m\", tolerance)");
   }
   if (info.converged_time) {
     s << "converged = " << num(*info.converged_time) << "  # [s], metrics.json converged_time\n"
-      << "set arrow 1 from converged, graph 0 to converged, graph 1 nohead dt 3 lw 1.5 lc rgb \"#2ca02c\"\n";
-    items.push_back("keyentry with lines dt 3 lw 1.5 lc rgb \"#2ca02c\" title sprintf(\"converged at t = %g s\", converged)");
+      << "set arrow 1 from converged, graph 0 to converged, graph 1 nohead dt 3 lw 1.5 lc rgb \"#3cb44b\"\n";
+    items.push_back("keyentry with lines dt 3 lw 1.5 lc rgb \"#3cb44b\" title sprintf(\"converged at %g s\", converged)");
+  } else {
+    items.push_back("keyentry with lines lc rgb \"white\" title \"not converged at the end\"");
   }
-  s << "plot ";
-  for (std::size_t k = 0; k < items.size(); ++k) s << items[k] << (k + 1 < items.size() ? ", \\\n  " : "\n");
-  s << "unset logscale y\nunset arrow 1\n";
+  s << plotCommand(items) << "unset logscale y\nunset arrow 1\n";
 
   // Panel 2: smallest axle-to-axle distance; chassis touch below 2 r.
-  const std::string diameter = num(2.0 * info.robot_radius);
-  s << "# ---- minimum robot-robot distance\n" << margins(stacked(1, 3, false))
+  panel = stacked(1, 3, kRight);
+  s << "# ---- minimum robot-robot distance\n" << margins(panel) << keyRightOf(panel)
     << "set title \"smallest distance between two robots (axle centres)\"\n"
     << "set ylabel \"distance [m]\"\n"
-    << "contact = " << diameter << "  # [m], 2 x robot radius: chassis touch below it\n";
+    << "contact = " << num(2.0 * info.robot_radius) << "  # [m], 2 x robot radius: chassis touch below it\n";
   if (any_distance) {
-    s << "set yrange [0:*]\n";
+    // Up to the distance horizon, above which series.csv has no value.
+    s << (info.robot_distance_horizon ? "set yrange [0:" + num(1.08 * *info.robot_distance_horizon) + "]\n"
+                                      : std::string("set yrange [0:*]\n"));
     items = {"'series.dat' using 1:4 with lines lw 2 lc rgb \"#1f77b4\" title \"min robot distance\"",
              "'series.dat' using 1:4 with points pt 7 ps 0.3 lc rgb \"#1f77b4\" notitle",
-             "contact with lines dt 2 lw 1.5 lc rgb \"black\" title sprintf(\"chassis contact, 2r = %g m\", contact)"};
+             "contact with lines dt 2 lw 1.5 lc rgb \"black\" title sprintf(\"contact, 2r = %g m\", contact)"};
     if (info.min_robot_distance) {
       s << "set label 10 \"\" at " << num(info.min_robot_distance_time) << ", " << num(*info.min_robot_distance)
-        << " point pt 7 ps 1.5 lc rgb \"#d62728\" front\n";
-      items.push_back("keyentry with points pt 7 ps 1.5 lc rgb \"#d62728\" title \"minimum " + human(*info.min_robot_distance) +
-                      " m at t = " + human(info.min_robot_distance_time) + " s (metrics.json)\"");
+        << " point pt 7 ps 1.5 lc rgb \"#e6194b\" front\n";
+      items.push_back("keyentry with points pt 7 ps 1.5 lc rgb \"#e6194b\" title \"minimum " + human(*info.min_robot_distance) +
+                      " m at " + human(info.min_robot_distance_time) + " s\"");
     }
-    s << "plot ";
-    for (std::size_t k = 0; k < items.size(); ++k) s << items[k] << (k + 1 < items.size() ? ", \\\n  " : "\n");
+    s << plotCommand(items);
   } else {
     const std::string why = info.robot_distance_horizon
                                 ? "no data: no two robots were ever within " + human(*info.robot_distance_horizon) + " m"
                                 : "no data: series.csv has no robot distance";
     s << "set yrange [0:1]\nset label 11 \"" << why << "\" at graph 0.5, graph 0.5 center font \",12\"\n"
-      << "plot NaN title \"min robot distance (no data)\"\nunset label 11\n";
+      << "plot NaN with lines lc rgb \"white\" title \"distance: no data\"\nunset label 11\n";
   }
   s << "unset label 10\nset yrange [*:*]\n";
 
   // Panel 3: smallest chassis-to-surface clearance; negative = overlap.
-  s << "# ---- minimum obstacle clearance\n" << margins(stacked(2, 3, false))
+  panel = stacked(2, 3, kRight);
+  s << "# ---- minimum obstacle clearance\n" << margins(panel) << keyRightOf(panel)
     << "set title \"smallest clearance between a robot's chassis and an obstacle\"\n"
     << "set xlabel \"t [s]\"\n"
     << "set ylabel \"clearance [m]\"\n";
   if (any_clearance) {
-    items = {"'series.dat' using 1:5 with lines lw 2 lc rgb \"#8c564b\" title \"min obstacle clearance\"",
-             "'series.dat' using 1:5 with points pt 7 ps 0.3 lc rgb \"#8c564b\" notitle",
+    items = {"'series.dat' using 1:5 with lines lw 2 lc rgb \"#9a6324\" title \"min obstacle clearance\"",
+             "'series.dat' using 1:5 with points pt 7 ps 0.3 lc rgb \"#9a6324\" notitle",
              "0 with lines dt 2 lw 1.5 lc rgb \"black\" title \"contact (clearance 0)\""};
     if (info.min_obstacle_clearance) {
       s << "set label 10 \"\" at " << num(info.min_obstacle_clearance_time) << ", " << num(*info.min_obstacle_clearance)
-        << " point pt 7 ps 1.5 lc rgb \"#d62728\" front\n";
-      items.push_back("keyentry with points pt 7 ps 1.5 lc rgb \"#d62728\" title \"minimum " +
-                      human(*info.min_obstacle_clearance) + " m at t = " + human(info.min_obstacle_clearance_time) +
-                      " s (metrics.json)\"");
+        << " point pt 7 ps 1.5 lc rgb \"#e6194b\" front\n";
+      items.push_back("keyentry with points pt 7 ps 1.5 lc rgb \"#e6194b\" title \"minimum " +
+                      human(*info.min_obstacle_clearance) + " m at " + human(info.min_obstacle_clearance_time) + " s\"");
     }
-    s << "plot ";
-    for (std::size_t k = 0; k < items.size(); ++k) s << items[k] << (k + 1 < items.size() ? ", \\\n  " : "\n");
+    s << plotCommand(items);
   } else {
     const std::string why = info.obstacles.empty() ? "no data: the scenario has no obstacles"
                                                    : "no data: no obstacle was ever within sensor range";
     s << "set yrange [0:1]\nset label 11 \"" << why << "\" at graph 0.5, graph 0.5 center font \",12\"\n"
-      << "plot NaN title \"min obstacle clearance (no data)\"\n";
+      << "plot NaN with lines lc rgb \"white\" title \"clearance: no data\"\n";
   }
   s << "unset multiplot\nunset output\n";
   return s.str();

@@ -11,7 +11,8 @@
 //   links.dat        neighbour links of the final formation, one two-point segment each
 //   leader_path.dat  the leader's waypoints (scenario.json leader.path)
 //   leader_final.dat the leader's last recorded position (leader.csv)
-//   obstacles.dat    solid obstacles as closed outlines (circles as 96-gons), one block each
+//   obstacles.dat    solid obstacles as closed outlines (circles as 96-gons, the first vertex
+//                    repeated at the end), one block each
 //   walls.dat        walls as polylines, one block each
 //   series.dat       t [s], formation error [m], shape error [m], min robot distance [m],
 //                    min obstacle clearance [m]

@@ -72,10 +72,33 @@ TEST(PlotCommand, WritesThreeReadablePngs) {
   EXPECT_GT(pixelsOf(traj, 0x1f3fbf), 200u);
   // offsets.png: the three robots' colours.
   const render::Image off = render::readPng((plots / "offsets.png").string());
-  for (const std::uint32_t c : {0xd62728u, 0x2ca02cu, 0xff7f0eu}) EXPECT_GT(pixelsOf(off, c), 100u) << std::hex << c;
+  for (const std::uint32_t c : {0xe6194bu, 0x3cb44bu, 0xf58231u}) EXPECT_GT(pixelsOf(off, c), 100u) << std::hex << c;
   // Nothing temporary left, and the scripts and data beside the pictures.
   for (const std::string& f : pngsAndTmps(plots)) EXPECT_FALSE(f.ends_with(".tmp")) << f;
   for (const PlotFile& f : plotFiles(readRun(dir.string(), 2000), o)) EXPECT_TRUE(fs::exists(plots / f.name)) << f.name;
+}
+
+TEST(PlotCommand, EveryObstacleKindAndAFailedRun) {
+  const fs::path dir = testDir();
+  auto files = Synthetic().files();
+  std::string& sc = files["scenario.json"];
+  sc.replace(sc.find("\"obstacles\":["), 13,
+             "\"obstacles\":[{\"kind\":\"circle\",\"center\":[0,-6],\"radius\":1.5,\"name\":\"\"},"
+             "{\"kind\":\"polygon\",\"points\":[[-6,-1],[-4,-1],[-5,1]],\"name\":\"tri\"},"
+             "{\"kind\":\"wall\",\"points\":[[-12,-8],[12,-8],[12,8],[-12,8]],\"closed\":true,\"name\":\"arena\"},");
+  std::string& m = files["metrics.json"];
+  m.replace(m.find("\"status\":\"complete\""), 19, "\"status\":\"failed\",\"message\":\"the run diverged: robot 2\"");
+  writeFiles(dir, files);
+  const PlotResult r = writePlots(dir.string());
+  ASSERT_EQ(r.pngs.size(), 3u);
+  const std::string gp = readText(dir / "plots" / "trajectory.gp");
+  EXPECT_NE(gp.find("(run failed: the run diverged: robot 2)"), std::string::npos);
+  EXPECT_EQ(datBlocks(readText(dir / "plots" / "walls.dat"))[0].size(), 5u);  // closed: back to the start
+  const auto solids = datBlocks(readText(dir / "plots" / "obstacles.dat"))[0];
+  EXPECT_EQ(solids.size(), 97u + 4u + 5u);  // circle, triangle, box, each closed (first vertex repeated)
+  const render::Image traj = render::readPng(r.pngs[0]);
+  EXPECT_GT(pixelsOf(traj, 0x505050), 300u);   // the arena walls, drawn thick
+  EXPECT_GT(pixelsOf(traj, 0xb8b8b8), 3000u);  // box, circle and triangle filled
 }
 
 TEST(PlotCommand, OtherSizeAndRerunGivesSameDataBytes) {

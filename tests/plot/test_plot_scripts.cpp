@@ -77,9 +77,10 @@ TEST(PlotScripts, MarkersAndLinks) {
   const auto path = datBlocks(files.at("leader_path.dat"));
   ASSERT_EQ(path[0].size(), 2u);
   EXPECT_DOUBLE_EQ(path[0][1][0], 20.0);
-  // The box (centre (5, 6), 4 x 2) as a closed outline of 4 vertices.
+  // The box (centre (5, 6), 4 x 2) as a closed outline of 4 vertices, the first repeated.
   const auto obstacles = datBlocks(files.at("obstacles.dat"));
-  ASSERT_EQ(obstacles[0].size(), 4u);
+  ASSERT_EQ(obstacles[0].size(), 5u);
+  EXPECT_EQ(obstacles[0].front(), obstacles[0].back());
   for (const auto& v : obstacles[0]) {
     EXPECT_NEAR(std::abs(v[0] - 5.0), 2.0, 1e-12);
     EXPECT_NEAR(std::abs(v[1] - 6.0), 1.0, 1e-12);
@@ -140,7 +141,7 @@ TEST(PlotScripts, LegendAndLabelsDependOnRobotCount) {
   none.legend_max_robots = 2;
   files = filesOf(readRun(dir.string(), 2000), none);
   EXPECT_NE(files.at("offsets.gp").find("unset key"), std::string::npos);
-  EXPECT_NE(files.at("offsets.gp").find("3 robots: legend left out (more than 2)"), std::string::npos);
+  EXPECT_NE(files.at("offsets.gp").find("3 robots:\\nlegend left out\\n(more than 2)"), std::string::npos);
   EXPECT_EQ(files.at("trajectory.gp").find("with labels"), std::string::npos);
 }
 
