@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <locale>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -214,6 +215,7 @@ void readMetrics(const std::string& path, RunInfo& info) {
 
 std::string shortNumber(double v) {
   std::ostringstream s;
+  s.imbue(std::locale::classic());
   s.precision(10);
   s << v;
   return s.str();

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
+#include <locale>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -32,12 +32,18 @@ std::string num(double v) {
   return std::string(buf, end);
 }
 
-// A number for people (titles, labels): 4 significant digits.
+// A number for people (titles, labels): 4 significant digits, no locale.
 std::string human(double v) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 4);
+  return std::string(buf, end);
 }
+
+// Script text; the classic locale whatever the global C++ locale is, so that a number is
+// always written with a decimal point (gnuplot reads scripts in the C locale).
+struct Text : std::ostringstream {
+  Text() { imbue(std::locale::classic()); }
+};
 
 // A gnuplot double-quoted string literal; control characters become spaces. Text made from
 // user data (the scenario name, a failure message) is set `noenhanced` where it is used, so
@@ -76,7 +82,7 @@ struct Box {
 constexpr double kTrajLeft = 0.07, kTrajRight = 0.77, kTrajBottom = 0.08, kTrajTop = 0.92;
 
 std::string header(const std::string& what, const std::string& stem, const RunData& data, const PlotOptions& o) {
-  std::ostringstream s;
+  Text s;
   s << "# formsim plot: " << what << " of the run \"" << cut(data.info.name, 80) << "\" (" << data.info.count
     << " robots, " << data.info.controller << " controller).\n"
     << "# Written by `formsim plot`. Edit and re-run in this folder:  gnuplot " << stem << ".gp\n"
@@ -230,7 +236,7 @@ std::string trajectoryGp(const RunData& data, const PlotOptions& o) {
     y1 += grow;
   }
 
-  std::ostringstream s;
+  Text s;
   s << header("paths of the robots' handle points", "trajectory", data, o);
   s << "# Data: paths.dat (block i = robot i+1: t, hx, hy), starts.dat, final.dat, links.dat, leader_path.dat,\n"
     << "# leader_final.dat, obstacles.dat, walls.dat (see the comments at the top of each).\n";
@@ -311,14 +317,14 @@ Panel stacked(int i, int count, double right) {
   return {0.08, right, t - h, t};
 }
 std::string margins(const Panel& p) {
-  std::ostringstream s;
+  Text s;
   s << "set lmargin at screen " << p.left << "; set rmargin at screen " << p.right << "\n"
     << "set bmargin at screen " << p.bottom << "; set tmargin at screen " << p.top << "\n";
   return s.str();
 }
 
 std::string keyRightOf(const Panel& p, const std::string& extra = "") {
-  std::ostringstream s;
+  Text s;
   s << "set key at screen " << p.right + 0.012 << ", screen " << p.top
     << " left top Left reverse samplen 2.5 spacing 1.15 box lc rgb \"#c0c0c0\"" << extra << "\n";
   return s.str();
@@ -340,7 +346,7 @@ std::string offsetsGp(const RunData& data, const PlotOptions& o) {
   const RunInfo& info = data.info;
   const int n = info.count;
   const bool legend = n <= o.legend_max_robots;
-  std::ostringstream s;
+  Text s;
   s << header("offsets of the handle points to the virtual leader", "offsets", data, o);
   s << "# Data: offsets.dat (block i = robot i+1: t [s], hx - x_VL [m], hy - y_VL [m]), as in the thesis's\n"
     << "# Figs. 5.2 and 5.3. Robots are numbered from 1: robot k is row robot = k-1 of trajectory.csv.\n";
@@ -390,7 +396,7 @@ std::string seriesGp(const RunData& data, const PlotOptions& o) {
   const bool log_error = positive && hi >= 100.0 * lo;
   constexpr double kRight = 0.73;  // the keys sit to the right of the graphs
 
-  std::ostringstream s;
+  Text s;
   s << header("formation error, robot distance and obstacle clearance over time", "series", data, o);
   s << "# Data: series.csv decimated into series.dat: t [s], formation error [m], shape error [m],\n"
     << "# min robot distance [m], min obstacle clearance [m]; NaN where series.csv has no value.\n";
