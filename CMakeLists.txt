@@ -27,6 +27,7 @@ set(FORMSIM_MODULES "core;physics;render;tools;scenarios" CACHE STRING "Modules 
 foreach(module IN LISTS FORMSIM_MODULES)
   add_subdirectory(${module})
 endforeach()
+include(cmake/formsim_install.cmake)
 
 if(FORMSIM_BUILD_TESTS)
   enable_testing()

@@ -8,7 +8,7 @@ file(GLOB FORMSIM_SCENARIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(formsim_scenario STATIC ${FORMSIM_SCENARIO_SOURCES})
 add_library(formsim::scenario ALIAS formsim_scenario)
 target_include_directories(formsim_scenario PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/formsim>)
-target_link_libraries(formsim_scenario PUBLIC formsim_core formsim_physics PRIVATE yaml-cpp formsim_warnings)
+target_link_libraries(formsim_scenario PUBLIC formsim_core formsim_physics PRIVATE yaml-cpp $<BUILD_INTERFACE:formsim_warnings>)
 
 # The run: simulation step, metrics, outputs, frames.
 add_library(formsim_runner STATIC
@@ -16,12 +16,32 @@ add_library(formsim_runner STATIC
 add_library(formsim::runner ALIAS formsim_runner)
 target_include_directories(formsim_runner PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/formsim>)
 target_link_libraries(formsim_runner PUBLIC formsim_core formsim_physics formsim_render nlohmann_json::nlohmann_json
-  PRIVATE Threads::Threads formsim_warnings)
+  PRIVATE Threads::Threads $<BUILD_INTERFACE:formsim_warnings>)
 
 add_executable(formsim main.cpp)
 target_link_libraries(formsim PRIVATE formsim_runner formsim_scenario CLI11::CLI11 formsim_warnings)
 # `formsim reproduce` finds the thesis scenarios of this source tree unless --scenarios says otherwise.
 target_compile_definitions(formsim PRIVATE FORMSIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+
+# ---- install (owner: package, cmake/formsim_install.cmake) --------------------------------
+# Imported as formsim::scenario and formsim::runner. (formsim_warnings above is wrapped in
+# BUILD_INTERFACE, as in core/physics/render: a static library's private link libraries are
+# exported as link-only dependencies, and the warnings target is not part of the package.)
+set_target_properties(formsim_scenario PROPERTIES EXPORT_NAME scenario)
+set_target_properties(formsim_runner PROPERTIES EXPORT_NAME runner)
+install(TARGETS formsim_scenario formsim_runner EXPORT formsimTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION include/formsim)
+install(TARGETS formsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The public headers of the two libraries. scenario_yaml.hpp, scenario_sections.hpp and
+# scenario_overrides.hpp are the loader's internals (they include yaml-cpp) and stay private.
+install(FILES
+  scenario_error.hpp scenario_loader.hpp scenario_spec.hpp
+  simulation.hpp run_metrics.hpp run_command.hpp run_spec_json.hpp reproduce_command.hpp
+  csv_writer.hpp atomic_file.hpp frame_recorder.hpp
+  DESTINATION include/formsim/tools)
+# ---- end of install ----------------------------------------------------------------------
 
 # `formsim plot`: gnuplot plots of a finished run folder (tools/plot_command.hpp).
 add_library(formsim_plot STATIC
