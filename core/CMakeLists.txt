@@ -6,6 +6,7 @@ add_library(formsim_core STATIC
   geometry.cpp
   graph_controller.cpp
   leader_path.cpp
+  leader_pacing.cpp
   metrics.cpp
   potential_controller.cpp
   rigidity.cpp

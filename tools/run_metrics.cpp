@@ -27,6 +27,16 @@ MetricsSample RunMetrics::sample(const Simulation& sim) {
   s.shape_error = shapeError(p_WH, sim.offsetsW());
 
   const auto snap = sim.snapshot();
+  if (spec_.controller.type == ControllerType::Potential) {
+    for (std::size_t i = 0; i < snap.size(); ++i) {
+      const double e = (snap[i].handle.p_WH - snap[i].place_W).norm();
+      if (e > max_robot_error_) {
+        max_robot_error_ = e;
+        max_robot_error_robot_ = static_cast<int>(i);
+        max_robot_error_time_ = s.t;
+      }
+    }
+  }
   const double radius = spec_.robot.params.radius;
   const double range = spec_.robot.sensor.range;
   const PhysicsWorld& world = sim.world();
@@ -115,6 +125,10 @@ json RunMetrics::toJson(const Simulation& sim, double wall_seconds, const std::s
                           {"definition", spec_.controller.type == ControllerType::Potential
                                              ? "RMS over robots of |h_i - (q_VL + o_i)| [m]"
                                              : "RMS over edges of (|h_i - h_j| - d_ij) [m]"}};
+  if (spec_.controller.type == ControllerType::Potential) {
+    j["max_robot_error"] = {{"value", max_robot_error_}, {"robot", max_robot_error_robot_}, {"time", max_robot_error_time_}};
+  }
+  j["leader_pacing"] = spec_.pacing.enabled;
   j["shape_error"] = {{"final", final_shape_error_}, {"max", max_shape_error_}};
   j["convergence_tolerance"] = spec_.output.convergence_tolerance;
   if (!any_sample_ || final_error_ >= spec_.output.convergence_tolerance) {

@@ -10,7 +10,9 @@
 //    pairs within `robot_distance_horizon` (null if no two robots ever came that close);
 //  - min_obstacle_clearance: smallest distance from a robot's chassis (a disk of its radius)
 //    to an obstacle surface [m], among obstacles within the sensor range (null if none ever was);
-//    negative when a chassis overlaps an obstacle.
+//    negative when a chassis overlaps an obstacle;
+//  - max_robot_error: the largest distance of any one robot from its place q_VL + o_i [m]
+//    (potential controller): the robot that fell behind the most, and when.
 
 #include <cstdint>
 #include <optional>
@@ -55,6 +57,9 @@ class RunMetrics {
   std::int64_t samples_ = 0;
   double sum_sq_error_ = 0, max_error_ = 0, final_error_ = 0, final_shape_error_ = 0, max_shape_error_ = 0;
   double max_error_time_ = 0;
+  double max_robot_error_ = 0;  ///< max over robots and time of ‖h_i − (q_VL + o_i)‖ [m]
+  int max_robot_error_robot_ = 0;
+  double max_robot_error_time_ = 0;
   std::optional<double> last_violation_time_;
   double last_time_ = 0;
   bool any_sample_ = false;

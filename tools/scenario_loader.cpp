@@ -39,9 +39,25 @@ SimSpec readSim(const Value& section) {
   return sim;
 }
 
-LeaderPath readLeader(const Value& section) {
-  if (!section.isMap()) section.expected("a map with path (or position), speed, start_time");
-  MapReader map = section.map({"path", "position", "speed", "start_time"});
+/// leader.pacing: {enabled, slow_error, stop_error} (core/leader_pacing.hpp).
+LeaderPacing readPacing(const Value& section) {
+  if (!section.isMap()) section.expected("a map with enabled, slow_error, stop_error");
+  MapReader map = section.map({"enabled", "slow_error", "stop_error"});
+  LeaderPacing pacing;
+  pacing.enabled = map.boolean("enabled", true);
+  pacing.slow_error = map.number("slow_error", pacing.slow_error, Range::positive());
+  pacing.stop_error = map.number("stop_error", pacing.stop_error, Range::positive());
+  if (!(pacing.stop_error > pacing.slow_error)) {
+    Value where = map.find("stop_error").value_or(map.find("slow_error").value_or(section));
+    where.fail("expected stop_error > slow_error, found stop_error " + numberText(pacing.stop_error) +
+               " m <= slow_error " + numberText(pacing.slow_error) + " m");
+  }
+  return pacing;
+}
+
+LeaderPath readLeader(const Value& section, LeaderPacing& pacing) {
+  if (!section.isMap()) section.expected("a map with path (or position), speed, start_time, pacing");
+  MapReader map = section.map({"path", "position", "speed", "start_time", "pacing"});
   map.exclusive("path", "position");
   LeaderPath leader;
   if (auto path = map.find("path")) {
@@ -52,6 +68,7 @@ LeaderPath readLeader(const Value& section) {
     // A fixed leader has nothing to pace: a speed here would be a misunderstanding.
     if (map.has("speed")) map.notUsed("speed", "with a fixed leader (position); give a path to move it");
     if (map.has("start_time")) map.notUsed("start_time", "with a fixed leader (position); give a path to move it");
+    if (map.has("pacing")) map.notUsed("pacing", "with a fixed leader (position); give a path to move it");
     return leader;
   } else {
     section.source().fail(joinPath(section.path(), "path"), section.mark(),
@@ -67,6 +84,7 @@ LeaderPath readLeader(const Value& section) {
     leader.speed = map.number("speed", 0.0, Range::nonNegative());
   }
   leader.start_time = map.number("start_time", 0.0, Range::nonNegative());
+  if (auto p = map.find("pacing")) pacing = readPacing(*p);
   return leader;
 }
 
@@ -175,7 +193,10 @@ ScenarioSpec readScenario(const Value& top, const LoadOptions& options) {
   if (!formation.isMap()) formation.expected("a map with shape and its parameters");
   spec.formation = readFormation(formation, spec.count, spec.controller.type, spec.warnings);
 
-  spec.leader = readLeader(map.require("leader"));
+  spec.leader = readLeader(map.require("leader"), spec.pacing);
+  if (spec.pacing.enabled && spec.controller.type == ControllerType::Graph) {
+    spec.warnings.push_back("leader.pacing has no effect with the graph controller (it does not follow the leader)");
+  }
   spec.obstacles = readObstacles(sectionOrAbsent(map, "obstacles"));
   spec.start = readStart(robots.require("start"), spec.count, spec.robot, spec.obstacles, spec.seed);
   spec.output = readOutput(sectionOrAbsent(map, "output"));

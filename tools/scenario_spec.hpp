@@ -14,6 +14,7 @@
 #include "core/formation_graph.hpp"
 #include "core/geometry.hpp"
 #include "core/graph_controller.hpp"
+#include "core/leader_pacing.hpp"
 #include "core/leader_path.hpp"
 #include "core/potential_controller.hpp"
 #include "physics/physics_world.hpp"
@@ -91,6 +92,7 @@ struct ScenarioSpec {
   FormationSpec formation;
   ControllerSpec controller;
   LeaderPath leader;
+  LeaderPacing pacing;               ///< leader.pacing (potential controller only)
   std::vector<Obstacle> obstacles;
   OutputSpec output;
   std::vector<Expectation> expect;

@@ -3,6 +3,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "core/leader_pacing.hpp"
 #include "core/metrics.hpp"
 #include "core/robot_model.hpp"
 
@@ -68,7 +69,14 @@ void Simulation::senseAndControl() {
   if (sensed_step_ == step_) return;
   const double t = time();
   const int n = spec_.count;
-  leader_ = sampleLeader(spec_.leader, t);
+  if (spec_.pacing.enabled) {
+    // A paced leader integrates its own arc length (advance() moves it by v f(e) dt); its
+    // velocity here is the one it moves with during this step.
+    leader_ = t < spec_.leader.start_time ? sampleAtArcLength(spec_.leader, 0.0, 0.0)
+                                          : sampleAtArcLength(spec_.leader, leader_s_, spec_.leader.speed);
+  } else {
+    leader_ = sampleLeader(spec_.leader, t);
+  }
   const double frame_angle = spec_.formation.frame == OffsetFrame::Leader ? leader_.heading : 0.0;
   const auto& offsets = spec_.formation.formation.offsets;
 
@@ -86,10 +94,20 @@ void Simulation::senseAndControl() {
     snap.sensed = static_cast<int>(sensed_[k].size());
   }
 
+  // Leader pacing reads the same snapshot: the group's lag now sets the leader's pace for
+  // this step, and the leader velocity the controllers see is the paced one.
+  if (spec_.pacing.enabled) {
+    places_.resize(p_WH_.size());
+    for (std::size_t k = 0; k < places_.size(); ++k) places_[k] = snapshot_[k].place_W;
+    pacing_factor_ = formsim::pacingFactor(spec_.pacing, groupLag(p_WH_, places_));
+    leader_.v_WVL *= pacing_factor_;
+  }
+
   // Phase 2: control, a const function of the snapshot for each robot.
   std::vector<Vec2> points, nearby;
   std::vector<int> ids;
   for (int i = 0; i < n; ++i) controlRobot(i, points, nearby, ids);
+
   sensed_step_ = step_;
 }
 
@@ -156,6 +174,9 @@ void Simulation::advance() {
   senseAndControl();
   world_.applyInputs(inputs_);     // phase 3 (motor limits are the robot's: physics clamps)
   world_.step(spec_.sim.dt);       // phases 4–5
+  if (spec_.pacing.enabled && time() >= spec_.leader.start_time) {
+    leader_s_ += spec_.leader.speed * pacing_factor_ * spec_.sim.dt;
+  }
   ++step_;
 }
 

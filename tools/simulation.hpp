@@ -52,6 +52,8 @@ class Simulation {
 
   std::span<const RobotSnapshot> snapshot() const { return snapshot_; }
   const LeaderSample& leader() const { return leader_; }
+  /// The pacing factor f(e) in [0, 1] the leader moves with from this step (1 without pacing).
+  double pacingFactor() const { return pacing_factor_; }
   /// World-frame offsets o_i at the current step (rotated with the leader for OffsetFrame::Leader).
   std::span<const Vec2> offsetsW() const { return offset_W_; }
   std::span<const Vec2> handlePositions() const { return p_WH_; }
@@ -78,8 +80,10 @@ class Simulation {
   std::vector<double> nbr_distance_;  ///< graph controller: d_ij per entry
 
   LeaderSample leader_;
+  double leader_s_ = 0.0;       ///< arc length travelled by a paced leader [m]
+  double pacing_factor_ = 1.0;  ///< f(e) of core/leader_pacing.hpp at the current step
   std::vector<RobotSnapshot> snapshot_;
-  std::vector<Vec2> p_WH_, v_WH_, offset_W_;
+  std::vector<Vec2> p_WH_, v_WH_, offset_W_, places_;
   std::vector<std::vector<SensedObstacle>> sensed_;
   std::vector<PotentialTerms> potential_terms_;
   std::vector<WheelInput> inputs_;

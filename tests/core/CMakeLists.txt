@@ -3,6 +3,7 @@ add_executable(formsim_core_tests
   test_formation_graph.cpp
   test_geometry.cpp
   test_graph_controller.cpp
+  test_leader_pacing.cpp
   test_leader_path.cpp
   test_metrics.cpp
   test_potential_controller.cpp
