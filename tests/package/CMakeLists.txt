@@ -11,10 +11,14 @@ add_test(NAME package.install_and_consume
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
     -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    # The same flags too: a sanitizer build's archives need -fsanitize at the consumer's link.
+    "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+    "-DEXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
     -DGENERATOR=${CMAKE_GENERATOR}
     -DBUILD_TYPE=$<CONFIG>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties(package.install_and_consume PROPERTIES
   LABELS package
-  # Measured about 20 s on the team machine (2 cores, Release); the bound is for a busy machine.
+  # Measured 6-10 s on the team machine (2 shared cores, Release); the bound is for a busy
+  # machine or a sanitizer build.
   TIMEOUT 180)

@@ -5,6 +5,8 @@
 #   -DWORK_DIR=            scratch directory, emptied first: prefix/, build/, run/ go there
 #   -DCONSUMER_SOURCE_DIR= tests/package/consumer
 #   -DCXX_COMPILER=        the compiler formsim was built with (the consumer must use the same)
+#   -DCXX_FLAGS=, -DEXE_LINKER_FLAGS=  formsim's CMAKE_CXX_FLAGS and CMAKE_EXE_LINKER_FLAGS
+#                          (optional; e.g. -fsanitize=... in a sanitizer build)
 #   -DGENERATOR=           CMake generator for the consumer
 #   -DBUILD_TYPE=          configuration (empty: Release)
 #
@@ -77,6 +79,7 @@ run_step("installed formsim --version" ${prefix}/bin/formsim --version)
 # 3. Configure the consumer against the prefix only (no package registry, same compiler).
 run_step("configure consumer" ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${consumer_build} -G ${GENERATOR}
   -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DCMAKE_PREFIX_PATH=${prefix}
+  "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${EXE_LINKER_FLAGS}"
   -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
 file(STRINGS ${consumer_build}/CMakeCache.txt found_dir REGEX "^formsim_DIR:")
 string(REGEX REPLACE "^formsim_DIR:[A-Z]+=" "" found_dir "${found_dir}")
