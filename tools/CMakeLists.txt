@@ -19,7 +19,7 @@ target_link_libraries(formsim_runner PUBLIC formsim_core formsim_physics formsim
   PRIVATE Threads::Threads $<BUILD_INTERFACE:formsim_warnings>)
 
 add_executable(formsim main.cpp)
-target_link_libraries(formsim PRIVATE formsim_runner formsim_scenario CLI11::CLI11 formsim_warnings)
+target_link_libraries(formsim PRIVATE formsim_runner formsim_scenario formsim_plot CLI11::CLI11 formsim_warnings)
 # `formsim reproduce` finds the thesis scenarios of this source tree unless --scenarios says otherwise.
 target_compile_definitions(formsim PRIVATE FORMSIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 

@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "tools/plot_command.hpp"
 #include "tools/reproduce_command.hpp"
 #include "tools/run_command.hpp"
 #include "tools/scenario_loader.hpp"
@@ -66,6 +67,15 @@ int main(int argc, char** argv) {
   run->add_option("--fps", fps, "frames per second of video time (0 < fps <= 240)");
   run->add_option("--speedup", speedup, "simulated seconds per video second (> 0)");
   run->add_option("--size", size, "frame size WIDTHxHEIGHT in pixels, even numbers, e.g. 1280x720");
+  bool plots = false;
+  run->add_flag("--plots", plots, "make DIR/plots/*.png at the end (gnuplot), as formsim plot DIR");
+
+  std::string plot_dir;
+  formsim::PlotOptions plot_options;
+  CLI::App* plot = app.add_subcommand("plot", "make the plots of a finished run: DIR/plots/{trajectory,offsets,series}.png");
+  plot->add_option("dir", plot_dir, "a run's output directory")->required();
+  plot->add_option("--width", plot_options.width, "plot width in pixels")->capture_default_str();
+  plot->add_option("--height", plot_options.height, "plot height in pixels")->capture_default_str();
 
   ScenarioArgs validate_args;
   CLI::App* validate = app.add_subcommand("validate", "check a scenario file; print what is wrong");
@@ -87,6 +97,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*plot) return formsim::plotRun(plot_dir, plot_options);
     if (*reproduce) {
       try {
         return formsim::reproduce(repro);
@@ -112,6 +123,7 @@ int main(int argc, char** argv) {
     if (video) args.overrides.push_back("output.video=true");
     if (follow) args.overrides.push_back("output.follow=true");
     if (rays) args.overrides.push_back("output.rays=true");
+    if (plots) args.overrides.push_back("output.plots=true");
     if (fps) args.overrides.push_back("output.fps=" + std::to_string(*fps));
     if (speedup) args.overrides.push_back("output.speedup=" + std::to_string(*speedup));
     if (!size.empty()) {
@@ -129,7 +141,14 @@ int main(int argc, char** argv) {
     options.out_dir = out_dir;
     options.quiet = quiet;
     try {
-      return formsim::runScenario(spec, options);
+      const int code = formsim::runScenario(spec, options);
+      if (spec.output.plots && (code == formsim::kExitOk || code == formsim::kExitExpectationFailed)) {
+        formsim::PlotOptions po;
+        po.quiet = quiet;
+        const int plot_code = formsim::plotRun(out_dir, po);
+        if (plot_code != 0) return formsim::kExitRunFailed;
+      }
+      return code;
     } catch (const std::exception& e) {
       // Unusable output directory, missing ffmpeg: nothing was simulated.
       std::fprintf(stderr, "formsim: %s\n", e.what());
