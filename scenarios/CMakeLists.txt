@@ -71,6 +71,11 @@ if(FORMSIM_BUILD_TESTS)
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=${damp} -DEXPECT_EXIT=2
       "-DARGS=${PROJECT_SOURCE_DIR}/tests/scenarios_good/graph_v.yaml" -P ${check})
 
+  # Nor is leader pacing (the leader would follow the robots): bad input, not a different run.
+  add_test(NAME scenarios.linear_damping.rejects_pacing
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=${damp} -DEXPECT_EXIT=2
+      "-DARGS=${PROJECT_SOURCE_DIR}/tests/scenarios_good/full.yaml;--set;leader.pacing.enabled=true" -P ${check})
+
   get_property(program_tests DIRECTORY PROPERTY TESTS)
   set_tests_properties(${program_tests} PROPERTIES LABELS scenarios TIMEOUT 60)
 endif()

@@ -22,7 +22,8 @@
 // Prints the final formation and shape errors, the largest rise of the formation error from
 // one step to the next (0 for a monotone approach) and the collisions. Exit status: 0 when
 // the final formation error is below the tolerance, 1 when not (or the run diverged), 2 bad
-// input (scenario, arguments, or a scenario that is not a potential-field one).
+// input (scenario, arguments, or a scenario that is not a potential-field one or that uses
+// leader.pacing, which this program does not implement).
 
 #include <algorithm>
 #include <cmath>
@@ -205,6 +206,12 @@ int main(int argc, char** argv) {
   }
   if (spec.controller.type != formsim::ControllerType::Potential) {
     std::fprintf(stderr, "linear_damping: %s: needs controller.type potential\n", spec.source.c_str());
+    return 2;
+  }
+  if (spec.pacing.enabled) {
+    // Pacing couples the leader to the robots (Simulation integrates the paced arc length);
+    // this program samples the leader by time only, so it would run a different scenario.
+    std::fprintf(stderr, "linear_damping: %s: leader.pacing is not supported by this program\n", spec.source.c_str());
     return 2;
   }
   if (!std::isfinite(zeta)) {
