@@ -34,3 +34,8 @@ endforeach()
 add_test(NAME thesis.reproduce_report
          COMMAND formsim reproduce --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce)
 # ---- end of the thesis's claims ----------------------------------------------------------
+
+# ---- hardening tests (owner: hardening) ----
+add_subdirectory(${PROJECT_SOURCE_DIR}/tests/hardening ${CMAKE_BINARY_DIR}/tests/hardening)
+add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fuzz ${CMAKE_BINARY_DIR}/tests/fuzz)
+# ---- end of hardening tests ----
