@@ -165,7 +165,8 @@ FormationSpec readFormation(const Value& section, int count, ControllerType type
     if (value->isWord("rigid")) {
       spec.formation.neighbors = rigidNeighbors(spec.formation.offsets);
     } else if (value->isWord("none")) {
-      spec.formation.neighbors.clear();
+      // One empty J_i per robot: the runner indexes J_i for every robot.
+      spec.formation.neighbors.assign(static_cast<std::size_t>(count), {});
     } else if (value->isWord("shape")) {
       if (spec.shape == "offsets") value->fail("shape offsets has no default neighbours: use rigid, none or lists");
     } else {

@@ -196,3 +196,13 @@ TEST(Runner, UnusableOutputDirectoryFailsBeforeTheRun) {
   options.quiet = true;
   EXPECT_THROW(runScenario(spec, options), std::runtime_error);
 }
+
+TEST(Runner, FormationWithoutNeighboursRuns) {
+  // `neighbors: none`: every J_i empty; each robot is pulled to its place by the leader alone.
+  const ScenarioSpec spec = loadScenarioString(kDiamond, "diamond.yaml",
+                                               LoadOptions{{"formation.neighbors=none", "sim.duration=5"}, {}});
+  ASSERT_EQ(spec.formation.formation.neighbors.size(), 6u);
+  const fs::path dir = freshDir("no_neighbours");
+  EXPECT_EQ(run(spec, dir), kExitOk);
+  EXPECT_TRUE(metricsOf(dir)["complete"].get<bool>());
+}
