@@ -36,11 +36,10 @@ install(TARGETS formsim_scenario formsim_runner EXPORT formsimTargets
 install(TARGETS formsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The public headers of the two libraries. scenario_yaml.hpp, scenario_sections.hpp and
 # scenario_overrides.hpp are the loader's internals (they include yaml-cpp) and stay private.
-install(FILES
-  scenario_error.hpp scenario_loader.hpp scenario_spec.hpp
-  simulation.hpp run_metrics.hpp run_command.hpp run_spec_json.hpp reproduce_command.hpp
-  csv_writer.hpp atomic_file.hpp frame_recorder.hpp
-  DESTINATION include/formsim/tools)
+# Every header of tools/ but the loader's YAML internals and the plot library's (not installed).
+file(GLOB formsim_tools_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
+list(FILTER formsim_tools_headers EXCLUDE REGEX "/(scenario_yaml|scenario_sections|scenario_overrides|plot_[a-z_]+)\\.hpp$")
+install(FILES ${formsim_tools_headers} DESTINATION include/formsim/tools)
 # ---- end of install ----------------------------------------------------------------------
 
 # `formsim plot`: gnuplot plots of a finished run folder (tools/plot_command.hpp).
