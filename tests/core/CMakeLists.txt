@@ -6,6 +6,7 @@ add_executable(formsim_core_tests
   test_leader_pacing.cpp
   test_leader_path.cpp
   test_metrics.cpp
+  test_path_planner.cpp
   test_potential_controller.cpp
   test_rng.cpp
   test_robot_model.cpp
