@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "tools/plot_command.hpp"
+#include "tools/plot_gnuplot.hpp"
 #include "tools/reproduce_command.hpp"
 #include "tools/run_command.hpp"
 #include "tools/scenario_loader.hpp"
@@ -141,6 +142,11 @@ int main(int argc, char** argv) {
     options.out_dir = out_dir;
     options.quiet = quiet;
     try {
+      // --plots needs gnuplot: say so before the run, not after it.
+      if (spec.output.plots && formsim::findGnuplot(formsim::PlotOptions{}.gnuplot).empty()) {
+        std::fprintf(stderr, "formsim: --plots / output.plots needs the gnuplot program (Debian package gnuplot-nox); nothing was run\n");
+        return kExitBadInput;
+      }
       const int code = formsim::runScenario(spec, options);
       if (spec.output.plots && (code == formsim::kExitOk || code == formsim::kExitExpectationFailed)) {
         formsim::PlotOptions po;
