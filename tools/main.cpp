@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "tools/bench_command.hpp"
 #include "tools/plot_command.hpp"
 #include "tools/plot_gnuplot.hpp"
 #include "tools/reproduce_command.hpp"
@@ -70,6 +71,9 @@ int main(int argc, char** argv) {
   run->add_option("--size", size, "frame size WIDTHxHEIGHT in pixels, even numbers, e.g. 1280x720");
   bool plots = false;
   run->add_flag("--plots", plots, "make DIR/plots/*.png at the end (gnuplot), as formsim plot DIR");
+  std::optional<int> threads;
+  run->add_option("--threads", threads, "threads for sensing, control and metrics (1..64; outputs do not depend on it)")
+      ->check(CLI::Range(1, 64));
 
   std::string plot_dir;
   formsim::PlotOptions plot_options;
@@ -90,6 +94,21 @@ int main(int argc, char** argv) {
   reproduce->add_option("--jobs", repro.jobs, "runs at once (1..64)")->check(CLI::Range(1, 64))->capture_default_str();
   reproduce->add_flag("--quiet", repro.quiet, "no progress on stderr");
 
+  // ---- bench (owner: performance, issue 6) ----
+  formsim::BenchOptions bench_opts;
+  CLI::App* bench = app.add_subcommand("bench", "time the full pipeline against the bare Box2D floor (docs/performance.md)");
+  bench->add_option("--robots", bench_opts.robots, "robot counts, comma-separated (1..100000)")->delimiter(',')->capture_default_str();
+  bench->add_option("--threads", bench_opts.threads, "thread counts, comma-separated (1..64)")->delimiter(',')->capture_default_str();
+  bench->add_option("--steps", bench_opts.steps, "timed steps per repeat")->check(CLI::PositiveNumber)->capture_default_str();
+  bench->add_option("--warmup", bench_opts.warmup, "untimed steps before timing")->check(CLI::NonNegativeNumber)->capture_default_str();
+  bench->add_option("--repeats", bench_opts.repeats, "repeats per configuration (median reported)")->check(CLI::PositiveNumber)->capture_default_str();
+  bench->add_option("--render-frames", bench_opts.render_frames, "frames of the render benchmark")->check(CLI::PositiveNumber)->capture_default_str();
+  bench->add_option("--json", bench_opts.json_path, "also write the results to FILE as JSON");
+  bool bench_no_render = false, bench_no_memory = false;
+  bench->add_flag("--no-render", bench_no_render, "skip the render benchmark");
+  bench->add_flag("--no-memory", bench_no_memory, "skip the peak-memory child processes");
+  // ---- end of bench ----
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -98,6 +117,16 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*bench) {  // bench (owner: performance)
+      bench_opts.render = !bench_no_render;
+      bench_opts.memory = !bench_no_memory;
+      try {
+        return formsim::runBench(bench_opts);
+      } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "formsim: %s\n", e.what());
+        return kExitBadInput;
+      }
+    }
     if (*plot) return formsim::plotRun(plot_dir, plot_options);
     if (*reproduce) {
       try {
@@ -125,6 +154,7 @@ int main(int argc, char** argv) {
     if (follow) args.overrides.push_back("output.follow=true");
     if (rays) args.overrides.push_back("output.rays=true");
     if (plots) args.overrides.push_back("output.plots=true");
+    if (threads) args.overrides.push_back("sim.threads=" + std::to_string(*threads));
     if (fps) args.overrides.push_back("output.fps=" + std::to_string(*fps));
     if (speedup) args.overrides.push_back("output.speedup=" + std::to_string(*speedup));
     if (!size.empty()) {

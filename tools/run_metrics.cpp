@@ -19,40 +19,72 @@ MetricsSample RunMetrics::sample(const Simulation& sim) {
   MetricsSample s;
   s.t = sim.time();
   const auto p_WH = sim.handlePositions();
-  if (spec_.controller.type == ControllerType::Potential) {
-    s.formation_error = formationError(p_WH, sim.leader().p_WVL, sim.offsetsW());
-  } else {
-    s.formation_error = edgeDistanceError(p_WH, spec_.formation.edges);
-  }
-  s.shape_error = shapeError(p_WH, sim.offsetsW());
-
   const auto snap = sim.snapshot();
-  if (spec_.controller.type == ControllerType::Potential) {
+  if (sim.hasGroups()) {
+    // Each robot against its own leader's place (place_W = q_VL,g + o_i).
+    double sum = 0;
+    relative_.resize(snap.size());
     for (std::size_t i = 0; i < snap.size(); ++i) {
-      const double e = (snap[i].handle.p_WH - snap[i].place_W).norm();
-      if (e > max_robot_error_) {
-        max_robot_error_ = e;
-        max_robot_error_robot_ = static_cast<int>(i);
-        max_robot_error_time_ = s.t;
-      }
+      sum += (snap[i].handle.p_WH - snap[i].place_W).squaredNorm();
+      relative_[i] = snap[i].handle.p_WH - sim.leaderOf(sim.groupOf(static_cast<int>(i))).p_WVL;
     }
+    s.formation_error = snap.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(snap.size()));
+    s.shape_error = shapeError(relative_, sim.offsetsW());
+  } else {
+    if (spec_.controller.type == ControllerType::Potential) {
+      s.formation_error = formationError(p_WH, sim.leader().p_WVL, sim.offsetsW());
+    } else {
+      s.formation_error = edgeDistanceError(p_WH, spec_.formation.edges);
+    }
+    s.shape_error = shapeError(p_WH, sim.offsetsW());
   }
+
+  const bool potential = spec_.controller.type == ControllerType::Potential;
   const double radius = spec_.robot.params.radius;
   const double range = spec_.robot.sensor.range;
   const PhysicsWorld& world = sim.world();
-  for (int i = 0; i < spec_.count; ++i) {
-    const Vec2& p_i = snap[static_cast<std::size_t>(i)].state.p_WA;
-    world.robotsNear(p_i, horizon_, ids_);
-    for (int j : ids_) {
-      if (j <= i) continue;  // each pair once
-      const double d = (snap[static_cast<std::size_t>(j)].state.p_WA - p_i).norm();
-      if (d <= horizon_ && (!s.min_robot_distance || d < *s.min_robot_distance)) s.min_robot_distance = d;
+  chunks_.resize(static_cast<std::size_t>(sim.threadCount()));
+  sim.forEachChunk([&](int c, int begin, int end) {
+    ChunkResult& r = chunks_[static_cast<std::size_t>(c)];
+    r.min_robot_distance.reset();
+    r.min_obstacle_clearance.reset();
+    r.max_robot_error = 0;
+    r.max_robot_error_robot = -1;
+    for (int i = begin; i < end; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (potential) {
+        const double e = (snap[k].handle.p_WH - snap[k].place_W).norm();
+        if (e > r.max_robot_error) {
+          r.max_robot_error = e;
+          r.max_robot_error_robot = i;
+        }
+      }
+      const Vec2& p_i = snap[k].state.p_WA;
+      world.robotsNear(p_i, horizon_, r.ids);
+      for (int j : r.ids) {
+        if (j <= i) continue;  // each pair once
+        const double d = (snap[static_cast<std::size_t>(j)].state.p_WA - p_i).norm();
+        if (d <= horizon_ && (!r.min_robot_distance || d < *r.min_robot_distance)) r.min_robot_distance = d;
+      }
+      world.obstaclesNear(p_i, range, r.ids);
+      for (int m : r.ids) {
+        const double cl = signedDistance(spec_.obstacles[static_cast<std::size_t>(m)], p_i) - radius;
+        if (!r.min_obstacle_clearance || cl < *r.min_obstacle_clearance) r.min_obstacle_clearance = cl;
+      }
     }
-    world.obstaclesNear(p_i, range, ids_);
-    for (int m : ids_) {
-      const double c = signedDistance(spec_.obstacles[static_cast<std::size_t>(m)], p_i) - radius;
-      if (!s.min_obstacle_clearance || c < *s.min_obstacle_clearance) s.min_obstacle_clearance = c;
+  });
+  // Combined in chunk order with the serial loop's strict comparisons: the first robot (by
+  // index) with the largest error wins, as it would in one pass.
+  for (const ChunkResult& r : chunks_) {
+    if (r.max_robot_error_robot >= 0 && r.max_robot_error > max_robot_error_) {
+      max_robot_error_ = r.max_robot_error;
+      max_robot_error_robot_ = r.max_robot_error_robot;
+      max_robot_error_time_ = s.t;
     }
+    if (r.min_robot_distance && (!s.min_robot_distance || *r.min_robot_distance < *s.min_robot_distance))
+      s.min_robot_distance = r.min_robot_distance;
+    if (r.min_obstacle_clearance && (!s.min_obstacle_clearance || *r.min_obstacle_clearance < *s.min_obstacle_clearance))
+      s.min_obstacle_clearance = r.min_obstacle_clearance;
   }
 
   ++samples_;
@@ -141,7 +173,8 @@ json RunMetrics::toJson(const Simulation& sim, double wall_seconds, const std::s
   const auto snap = sim.snapshot();
   const Vec2 p_WVL = sim.leader().p_WVL;
   json offsets = json::array();
-  for (const RobotSnapshot& r : snap) offsets.push_back(vec(r.handle.p_WH - p_WVL));
+  for (std::size_t i = 0; i < snap.size(); ++i)  // from each robot's own leader
+    offsets.push_back(vec(snap[i].handle.p_WH - sim.leaderOf(sim.groupOf(static_cast<int>(i))).p_WVL));
   j["final_offsets"] = offsets;
   j["final_leader"] = vec(p_WVL);
 

@@ -13,6 +13,12 @@
 //    negative when a chassis overlaps an obstacle;
 //  - max_robot_error: the largest distance of any one robot from its place q_VL + o_i [m]
 //    (potential controller): the robot that fell behind the most, and when.
+// With groups (several leaders) the formation error is the RMS over robots of ‖h_i − place_i‖
+// (the same definition, each robot against its own leader) and the shape error is taken on
+// h_i − q_VL,g(i), the handle points relative to their own leaders.
+// sample() runs its per-robot searches on the simulation's threads (Simulation::forEachChunk):
+// each chunk keeps its own minima, combined in chunk order, so results do not depend on the
+// thread count.
 
 #include <cstdint>
 #include <optional>
@@ -51,7 +57,14 @@ class RunMetrics {
  private:
   const ScenarioSpec& spec_;
   double horizon_;
-  std::vector<int> ids_;
+  struct ChunkResult {  ///< per chunk of robots: its minima and its scratch
+    std::optional<double> min_robot_distance, min_obstacle_clearance;
+    double max_robot_error = 0;
+    int max_robot_error_robot = -1;
+    std::vector<int> ids;
+  };
+  std::vector<ChunkResult> chunks_;
+  std::vector<Vec2> relative_;  ///< groups: h_i − q_VL,g(i)
   std::vector<ContactEvent> events_;
   std::int64_t robot_robot_ = 0, robot_obstacle_ = 0;
   std::int64_t samples_ = 0;

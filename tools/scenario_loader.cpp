@@ -24,7 +24,7 @@ Value absent(const Source& source, const std::string& path, const YAML::Mark& ma
 }
 
 SimSpec readSim(const Value& section) {
-  MapReader map = section.map({"dt", "duration", "velocity_iterations", "position_iterations"});
+  MapReader map = section.map({"dt", "duration", "velocity_iterations", "position_iterations", "threads"});
   SimSpec sim;
   sim.dt = map.number("dt", sim.dt, Range{0.0, 1.0, true, false, false});
   sim.duration = map.number("duration", sim.duration, Range::positive());
@@ -36,6 +36,8 @@ SimSpec readSim(const Value& section) {
   // Box2D's solver iterations: >= 1; beyond 1000 a step costs seconds for no gain.
   sim.velocity_iterations = static_cast<int>(map.integer("velocity_iterations", sim.velocity_iterations, 1, 1000));
   sim.position_iterations = static_cast<int>(map.integer("position_iterations", sim.position_iterations, 1, 1000));
+  // Threads of the sense/control/metrics phases; outputs do not depend on it.
+  sim.threads = static_cast<int>(map.integer("threads", sim.threads, 1, 64));
   return sim;
 }
 

@@ -26,6 +26,9 @@ struct SimSpec {
   double duration = 60.0;         ///< simulated time [s], > 0
   int velocity_iterations = 8;    ///< Box2D solver iterations, >= 1
   int position_iterations = 3;    ///< >= 1
+  /// Threads that sense, control and measure the robots [-], 1..64. Outputs are byte-identical
+  /// for every value (each thread owns a fixed contiguous block of robots; docs/performance.md).
+  int threads = 1;
 };
 
 /// Where robots start: the loader fills `states` in both cases.
@@ -93,6 +96,12 @@ struct ScenarioSpec {
   ControllerSpec controller;
   LeaderPath leader;
   LeaderPacing pacing;               ///< leader.pacing (potential controller only)
+  /// Several formations, each around its own virtual leader (built in code by `formsim bench`;
+  /// not part of the file format). Empty: one group, every robot follows `leader`. Otherwise
+  /// robot i (potential controller only, no pacing) follows group_leaders[robot_group[i]]: its
+  /// offset formation.formation.offsets[i] is from that leader, its neighbours are in its group.
+  std::vector<int> robot_group;
+  std::vector<LeaderPath> group_leaders;
   std::vector<Obstacle> obstacles;
   OutputSpec output;
   std::vector<Expectation> expect;

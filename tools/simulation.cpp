@@ -1,7 +1,10 @@
 #include "tools/simulation.hpp"
 
 #include <cassert>
+#include <chrono>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "core/leader_pacing.hpp"
 #include "core/metrics.hpp"
@@ -24,12 +27,40 @@ std::vector<RobotBodyDef> robotDefs(const ScenarioSpec& spec) {
   return defs;
 }
 
+void checkGroups(const ScenarioSpec& spec) {
+  if (spec.robot_group.empty()) {
+    if (!spec.group_leaders.empty()) throw std::invalid_argument("Simulation: group_leaders given without robot_group");
+    return;
+  }
+  if (spec.robot_group.size() != static_cast<std::size_t>(spec.count))
+    throw std::invalid_argument("Simulation: robot_group needs one entry per robot");
+  if (spec.controller.type != ControllerType::Potential)
+    throw std::invalid_argument("Simulation: groups need the potential controller");
+  if (spec.pacing.enabled) throw std::invalid_argument("Simulation: groups do not support leader pacing");
+  const auto groups = static_cast<int>(spec.group_leaders.size());
+  for (std::size_t i = 0; i < spec.robot_group.size(); ++i) {
+    const int g = spec.robot_group[i];
+    if (g < 0 || g >= groups)
+      throw std::invalid_argument("Simulation: robot " + std::to_string(i) + " has group " + std::to_string(g) +
+                                  " but there are " + std::to_string(groups) + " group leaders");
+  }
+}
+
+double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
 }  // namespace
 
 Simulation::Simulation(const ScenarioSpec& spec)
     : spec_(spec), world_(physicsConfig(spec), spec.obstacles, robotDefs(spec)) {
   const auto n = static_cast<std::size_t>(spec.count);
   assert(spec.start.states.size() == n);
+  checkGroups(spec);
+  pool_ = std::make_unique<WorkerPool>(spec.sim.threads);
+  scratch_.resize(static_cast<std::size_t>(pool_->size()));
+  leaders_.resize(spec.robot_group.empty() ? 1 : spec.group_leaders.size());
+  group_ = spec.robot_group.empty() ? std::vector<int>(n, 0) : spec.robot_group;
   total_steps_ = static_cast<std::int64_t>(std::llround(spec.sim.duration / spec.sim.dt));
   params_.reserve(n);
   for (int i = 0; i < spec.count; ++i) params_.push_back(world_.effectiveParams(i));
@@ -65,34 +96,32 @@ Simulation::Simulation(const ScenarioSpec& spec)
   inputs_.resize(n);
 }
 
+void Simulation::forEachChunk(const std::function<void(int, int, int)>& f) const {
+  const int n = spec_.count;
+  const int chunks = pool_->size();
+  pool_->run([&](int c) { f(c, WorkerPool::chunkBegin(n, chunks, c), WorkerPool::chunkBegin(n, chunks, c + 1)); });
+}
+
 void Simulation::senseAndControl() {
   if (sensed_step_ == step_) return;
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = timing_ ? Clock::now() : Clock::time_point{};
   const double t = time();
-  const int n = spec_.count;
   if (spec_.pacing.enabled) {
     // A paced leader integrates its own arc length (advance() moves it by v f(e) dt); its
     // velocity here is the one it moves with during this step.
-    leader_ = t < spec_.leader.start_time ? sampleAtArcLength(spec_.leader, 0.0, 0.0)
-                                          : sampleAtArcLength(spec_.leader, leader_s_, spec_.leader.speed);
+    leaders_[0] = t < spec_.leader.start_time ? sampleAtArcLength(spec_.leader, 0.0, 0.0)
+                                              : sampleAtArcLength(spec_.leader, leader_s_, spec_.leader.speed);
+  } else if (spec_.robot_group.empty()) {
+    leaders_[0] = sampleLeader(spec_.leader, t);
   } else {
-    leader_ = sampleLeader(spec_.leader, t);
+    for (std::size_t g = 0; g < leaders_.size(); ++g) leaders_[g] = sampleLeader(spec_.group_leaders[g], t);
   }
-  const double frame_angle = spec_.formation.frame == OffsetFrame::Leader ? leader_.heading : 0.0;
-  const auto& offsets = spec_.formation.formation.offsets;
 
   // Phase 1: sense. Every robot is read before any command exists.
-  for (int i = 0; i < n; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    RobotSnapshot& snap = snapshot_[k];
-    snap.state = world_.robotState(i);
-    snap.handle = handleState(snap.state, params_[k].handle_length);
-    p_WH_[k] = snap.handle.p_WH;
-    v_WH_[k] = snap.handle.v_WH;
-    offset_W_[k] = frame_angle == 0.0 ? offsets[k] : rotate(offsets[k], frame_angle);
-    snap.place_W = leader_.p_WVL + offset_W_[k];
-    world_.sense(i, static_cast<std::uint64_t>(step_), sensed_[k]);
-    snap.sensed = static_cast<int>(sensed_[k].size());
-  }
+  forEachChunk([this](int, int begin, int end) {
+    for (int i = begin; i < end; ++i) senseRobot(i);
+  });
 
   // Leader pacing reads the same snapshot: the group's lag now sets the leader's pace for
   // this step, and the leader velocity the controllers see is the paced one.
@@ -100,19 +129,46 @@ void Simulation::senseAndControl() {
     places_.resize(p_WH_.size());
     for (std::size_t k = 0; k < places_.size(); ++k) places_[k] = snapshot_[k].place_W;
     pacing_factor_ = formsim::pacingFactor(spec_.pacing, groupLag(p_WH_, places_));
-    leader_.v_WVL *= pacing_factor_;
+    leaders_[0].v_WVL *= pacing_factor_;
   }
+  const Clock::time_point t1 = timing_ ? Clock::now() : Clock::time_point{};
 
   // Phase 2: control, a const function of the snapshot for each robot.
-  std::vector<Vec2> points, nearby;
-  std::vector<int> ids;
-  for (int i = 0; i < n; ++i) controlRobot(i, points, nearby, ids);
+  forEachChunk([this](int c, int begin, int end) {
+    Scratch& scratch = scratch_[static_cast<std::size_t>(c)];
+    for (int i = begin; i < end; ++i) controlRobot(i, scratch);
+  });
 
   sensed_step_ = step_;
+  if (timing_) {
+    const Clock::time_point t2 = Clock::now();
+    timing_->sense += seconds(t0, t1);
+    timing_->control += seconds(t1, t2);
+  }
 }
 
-void Simulation::controlRobot(int i, std::vector<Vec2>& points, std::vector<Vec2>& nearby, std::vector<int>& ids) {
+void Simulation::senseRobot(int i) {
   const auto k = static_cast<std::size_t>(i);
+  const LeaderSample& leader = leaders_[static_cast<std::size_t>(group_[k])];
+  const double frame_angle = spec_.formation.frame == OffsetFrame::Leader ? leader.heading : 0.0;
+  const Vec2& offset = spec_.formation.formation.offsets[k];
+  RobotSnapshot& snap = snapshot_[k];
+  snap.state = world_.robotState(i);
+  snap.handle = handleState(snap.state, params_[k].handle_length);
+  p_WH_[k] = snap.handle.p_WH;
+  v_WH_[k] = snap.handle.v_WH;
+  offset_W_[k] = frame_angle == 0.0 ? offset : rotate(offset, frame_angle);
+  snap.place_W = leader.p_WVL + offset_W_[k];
+  world_.sense(i, static_cast<std::uint64_t>(step_), sensed_[k]);
+  snap.sensed = static_cast<int>(sensed_[k].size());
+}
+
+void Simulation::controlRobot(int i, Scratch& scratch) {
+  std::vector<Vec2>& points = scratch.points;
+  std::vector<Vec2>& nearby = scratch.nearby;
+  std::vector<int>& ids = scratch.ids;
+  const auto k = static_cast<std::size_t>(i);
+  const LeaderSample& leader = leaders_[static_cast<std::size_t>(group_[k])];
   RobotSnapshot& snap = snapshot_[k];
   const auto begin = static_cast<std::size_t>(nbr_begin_[k]);
   const auto end = static_cast<std::size_t>(nbr_begin_[k + 1]);
@@ -145,9 +201,9 @@ void Simulation::controlRobot(int i, std::vector<Vec2>& points, std::vector<Vec2
     PotentialObservation obs;
     obs.p_WH = snap.handle.p_WH;
     obs.v_WH = snap.handle.v_WH;
-    obs.p_WVL = leader_.p_WVL;
-    obs.v_WVL = leader_.v_WVL;
-    obs.a_WVL = leader_.a_WVL;
+    obs.p_WVL = leader.p_WVL;
+    obs.v_WVL = leader.v_WVL;
+    obs.a_WVL = leader.a_WVL;
     obs.offset_W = offset_W_[k];
     obs.neighbor_p_WH = std::span<const Vec2>(points.data(), m);
     obs.neighbor_offset_W = std::span<const Vec2>(points.data() + m, m);
@@ -172,8 +228,14 @@ void Simulation::controlRobot(int i, std::vector<Vec2>& points, std::vector<Vec2
 void Simulation::advance() {
   assert(!finished());
   senseAndControl();
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = timing_ ? Clock::now() : Clock::time_point{};
   world_.applyInputs(inputs_);     // phase 3 (motor limits are the robot's: physics clamps)
   world_.step(spec_.sim.dt);       // phases 4–5
+  if (timing_) {
+    timing_->physics += seconds(t0, Clock::now());
+    ++timing_->steps;
+  }
   if (spec_.pacing.enabled && time() >= spec_.leader.start_time) {
     leader_s_ += spec_.leader.speed * pacing_factor_ * spec_.sim.dt;
   }

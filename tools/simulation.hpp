@@ -10,8 +10,18 @@
 //   4. step     Box2D steps, then the wheels' lateral constraint is enforced (physics/);
 //   5. drain    contacts that began in the step are collected; callbacks only recorded them.
 // The snapshot of step k (time t_k = k·dt) stays readable after the step for recording.
+//
+// Phases 1 and 2 (and RunMetrics' sampling, through forEachChunk) run on spec.sim.threads
+// threads, each over a fixed contiguous block of robots and writing only those robots'
+// outputs; everything order-dependent (leader pacing, Box2D) stays on the calling thread.
+// So the results are byte-identical for any thread count (tests/perf).
+//
+// Groups (ScenarioSpec::robot_group): several formations, each with its own virtual leader;
+// a robot's offset and place are from its group's leader. Without groups there is one.
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -20,6 +30,7 @@
 #include "core/graph_controller.hpp"
 #include "physics/physics_world.hpp"
 #include "tools/scenario_spec.hpp"
+#include "tools/worker_pool.hpp"
 
 namespace formsim {
 
@@ -33,8 +44,19 @@ struct RobotSnapshot {
   int sensed = 0;                 ///< number of obstacles sensed
 };
 
+/// Wall time spent in each phase, accumulated over the steps since it was attached [s].
+/// Filled only when attached with Simulation::setTiming (no clock is read otherwise).
+struct StepTiming {
+  double sense = 0;    ///< phase 1 (and the leader update, pacing)
+  double control = 0;  ///< phase 2
+  double physics = 0;  ///< phases 3–5: applyInputs, Box2D step, wheel constraint, contacts
+  std::int64_t steps = 0;  ///< advance() calls timed
+};
+
 class Simulation {
  public:
+  /// Throws std::invalid_argument for inconsistent groups (sizes, indices, pacing or the
+  /// graph controller with groups) or threads outside 1..64.
   explicit Simulation(const ScenarioSpec& spec);
 
   /// Phases 1–2 (sense, control) for the current time: fills snapshot(). Idempotent for a
@@ -51,7 +73,21 @@ class Simulation {
   bool finished() const { return step_ >= total_steps_; }
 
   std::span<const RobotSnapshot> snapshot() const { return snapshot_; }
-  const LeaderSample& leader() const { return leader_; }
+  /// The virtual leader (of group 0 when there are groups).
+  const LeaderSample& leader() const { return leaders_[0]; }
+  int groupCount() const { return static_cast<int>(leaders_.size()); }
+  /// Robot i's group (0 without groups) and its group's leader at the current step.
+  int groupOf(int i) const { return group_[static_cast<std::size_t>(i)]; }
+  const LeaderSample& leaderOf(int group) const { return leaders_[static_cast<std::size_t>(group)]; }
+  bool hasGroups() const { return !spec_.robot_group.empty(); }
+
+  /// Attach (or detach with nullptr) a phase timer; the caller owns it.
+  void setTiming(StepTiming* timing) { timing_ = timing; }
+  int threadCount() const { return pool_->size(); }
+  /// f(chunk, begin, end) for every chunk of the robots [0, count) on the simulation's threads
+  /// (chunk c is always the same block, on the same thread): for per-robot work such as metrics
+  /// that writes only per-chunk or per-robot results. Not re-entrant.
+  void forEachChunk(const std::function<void(int chunk, int begin, int end)>& f) const;
   /// The pacing factor f(e) in [0, 1] the leader moves with from this step (1 without pacing).
   double pacingFactor() const { return pacing_factor_; }
   /// World-frame offsets o_i at the current step (rotated with the leader for OffsetFrame::Leader).
@@ -65,8 +101,12 @@ class Simulation {
   const PotentialTerms& potentialTerms(int i) const { return potential_terms_[static_cast<std::size_t>(i)]; }
 
  private:
-  void controlRobot(int i, std::vector<Vec2>& scratch_points, std::vector<Vec2>& scratch_nearby,
-                    std::vector<int>& scratch_ids);
+  struct Scratch {  ///< per chunk, so the hot path does not allocate once warmed up
+    std::vector<Vec2> points, nearby;
+    std::vector<int> ids;
+  };
+  void senseRobot(int i);
+  void controlRobot(int i, Scratch& scratch);
 
   const ScenarioSpec& spec_;
   PhysicsWorld world_;
@@ -79,7 +119,11 @@ class Simulation {
   std::vector<int> nbr_begin_, nbr_;
   std::vector<double> nbr_distance_;  ///< graph controller: d_ij per entry
 
-  LeaderSample leader_;
+  std::vector<LeaderSample> leaders_;  ///< one per group (one without groups)
+  std::vector<int> group_;             ///< robot -> group
+  std::unique_ptr<WorkerPool> pool_;
+  std::vector<Scratch> scratch_;       ///< one per chunk
+  StepTiming* timing_ = nullptr;
   double leader_s_ = 0.0;       ///< arc length travelled by a paced leader [m]
   double pacing_factor_ = 1.0;  ///< f(e) of core/leader_pacing.hpp at the current step
   std::vector<RobotSnapshot> snapshot_;

@@ -39,3 +39,7 @@ add_test(NAME thesis.reproduce_report
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/hardening ${CMAKE_BINARY_DIR}/tests/hardening)
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fuzz ${CMAKE_BINARY_DIR}/tests/fuzz)
 # ---- end of hardening tests ----
+
+# ---- thread-count determinism (owner: performance, issue 6) ----
+add_subdirectory(${PROJECT_SOURCE_DIR}/tests/perf ${CMAKE_BINARY_DIR}/tests/perf)
+# ---- end of thread-count determinism ----

@@ -1,0 +1,115 @@
+// The same scenario run with 1, 2 and 3 threads writes byte-identical trajectory.csv,
+// leader.csv, series.csv and metrics.json (except its wall_seconds): the parallel sense,
+// control and metrics phases must not change a single bit (tools/simulation.hpp).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "tools/bench_workload.hpp"
+#include "tools/run_command.hpp"
+#include "tools/scenario_loader.hpp"
+
+namespace formsim {
+namespace {
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct RunFiles {
+  std::string trajectory, leader, series;
+  nlohmann::json metrics;
+};
+
+RunFiles run(ScenarioSpec spec, int threads, const std::string& name) {
+  spec.sim.threads = threads;
+  const std::string dir = (std::filesystem::path(::testing::TempDir()) / ("formsim_perf_" + name + "_" + std::to_string(threads))).string();
+  std::filesystem::remove_all(dir);
+  RunOptions options;
+  options.out_dir = dir;
+  options.quiet = true;
+  EXPECT_EQ(runScenario(spec, options), kExitOk);
+  RunFiles f{readFile(dir + "/trajectory.csv"), readFile(dir + "/leader.csv"), readFile(dir + "/series.csv"),
+             nlohmann::json::parse(readFile(dir + "/metrics.json"))};
+  f.metrics.erase("wall_seconds");
+  std::filesystem::remove_all(dir);
+  return f;
+}
+
+void expectSameForThreadCounts(const ScenarioSpec& spec, const std::string& name, RunFiles* first_out = nullptr) {
+  const RunFiles one = run(spec, 1, name);
+  ASSERT_FALSE(one.trajectory.empty());
+  for (int threads : {2, 3}) {
+    const RunFiles other = run(spec, threads, name);
+    EXPECT_TRUE(other.trajectory == one.trajectory) << threads << " threads: trajectory.csv differs";
+    EXPECT_TRUE(other.leader == one.leader) << threads << " threads: leader.csv differs";
+    EXPECT_TRUE(other.series == one.series) << threads << " threads: series.csv differs";
+    EXPECT_EQ(other.metrics.dump(), one.metrics.dump()) << threads << " threads: metrics.json differs";
+  }
+  if (first_out) *first_out = one;
+}
+
+TEST(ThreadDeterminism, GroupsWithObstaclesNoiseAndContacts) {
+  // Four formations of 12 (one of 4) on a 2×2 grid of small cells, every leader heading for
+  // the field's centre where a box stands: the groups meet (robot–robot contacts) and
+  // touch the box (robot–obstacle contacts) while sensing the random obstacles with noise.
+  BenchWorkloadDef def;
+  def.robots = 40;
+  def.cell = 12.0;
+  def.duration = 14.0;
+  def.leader_speed = 0.8;
+  def.seed = 3;
+  ScenarioSpec spec = benchScenario(def);
+  const Vec2 centre(def.cell, def.cell);
+  for (LeaderPath& path : spec.group_leaders) {
+    const Vec2 start = path.waypoints.front();
+    path.waypoints = {start, centre + 0.3 * (start - centre)};
+    path.speed = def.leader_speed;
+  }
+  Obstacle box;
+  box.shape = BoxObstacle{centre, Vec2(1.0, 1.0), 0.3};
+  spec.obstacles.push_back(box);
+  spec.output.trajectory_every = 3;
+  ASSERT_GT(spec.robot.sensor.noise_stddev, 0.0);
+
+  RunFiles one;
+  expectSameForThreadCounts(spec, "groups", &one);
+  // The scenario exercises what could go wrong in parallel: contacts of both kinds, and
+  // obstacles within range of some robot.
+  EXPECT_GT(one.metrics["collisions"]["robot_robot"].get<int>(), 0);
+  EXPECT_GT(one.metrics["collisions"]["robot_obstacle"].get<int>(), 0);
+  EXPECT_FALSE(one.metrics["min_obstacle_clearance"].is_null());
+}
+
+TEST(ThreadDeterminism, SingleGroupScenarioFile) {
+  // The loader's scenario with every key (obstacles, noise, robot avoidance, a leader
+  // through a passage): one group, the classic path.
+  LoadOptions options;
+  options.overrides = {"sim.duration=30", "output.frames=false", "output.video=false"};
+  const ScenarioSpec spec = loadScenarioFile(std::string(FORMSIM_TEST_DATA_DIR) + "/scenarios_good/full.yaml", options);
+  ASSERT_GT(spec.robot.sensor.noise_stddev, 0.0);
+  expectSameForThreadCounts(spec, "full");
+}
+
+TEST(ThreadDeterminism, ThreadsKeyIsLoaded) {
+  LoadOptions options;
+  options.overrides = {"sim.threads=3", "sim.duration=1", "output.frames=false"};
+  const ScenarioSpec spec = loadScenarioFile(std::string(FORMSIM_TEST_DATA_DIR) + "/scenarios_good/full.yaml", options);
+  EXPECT_EQ(spec.sim.threads, 3);
+  options.overrides = {"sim.threads=0"};
+  EXPECT_ANY_THROW(loadScenarioFile(std::string(FORMSIM_TEST_DATA_DIR) + "/scenarios_good/full.yaml", options));
+  options.overrides = {"sim.threads=65"};
+  EXPECT_ANY_THROW(loadScenarioFile(std::string(FORMSIM_TEST_DATA_DIR) + "/scenarios_good/full.yaml", options));
+}
+
+}  // namespace
+}  // namespace formsim
