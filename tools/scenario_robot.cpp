@@ -1,10 +1,37 @@
 // `robot:` — the body every robot gets (docs/scenario-format.md, "robot").
 
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 #include "tools/scenario_sections.hpp"
 
 namespace formsim::scenario_yaml {
+
+namespace {
+
+/// Box2D holds a body's density, mass and inertia in float and asserts (aborting the run)
+/// when the inertia is not positive or a polygon's area is below b2_epsilon; a density that
+/// underflows to 0 silently turns the body into a 1 kg one. Fails at `robot` when the
+/// chassis and mass give values float cannot hold (e.g. mass: 1e300, or a 1e-25 m box).
+void requireBox2dRepresentable(const MapReader& map, const RobotBodyDef& robot) {
+  const bool box = robot.chassis == ChassisShape::Box;
+  const double area = box ? robot.box_size.x() * robot.box_size.y()
+                          : std::numbers::pi * robot.params.radius * robot.params.radius;
+  // As physics/physics_world.cpp and Box2D's ComputeMass compute them, in float.
+  const auto density = static_cast<float>(robot.params.mass / area);
+  const auto area_f = static_cast<float>(area);
+  const float mass_f = density * area_f;
+  const float inertia_f = static_cast<float>(robot.params.inertia);
+  const bool ok = std::isnormal(density) && std::isnormal(mass_f) && std::isnormal(inertia_f) &&
+                  (!box || area_f > std::numeric_limits<float>::epsilon());
+  if (!ok)
+    map.self().fail("mass " + numberText(robot.params.mass) + " kg on a chassis of area " + numberText(area) +
+                    " m² gives a density, mass or inertia outside the physics engine's single-precision range"
+                    " (and a box needs an area above 1.2e-7 m²)");
+}
+
+}  // namespace
 
 double chassisBoundingRadius(const RobotBodyDef& robot) {
   if (robot.chassis == ChassisShape::Box) return 0.5 * robot.box_size.norm();
@@ -36,6 +63,8 @@ RobotBodyDef readRobot(const Value& section) {
     // spec consistent for anyone reading params.)
     robot.params.inertia = 0.5 * robot.params.mass * robot.params.radius * robot.params.radius;
   }
+
+  requireBox2dRepresentable(map, robot);
 
   if (auto handle = map.find("handle_length")) {
     // L must be positive (det M = L, THESIS-NOTES §1); far beyond the chassis it stops being
