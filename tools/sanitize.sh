@@ -14,10 +14,12 @@ jobs=$(nproc)
 flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
 
 start=$(date +%s)
+# FORMSIM_WERROR=OFF: instrumented code at -O2 gives GCC 12 false -Wmaybe-uninitialized
+# warnings inside libstdc++ (std::regex in tests/plot); the normal build keeps -Werror.
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
+  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DFORMSIM_WERROR=OFF >/dev/null
 cmake --build "$build_dir" -j"$jobs"
 
 supp="$here/tests/sanitizer-suppressions"

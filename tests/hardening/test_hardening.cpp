@@ -235,3 +235,20 @@ void interruptedBy(int sig, const char* name) {
 TEST(Hardening, SigintStopsTheRunWithCompleteOutputs) { interruptedBy(SIGINT, "SIGINT"); }
 
 TEST(Hardening, SigtermStopsTheRunWithCompleteOutputs) { interruptedBy(SIGTERM, "SIGTERM"); }
+
+// Found while writing these tests: bodies Box2D's float cannot hold passed the loader and
+// then aborted the run inside Box2D (an assertion, no metrics.json). The loader rejects them.
+TEST(Hardening, BodiesBeyondBox2dFloatRangeAreRejectedByTheLoader) {
+  for (const char* body : {"robot={mass: 1e300}", "robot={mass: 1e-300}", "robot={radius: 1e-25, handle_length: 1e-26}",
+                           "robot={chassis: box, box_size: [1e-25, 1e-25], handle_length: 1e-26}"}) {
+    try {
+      (void)loadScenarioString(kRunaway, "runaway.yaml", {{body}, {}});
+      ADD_FAILURE() << body << " was accepted";
+    } catch (const ScenarioError& e) {
+      EXPECT_EQ(e.key(), "robot") << body;
+      EXPECT_NE(std::string(e.what()).find("single-precision"), std::string::npos) << e.what();
+    }
+  }
+  // The thesis's bodies are far inside the range.
+  EXPECT_NO_THROW((void)loadScenarioString(kRunaway, "runaway.yaml", {{"robot={mass: 1e6, radius: 0.01, handle_length: 0.05}"}, {}}));
+}
