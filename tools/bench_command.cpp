@@ -104,21 +104,23 @@ PipelineTimes runPipeline(const ScenarioSpec& spec, int warmup, int steps, const
   return {total / n, timing.sense / n, timing.control / n, timing.physics / n, record / n};
 }
 
-/// The floor: the same world stepped by Box2D alone with a fixed input per robot: a small
-/// forward force and a robot-dependent turn, so bodies move and touch as in the pipeline.
+/// The floor: the same world (bodies, obstacles, start poses) stepped by Box2D alone with a
+/// fixed input per robot and nothing else. Each robot starts at its group leader's speed
+/// along its heading and gets zero force and torque, so the bodies move as the formations
+/// do (the broadphase sees the same motion) without sensing, control or recording.
 double runFloor(const ScenarioSpec& spec, int warmup, int steps) {
   PhysicsConfig config;
   config.velocity_iterations = spec.sim.velocity_iterations;
   config.position_iterations = spec.sim.position_iterations;
   config.seed = spec.seed;
   std::vector<RobotBodyDef> defs(static_cast<std::size_t>(spec.count), spec.robot);
-  for (std::size_t i = 0; i < defs.size(); ++i) defs[i].initial = spec.start.states[i];
-  PhysicsWorld world(config, spec.obstacles, defs);
-  std::vector<WheelInput> inputs(defs.size());
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    inputs[i].force = 0.1 * spec.robot.params.mass;                         // ~0.5 m/s after 5 s
-    inputs[i].torque = 0.002 * (static_cast<double>(i % 7) - 3.0);          // gentle, varied turns
+  for (std::size_t i = 0; i < defs.size(); ++i) {
+    defs[i].initial = spec.start.states[i];
+    const auto& leaders = spec.group_leaders;
+    defs[i].initial.v = leaders.empty() ? spec.leader.speed : leaders[static_cast<std::size_t>(spec.robot_group[i])].speed;
   }
+  PhysicsWorld world(config, spec.obstacles, defs);
+  const std::vector<WheelInput> inputs(defs.size());  // F = 0, T = 0
   double total = 0;
   for (int s = 0; s < warmup + steps; ++s) {
     const Clock::time_point start = Clock::now();

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <variant>
 
 #include "core/metrics.hpp"
 
@@ -9,10 +11,49 @@ namespace formsim {
 
 using nlohmann::json;
 
+namespace {
+
+/// Axis-aligned bounds of an obstacle [m].
+void bounds(const Obstacle& o, Vec2& lo, Vec2& hi) {
+  lo = Vec2::Constant(std::numeric_limits<double>::infinity());
+  hi = -lo;
+  const auto add = [&](const Vec2& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  };
+  if (const auto* b = std::get_if<BoxObstacle>(&o.shape)) {
+    for (const Vec2& v : boxVertices(*b)) add(v);
+  } else if (const auto* c = std::get_if<CircleObstacle>(&o.shape)) {
+    add(c->center - Vec2(c->radius, c->radius));
+    add(c->center + Vec2(c->radius, c->radius));
+  } else if (const auto* p = std::get_if<PolygonObstacle>(&o.shape)) {
+    for (const Vec2& v : p->vertices) add(v);
+  } else if (const auto* w = std::get_if<WallObstacle>(&o.shape)) {
+    for (const Vec2& v : w->points) add(v);
+  }
+}
+
+}  // namespace
+
 RunMetrics::RunMetrics(const ScenarioSpec& spec) : spec_(spec) {
   // Two robots farther apart than a few chassis diameters are of no interest to a
-  // collision measure; the horizon keeps the search local (broadphase) at any robot count.
+  // collision measure; the horizon keeps the search local (a grid) at any robot count.
   horizon_ = std::max(3.0, 6.0 * spec.robot.params.radius);
+  // Every obstacle within the sensor range R of a point has its bounds grown by R over that
+  // point: the grid's cell of the point lists it (then the exact distance decides, as
+  // PhysicsWorld::obstaclesNear would). The slack covers rounding in the growth.
+  const double range = spec.robot.sensor.range;
+  std::vector<Vec2>& lo = obstacle_lo_;
+  std::vector<Vec2>& hi = obstacle_hi_;
+  lo.resize(spec.obstacles.size());
+  hi.resize(spec.obstacles.size());
+  const Vec2 grow = Vec2::Constant(range * (1.0 + 1e-9) + 1e-9);
+  for (std::size_t m = 0; m < spec.obstacles.size(); ++m) {
+    bounds(spec.obstacles[m], lo[m], hi[m]);
+    lo[m] -= grow;
+    hi[m] += grow;
+  }
+  obstacle_grid_.buildBoxes(lo, hi, std::max(range, 1e-3));
 }
 
 MetricsSample RunMetrics::sample(const Simulation& sim) {
@@ -42,7 +83,8 @@ MetricsSample RunMetrics::sample(const Simulation& sim) {
   const bool potential = spec_.controller.type == ControllerType::Potential;
   const double radius = spec_.robot.params.radius;
   const double range = spec_.robot.sensor.range;
-  const PhysicsWorld& world = sim.world();
+  const CellGrid& grid = sim.axleGrid();
+  const auto axles = sim.axlePositions();
   chunks_.resize(static_cast<std::size_t>(sim.threadCount()));
   sim.forEachChunk([&](int c, int begin, int end) {
     ChunkResult& r = chunks_[static_cast<std::size_t>(c)];
@@ -60,17 +102,23 @@ MetricsSample RunMetrics::sample(const Simulation& sim) {
         }
       }
       const Vec2& p_i = snap[k].state.p_WA;
-      world.robotsNear(p_i, horizon_, r.ids);
-      for (int j : r.ids) {
-        if (j <= i) continue;  // each pair once
-        const double d = (snap[static_cast<std::size_t>(j)].state.p_WA - p_i).norm();
+      // Pairs (i, j > i) within the horizon, from the snapshot's grid of axles.
+      const Vec2 h(horizon_, horizon_);
+      grid.query(p_i - h, p_i + h, [&](int j) {
+        if (j <= i) return;  // each pair once
+        const double d = (axles[static_cast<std::size_t>(j)] - p_i).norm();
         if (d <= horizon_ && (!r.min_robot_distance || d < *r.min_robot_distance)) r.min_robot_distance = d;
-      }
-      world.obstaclesNear(p_i, range, r.ids);
-      for (int m : r.ids) {
-        const double cl = signedDistance(spec_.obstacles[static_cast<std::size_t>(m)], p_i) - radius;
+      });
+      // Obstacles within the sensor range (signed distance <= R), each listed once in p's cell.
+      obstacle_grid_.query(p_i, p_i, [&](int m) {
+        const auto km = static_cast<std::size_t>(m);
+        // Outside the grown bounds the obstacle is farther than R: skip the exact distance.
+        if ((p_i.array() < obstacle_lo_[km].array()).any() || (p_i.array() > obstacle_hi_[km].array()).any()) return;
+        const double sd = signedDistance(spec_.obstacles[km], p_i);
+        if (sd > range) return;  // the test of PhysicsWorld::obstaclesNear
+        const double cl = sd - radius;
         if (!r.min_obstacle_clearance || cl < *r.min_obstacle_clearance) r.min_obstacle_clearance = cl;
-      }
+      });
     }
   });
   // Combined in chunk order with the serial loop's strict comparisons: the first robot (by

@@ -57,14 +57,15 @@ class RunMetrics {
  private:
   const ScenarioSpec& spec_;
   double horizon_;
-  struct ChunkResult {  ///< per chunk of robots: its minima and its scratch
+  struct ChunkResult {  ///< per chunk of robots: its minima and maxima
     std::optional<double> min_robot_distance, min_obstacle_clearance;
     double max_robot_error = 0;
     int max_robot_error_robot = -1;
-    std::vector<int> ids;
   };
   std::vector<ChunkResult> chunks_;
   std::vector<Vec2> relative_;  ///< groups: h_i − q_VL,g(i)
+  CellGrid obstacle_grid_;      ///< obstacles' boxes grown by the sensor range (static)
+  std::vector<Vec2> obstacle_lo_, obstacle_hi_;  ///< those grown boxes [m]
   std::vector<ContactEvent> events_;
   std::int64_t robot_robot_ = 0, robot_obstacle_ = 0;
   std::int64_t samples_ = 0;

@@ -1,5 +1,6 @@
 #include "tools/simulation.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <chrono>
 #include <cmath>
@@ -88,18 +89,32 @@ Simulation::Simulation(const ScenarioSpec& spec)
   nbr_begin_[n] = static_cast<int>(nbr_.size());
 
   snapshot_.resize(n);
+  p_WA_.resize(n);
   p_WH_.resize(n);
   v_WH_.resize(n);
   offset_W_.resize(n);
   sensed_.resize(n);
   potential_terms_.resize(n);
   inputs_.resize(n);
+  const double avoid_radius = spec.controller.type == ControllerType::Potential
+                                  ? spec.controller.potential.robot_avoid_radius
+                                  : spec.controller.graph.robot_avoid_radius;
+  grid_cell_ = std::max(1.0, avoid_radius + spec.robot.params.handle_length);
 }
 
 void Simulation::forEachChunk(const std::function<void(int, int, int)>& f) const {
   const int n = spec_.count;
-  const int chunks = pool_->size();
-  pool_->run([&](int c) { f(c, WorkerPool::chunkBegin(n, chunks, c), WorkerPool::chunkBegin(n, chunks, c + 1)); });
+  // Waking a thread costs tens of microseconds: below kMinChunk robots per thread fewer
+  // chunks are used (results do not depend on the partition, only on the robots).
+  constexpr int kMinChunk = 128;
+  const int chunks = std::clamp(n / kMinChunk, 1, pool_->size());
+  if (chunks == 1) {
+    f(0, 0, n);
+    return;
+  }
+  pool_->run([&](int c) {
+    if (c < chunks) f(c, WorkerPool::chunkBegin(n, chunks, c), WorkerPool::chunkBegin(n, chunks, c + 1));
+  });
 }
 
 void Simulation::senseAndControl() {
@@ -122,6 +137,9 @@ void Simulation::senseAndControl() {
   forEachChunk([this](int, int begin, int end) {
     for (int i = begin; i < end; ++i) senseRobot(i);
   });
+
+  // The robots' neighbour grid of this snapshot (control's avoidance, metrics' distances).
+  axle_grid_.buildPoints(p_WA_, grid_cell_);
 
   // Leader pacing reads the same snapshot: the group's lag now sets the leader's pace for
   // this step, and the leader velocity the controllers see is the paced one.
@@ -155,6 +173,7 @@ void Simulation::senseRobot(int i) {
   RobotSnapshot& snap = snapshot_[k];
   snap.state = world_.robotState(i);
   snap.handle = handleState(snap.state, params_[k].handle_length);
+  p_WA_[k] = snap.state.p_WA;
   p_WH_[k] = snap.handle.p_WH;
   v_WH_[k] = snap.handle.v_WH;
   offset_W_[k] = frame_angle == 0.0 ? offset : rotate(offset, frame_angle);
@@ -183,7 +202,16 @@ void Simulation::controlRobot(int i, Scratch& scratch) {
                                   : spec_.controller.graph.robot_avoid_radius;
   nearby.clear();
   if (avoid_radius > 0.0) {
-    world_.robotsNear(snap.handle.p_WH, avoid_radius + params_[k].handle_length, ids);
+    // The robots whose axle is within R + L of h (any robot whose handle is within R), as
+    // PhysicsWorld::robotsNear would give them (same positions, same test, ascending), from
+    // the grid instead of a broadphase walk.
+    const double reach = avoid_radius + params_[k].handle_length;
+    const Vec2& h = snap.handle.p_WH;
+    ids.clear();
+    axle_grid_.query(h - Vec2(reach, reach), h + Vec2(reach, reach), [&](int j) {
+      if (!((p_WA_[static_cast<std::size_t>(j)] - h).norm() > reach)) ids.push_back(j);
+    });
+    std::sort(ids.begin(), ids.end());
     for (int j : ids) {
       if (j == i) continue;
       const Vec2& h_j = p_WH_[static_cast<std::size_t>(j)];

@@ -29,6 +29,7 @@
 #include "core/potential_controller.hpp"
 #include "core/graph_controller.hpp"
 #include "physics/physics_world.hpp"
+#include "tools/cell_grid.hpp"
 #include "tools/scenario_spec.hpp"
 #include "tools/worker_pool.hpp"
 
@@ -81,12 +82,18 @@ class Simulation {
   const LeaderSample& leaderOf(int group) const { return leaders_[static_cast<std::size_t>(group)]; }
   bool hasGroups() const { return !spec_.robot_group.empty(); }
 
+  /// Axle positions p_WA of the current step's snapshot, and a grid of them (item i = robot
+  /// i) for neighbour searches of the same snapshot (RunMetrics uses it).
+  std::span<const Vec2> axlePositions() const { return p_WA_; }
+  const CellGrid& axleGrid() const { return axle_grid_; }
+
   /// Attach (or detach with nullptr) a phase timer; the caller owns it.
   void setTiming(StepTiming* timing) { timing_ = timing; }
   int threadCount() const { return pool_->size(); }
-  /// f(chunk, begin, end) for every chunk of the robots [0, count) on the simulation's threads
-  /// (chunk c is always the same block, on the same thread): for per-robot work such as metrics
-  /// that writes only per-chunk or per-robot results. Not re-entrant.
+  /// f(chunk, begin, end) over contiguous blocks of the robots [0, count) on the simulation's
+  /// threads, chunk in [0, threadCount()) (fewer, larger blocks for small counts; some chunks
+  /// may be empty or not called): for per-robot work such as metrics that writes only
+  /// per-robot results or per-chunk partials combined in chunk order. Not re-entrant.
   void forEachChunk(const std::function<void(int chunk, int begin, int end)>& f) const;
   /// The pacing factor f(e) in [0, 1] the leader moves with from this step (1 without pacing).
   double pacingFactor() const { return pacing_factor_; }
@@ -127,7 +134,9 @@ class Simulation {
   double leader_s_ = 0.0;       ///< arc length travelled by a paced leader [m]
   double pacing_factor_ = 1.0;  ///< f(e) of core/leader_pacing.hpp at the current step
   std::vector<RobotSnapshot> snapshot_;
-  std::vector<Vec2> p_WH_, v_WH_, offset_W_, places_;
+  std::vector<Vec2> p_WA_, p_WH_, v_WH_, offset_W_, places_;
+  CellGrid axle_grid_;
+  double grid_cell_ = 1.0;  ///< [m]: the robot-avoidance search radius (>= 1 m)
   std::vector<std::vector<SensedObstacle>> sensed_;
   std::vector<PotentialTerms> potential_terms_;
   std::vector<WheelInput> inputs_;

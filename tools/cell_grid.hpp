@@ -1,0 +1,64 @@
+#pragma once
+// A uniform grid of square cells over items with axis-aligned boxes (points are boxes of
+// zero size), stored as compressed rows (one counting sort, no per-cell allocation): the
+// run's neighbour searches (robots near a robot, obstacles near a robot) without a tree
+// walk per query. Rebuilt every step for moving robots, once for static obstacles.
+//
+// query(lo, hi, f) calls f(item) for every item registered in a cell that overlaps the box
+// [lo, hi]: a superset of the items whose box overlaps it, which the caller filters by exact
+// distance. A point item is in exactly one cell, so it is reported at most once; a box item
+// once per overlapped cell it spans (query a single point to get each at most once).
+// Within a cell items are in ascending index order.
+//
+// Deterministic and allocation-free once the buffers have grown: the layout depends only on
+// the items. Non-finite coordinates land in cell (0, 0), where exact-distance filters
+// reject them as they would anywhere.
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace formsim {
+
+class CellGrid {
+ public:
+  /// One item per point. cell [m] > 0; it is enlarged when the points' extent would need
+  /// more than max(4·n, 4096) cells, so memory stays O(n).
+  void buildPoints(std::span<const Vec2> points, double cell);
+  /// One item per box [lo_k, hi_k] (lo <= hi componentwise), registered in every cell the
+  /// box overlaps. Same cell rule as buildPoints, with n the number of boxes.
+  void buildBoxes(std::span<const Vec2> lo, std::span<const Vec2> hi, double cell);
+
+  template <class F>
+  void query(const Vec2& lo, const Vec2& hi, F&& f) const {
+    if (start_.empty()) return;
+    int x0, y0, x1, y1;
+    if (!cellRange(lo, hi, x0, y0, x1, y1)) return;
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        const auto c = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
+        for (int k = start_[c]; k < start_[c + 1]; ++k) f(items_[static_cast<std::size_t>(k)]);
+      }
+    }
+  }
+  double cellSize() const { return cell_; }
+
+ private:
+  void layout(const Vec2& lo, const Vec2& hi, double cell, std::size_t n);
+  int cellX(double x) const;
+  int cellY(double y) const;
+  /// The clamped cell range of a box; false when it misses the grid entirely.
+  bool cellRange(const Vec2& lo, const Vec2& hi, int& x0, int& y0, int& x1, int& y1) const;
+
+  Vec2 origin_ = Vec2::Zero();
+  double cell_ = 1.0, inv_cell_ = 1.0;
+  int width_ = 0, height_ = 0;
+  std::vector<int> start_;  ///< cell c holds items_[start_[c] .. start_[c + 1])
+  std::vector<int> items_;
+  std::vector<int> cell_of_;  ///< scratch of buildPoints: each point's cell
+};
+
+}  // namespace formsim
