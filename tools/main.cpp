@@ -17,6 +17,7 @@
 #include "tools/reproduce_command.hpp"
 #include "tools/run_command.hpp"
 #include "tools/scenario_loader.hpp"
+#include "tools/sweep_command.hpp"
 
 namespace {
 
@@ -94,6 +95,22 @@ int main(int argc, char** argv) {
   reproduce->add_option("--jobs", repro.jobs, "runs at once (1..64)")->check(CLI::Range(1, 64))->capture_default_str();
   reproduce->add_flag("--quiet", repro.quiet, "no progress on stderr");
 
+  // ---- sweep (owner: beyond, issue 8) ----
+  formsim::SweepOptions sweep_opts;
+  std::vector<std::string> sweep_vary;
+  std::string sweep_collect;
+  CLI::App* sweep = app.add_subcommand("sweep", "run a scenario over seeds and parameter values; write DIR/summary.csv");
+  sweep->add_option("scenario", sweep_opts.scenario, "scenario file (not with --collect)");
+  sweep->add_option("--seeds", sweep_opts.seeds, "seeds 1..N for every combination")->check(CLI::Range(1, 1000000))->capture_default_str();
+  sweep->add_option("--vary", sweep_vary, "KEY=A:B:STEPS (STEPS numbers from A to B) or KEY=V1,V2,...; repeatable")->type_name("KEY=VALUES");
+  sweep->add_option("--jobs", sweep_opts.jobs, "worker processes at once (1..256)")->check(CLI::Range(1, 256))->capture_default_str();
+  sweep->add_option("--out", sweep_opts.out_dir, "output directory: DIR/runs/*, DIR/summary.csv");
+  sweep->add_option("--emit-jobs", sweep_opts.emit_jobs, "write one formsim run command line per run to FILE; run nothing");
+  sweep->add_option("--program", sweep_opts.emit_program, "with --emit-jobs: the formsim command in the lines (default: this binary's path)");
+  sweep->add_option("--collect", sweep_collect, "rebuild DIR/summary.csv from the finished runs of a sweep folder");
+  sweep->add_flag("--quiet", sweep_opts.quiet, "no progress on stderr");
+  // ---- end of sweep ----
+
   // ---- bench (owner: performance, issue 6) ----
   formsim::BenchOptions bench_opts;
   CLI::App* bench = app.add_subcommand("bench", "time the full pipeline against the bare Box2D floor (docs/performance.md)");
@@ -126,6 +143,36 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "formsim: %s\n", e.what());
         return kExitBadInput;
       }
+    }
+    if (*sweep) {
+      if (!sweep_collect.empty()) {
+        if (!sweep_opts.scenario.empty() || !sweep_opts.out_dir.empty() || !sweep_opts.emit_jobs.empty()) {
+          std::fprintf(stderr, "formsim sweep: --collect DIR takes no scenario, --out or --emit-jobs\n");
+          return kExitBadInput;
+        }
+        return formsim::collectSweep(sweep_collect, sweep_opts.quiet);
+      }
+      if (sweep_opts.scenario.empty() || sweep_opts.out_dir.empty()) {
+        std::fprintf(stderr, "formsim sweep: SCENARIO and --out DIR are required (or --collect DIR)\n");
+        return kExitBadInput;
+      }
+      for (const std::string& v : sweep_vary) {
+        try {
+          sweep_opts.axes.push_back(formsim::parseVary(v));
+        } catch (const formsim::SweepSyntaxError& e) {
+          std::fprintf(stderr, "formsim sweep: %s\n", e.what());
+          return kExitBadInput;
+        }
+      }
+      sweep_opts.validate = [&](const std::vector<std::string>& overrides) -> std::string {
+        try {
+          load(ScenarioArgs{sweep_opts.scenario, overrides, 1});
+          return {};
+        } catch (const formsim::ScenarioError& e) {
+          return e.what();
+        }
+      };
+      return formsim::runSweep(sweep_opts);
     }
     if (*plot) return formsim::plotRun(plot_dir, plot_options);
     if (*reproduce) {

@@ -43,3 +43,7 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fuzz ${CMAKE_BINARY_DIR}/tests/fuzz
 # ---- thread-count determinism (owner: performance, issue 6) ----
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/perf ${CMAKE_BINARY_DIR}/tests/perf)
 # ---- end of thread-count determinism ----
+
+# ---- beyond the thesis (owner: beyond; GitHub issue 8) ----
+add_subdirectory(${PROJECT_SOURCE_DIR}/tests/beyond ${CMAKE_BINARY_DIR}/tests/beyond)
+# ---- end of beyond the thesis ----

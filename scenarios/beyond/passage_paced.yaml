@@ -1,0 +1,54 @@
+# Beyond the thesis (issue 8): leader pacing on the passage of Fig. 5.6, narrowed from 10 m
+# to 8 m so that the circle (12 m across) is held up at the entrance while the leader walks
+# on. leader.pacing is off here, as in the thesis; tests/beyond runs it with pacing off and
+# on and compares the largest formation error and the largest single robot's error.
+name: passage_paced
+seed: 1
+# 50 Hz; the 79 m path at 0.4 m/s takes 198 s unpaced; 400 s leaves room for waiting.
+sim: {dt: 0.02, duration: 400}   # room for a leader that waits
+robot:
+  radius: 0.4
+  mass: 1.0
+  handle_length: 0.2
+  sensor: {rays: 24, range: 3.0}   # 15° apart: ~0.8 m between rays at full range
+robots:
+  count: 12
+  # On the circle around the leader's first point, heading along the path (+x).
+  start: [[-19.0, 0.0, 0], [-19.804, 3.0, 0], [-22.0, 5.196, 0], [-25.0, 6.0, 0], [-28.0, 5.196, 0], [-30.196, 3.0, 0], [-31.0, 0.0, 0], [-30.196, -3.0, 0], [-28.0, -5.196, 0], [-25.0, -6.0, 0], [-22.0, -5.196, 0], [-19.804, -3.0, 0]]
+formation:
+  shape: circle
+  radius: 6.0          # m: 12 m across, wider than the 10 m passage, so it must squeeze
+  frame: world
+  # default neighbours: the ring (each robot to the two beside it)
+controller:
+  type: potential
+  # Faster than the flocking gains so the circle keeps up with a 0.4 m/s leader: the thesis's
+  # damping then leaves a lag of k_f s / (k_vl √(1+s)) = 2.0 m while moving, none once the
+  # leader stops (THESIS-NOTES §2).
+  k_vl: 0.1
+  k_iv: 0.05
+  k_ob: 2.0            # k_ob / d = 1 m/s² (the saturation) at 2 m from a wall
+  k_f: 0.6
+  rotate_obstacle_force: true
+  saturation: 1.0      # m/s², norm-preserving
+leader:
+  # Straight through the middle of the passage, then a 39° turn (a sharp corner of the path).
+  path: [[-25, 0], [35, 0], [50, 12]]
+  speed: 0.4
+  # Off: the thesis's leader. The steady lag behind a leader at 0.4 m/s is 2.0 m (see
+  # controller), so pacing must start slowing above it.
+  pacing: {enabled: false, slow_error: 2.5, stop_error: 4.0}
+obstacles:
+  # Two 20 m × 8 m blocks leave a passage 8 m wide and 20 m long (x in [0, 20]).
+  - name: upper
+    box: {center: [10, 8], size: [20, 8]}
+  - name: lower
+    box: {center: [10, -8], size: [20, 8]}
+output:
+  trajectory_every: 10
+  convergence_tolerance: 0.1
+  # The README's main command adds --frames --video: 4× real time at 30 frames/s, a 70 s video.
+  fps: 30
+  speedup: 4
+  size: [1280, 720]
+  trail: 20
