@@ -6,7 +6,7 @@
 name: crossing_graph
 seed: 1
 # 50 Hz; the bounded law (‖u‖ ≤ ū) moves robots a few cm a step.
-sim: {dt: 0.02, duration: 120}   # the collisions happen in the first 30 s
+sim: {dt: 0.02, duration: 120}   # long enough to form; contacts (off) go on while it settles
 robot: {radius: 0.4, mass: 1.0, handle_length: 0.2}
 robots:
   count: 12
