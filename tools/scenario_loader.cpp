@@ -3,18 +3,21 @@
 
 #include "tools/scenario_loader.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 #include <yaml-cpp/yaml.h>
 
+#include "core/path_planner.hpp"
 #include "tools/scenario_overrides.hpp"
 #include "tools/scenario_sections.hpp"
 
@@ -59,12 +62,42 @@ LeaderPacing readPacing(const Value& section) {
   return pacing;
 }
 
-LeaderPath readLeader(const Value& section, LeaderPacing& pacing) {
-  if (!section.isMap()) section.expected("a map with path (or position), speed, start_time, pacing");
-  MapReader map = section.map({"path", "position", "speed", "start_time", "pacing"});
+// leader.plan (beyond the thesis, issue 8): the path is planned once the obstacles are read.
+struct LeaderPlanRequest {
+  Vec2 start = Vec2::Zero(), goal = Vec2::Zero();
+  std::optional<double> clearance;  ///< [m]; empty: "formation" (the formation's radius)
+  std::optional<Value> node;        ///< the plan section, for messages
+};
+
+LeaderPlanRequest readPlan(const Value& section) {
+  if (!section.isMap()) section.expected("a map with start, goal and clearance");
+  MapReader map = section.map({"start", "goal", "clearance"});
+  LeaderPlanRequest plan;
+  plan.node = section;
+  plan.start = map.require("start").point();
+  plan.goal = map.require("goal").point();
+  if (auto c = map.find("clearance")) {
+    if (c->isScalar() && c->isWord("formation")) {
+      plan.clearance.reset();
+    } else {
+      plan.clearance = c->number(Range::nonNegative(), "a clearance in metres (>= 0) or the word formation");
+    }
+  }
+  return plan;
+}
+
+LeaderPath readLeader(const Value& section, LeaderPacing& pacing, std::optional<LeaderPlanRequest>& plan) {
+  if (!section.isMap()) section.expected("a map with path (or position, or plan), speed, start_time, pacing");
+  MapReader map = section.map({"path", "position", "plan", "speed", "start_time", "pacing"});
   map.exclusive("path", "position");
+  map.exclusive("path", "plan");
+  map.exclusive("position", "plan");
   LeaderPath leader;
-  if (auto path = map.find("path")) {
+  if (auto planned = map.find("plan")) {
+    plan = readPlan(*planned);
+    // The waypoints come later (planLeader); start and goal decide whether it moves.
+    leader.waypoints = {plan->start, plan->goal};
+  } else if (auto path = map.find("path")) {
     if (!path->isList() || path->node().size() == 0) path->expected("a list of at least 1 waypoint [x, y]");
     for (const Value& item : path->list(1)) leader.waypoints.push_back(item.point());
   } else if (auto position = map.find("position")) {
@@ -76,7 +109,7 @@ LeaderPath readLeader(const Value& section, LeaderPacing& pacing) {
     return leader;
   } else {
     section.source().fail(joinPath(section.path(), "path"), section.mark(),
-                          "missing required key 'path' (or 'position' for a fixed leader) in leader");
+                          "missing required key 'path' (or 'position' for a fixed leader, or 'plan') in leader");
   }
   bool moves = false;
   for (std::size_t k = 1; k < leader.waypoints.size(); ++k)
@@ -90,6 +123,29 @@ LeaderPath readLeader(const Value& section, LeaderPacing& pacing) {
   leader.start_time = map.number("start_time", 0.0, Range::nonNegative());
   if (auto p = map.find("pacing")) pacing = readPacing(*p);
   return leader;
+}
+
+// Plans leader.plan's path around the obstacles (core/path_planner.hpp) with the requested
+// clearance, or the widest that has a path; says so in the warnings when it is narrower.
+void planLeader(const LeaderPlanRequest& plan, ScenarioSpec& spec) {
+  double clearance = 0.0;
+  if (plan.clearance) {
+    clearance = *plan.clearance;
+  } else {
+    // "formation": the formation's radius, so that every robot's place clears the obstacles
+    // while the leader keeps this far from them.
+    for (const Vec2& o : spec.formation.formation.offsets) clearance = std::max(clearance, o.norm());
+    clearance += spec.robot.params.radius;
+  }
+  const auto planned = planWidestPath(plan.start, plan.goal, spec.obstacles, clearance);
+  if (!planned)
+    plan.node->fail("no path from start to goal exists even at clearance 0 (the goal or start is enclosed, or "
+                    "inside an obstacle)");
+  spec.leader.waypoints = planned->waypoints;
+  if (planned->squeezed)
+    spec.warnings.push_back("leader.plan: no path keeps the requested clearance of " + numberText(clearance) +
+                            " m; the widest possible is " + numberText(planned->clearance) +
+                            " m, so the formation must squeeze");
 }
 
 OutputSpec readOutput(const Value& section) {
@@ -197,11 +253,13 @@ ScenarioSpec readScenario(const Value& top, const LoadOptions& options) {
   if (!formation.isMap()) formation.expected("a map with shape and its parameters");
   spec.formation = readFormation(formation, spec.count, spec.controller.type, spec.warnings);
 
-  spec.leader = readLeader(map.require("leader"), spec.pacing);
+  std::optional<LeaderPlanRequest> plan;
+  spec.leader = readLeader(map.require("leader"), spec.pacing, plan);
   if (spec.pacing.enabled && spec.controller.type == ControllerType::Graph) {
     spec.warnings.push_back("leader.pacing has no effect with the graph controller (it does not follow the leader)");
   }
   spec.obstacles = readObstacles(sectionOrAbsent(map, "obstacles"));
+  if (plan) planLeader(*plan, spec);
   spec.start = readStart(robots.require("start"), spec.count, spec.robot, spec.obstacles, spec.seed);
   spec.output = readOutput(sectionOrAbsent(map, "output"));
   spec.expect = readExpect(sectionOrAbsent(map, "expect"));
