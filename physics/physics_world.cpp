@@ -18,6 +18,15 @@
 #include "physics/detail/obstacle_index.hpp"
 #include "physics/detail/ray_fan.hpp"
 
+// Box2D 2.4.1 times every step, and every island of it, with b2Timer (gettimeofday) to fill
+// b2Profile, which formsim never reads: with sleeping off every lone robot is an island, and
+// these calls were 16 % of a 1,000-robot step in the profile (docs/performance.md). These
+// definitions take the place of the library's (ELF symbol interposition: libbox2d.so calls
+// its exported functions through its PLT), so b2World::GetProfile() reads zero.
+b2Timer::b2Timer() = default;
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const { return 0.0f; }
+
 namespace formsim {
 
 namespace {
@@ -90,6 +99,72 @@ b2AABB squareAround(const Vec2& p, double half) {
   box.lowerBound = toB2(p - Vec2(half, half));
   box.upperBound = toB2(p + Vec2(half, half));
   return box;
+}
+
+/// A candidate obstacle child of one robot's fan, with the cone of directions from the
+/// origin that can reach its bounding circle.
+struct FanCandidate {
+  const detail::ObstacleChild* child;
+  Vec2 direction;     ///< unit vector from the origin to the circle's centre
+  double min_cosine;  ///< rays with direction · `direction` below this miss; -2 = every ray may hit
+};
+
+/// detail::castRayFan with the same hits, bit for bit, at a fraction of the ray casts: a
+/// candidate whose bounding circle (of its AABB, slightly grown for float rounding) is out
+/// of range is dropped, and each ray is cast only against the candidates whose circle lies
+/// in its direction. A ray that misses a circle misses the shape inside it, and a ray cast's
+/// fraction does not depend on the maxFraction it is given (only whether it is reported),
+/// so skipping those casts changes nothing; the candidates keep their order, so ties go
+/// the same way. (Profile: the ray casts were the largest part of sensing, docs/performance.md.)
+bool castRayFanCulled(const detail::ObstacleIndex& index, const detail::RayFan& fan,
+                      std::vector<const detail::ObstacleChild*>& candidates, std::vector<FanCandidate>& near,
+                      std::span<detail::RayHit> hits) {
+  for (detail::RayHit& h : hits) h = detail::RayHit{};
+  b2AABB box;
+  box.lowerBound = fan.origin - b2Vec2(fan.range, fan.range);
+  box.upperBound = fan.origin + b2Vec2(fan.range, fan.range);
+  index.query(box, candidates);
+  if (candidates.empty()) return false;
+  const Vec2 origin = toVec2(fan.origin);
+  const double range = static_cast<double>(fan.range);
+  near.clear();
+  for (const detail::ObstacleChild* c : candidates) {
+    const b2AABB& aabb = c->fixture->GetAABB(c->child);
+    const Vec2 centre = toVec2(aabb.GetCenter());
+    const double radius = toVec2(aabb.GetExtents()).norm() * (1.0 + 1e-4) + 1e-3;
+    const Vec2 rel = centre - origin;
+    const double d = rel.norm();
+    if (d > range + radius) continue;  // the circle is beyond every ray's end
+    FanCandidate fc{c, Vec2::Zero(), -2.0};
+    if (d > radius) {
+      // Directions within asin(radius / d) of the centre's reach the circle; the cosine
+      // is lowered a little more so rounding can only let an extra cast through.
+      fc.direction = rel / d;
+      const double s = radius / d;
+      fc.min_cosine = std::sqrt(1.0 - s * s) - 1e-6;
+    }
+    near.push_back(fc);
+  }
+  for (std::size_t k = 0; k < hits.size(); ++k) {
+    const Vec2 d = detail::worldDirection(fan, static_cast<int>(k));
+    b2RayCastInput input;
+    input.p1 = fan.origin;
+    input.p2 = fan.origin + fan.range * toB2(d);
+    input.maxFraction = 1.0f;
+    detail::RayHit best;
+    for (const FanCandidate& fc : near) {
+      if (fc.min_cosine > -1.0 && d.dot(fc.direction) < fc.min_cosine) continue;
+      const detail::ObstacleChild* c = fc.child;
+      b2RayCastOutput out;
+      if (c->fixture->RayCast(&out, input, c->child) && (best.obstacle < 0 || out.fraction < best.fraction)) {
+        best.obstacle = c->obstacle;
+        best.fraction = out.fraction;
+        input.maxFraction = out.fraction;
+      }
+    }
+    hits[k] = best;
+  }
+  return true;
 }
 
 }  // namespace
@@ -225,10 +300,11 @@ void PhysicsWorld::sense(int i, std::uint64_t step, std::vector<SensedObstacle>&
   // these have their final capacity and the hot path does not allocate.
   thread_local std::vector<const detail::ObstacleChild*> candidates;
   thread_local std::vector<detail::RayHit> hits;
+  thread_local std::vector<FanCandidate> near;
   hits.resize(r.ray_dirs.size());
 
   const detail::RayFan fan = impl_->fan(r);
-  if (!detail::castRayFan(*impl_->obstacle_index, fan, candidates, hits)) return;
+  if (!castRayFanCulled(*impl_->obstacle_index, fan, candidates, near, hits)) return;
 
   const double range = r.def.sensor.range;
   const double sigma = r.def.sensor.noise_stddev;

@@ -4,3 +4,7 @@ add_executable(test_thread_determinism test_thread_determinism.cpp)
 target_link_libraries(test_thread_determinism PRIVATE formsim_runner formsim_scenario GTest::gtest_main formsim_warnings)
 target_compile_definitions(test_thread_determinism PRIVATE FORMSIM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests")
 gtest_discover_tests(test_thread_determinism)
+
+add_executable(test_perf_fast_paths test_fast_paths.cpp)
+target_link_libraries(test_perf_fast_paths PRIVATE formsim_runner formsim_scenario GTest::gtest_main formsim_warnings)
+gtest_discover_tests(test_perf_fast_paths)
