@@ -14,6 +14,11 @@
 #include "tools/bench_workload.hpp"
 #include "tools/run_command.hpp"
 #include "tools/scenario_loader.hpp"
+#include "tools/worker_pool.hpp"
+
+#include <set>
+#include <stdexcept>
+#include <thread>
 
 namespace formsim {
 namespace {
@@ -59,17 +64,19 @@ void expectSameForThreadCounts(const ScenarioSpec& spec, const std::string& name
 }
 
 TEST(ThreadDeterminism, GroupsWithObstaclesNoiseAndContacts) {
-  // Four formations of 12 (one of 4) on a 2×2 grid of small cells, every leader heading for
+  // 34 formations of 12 (one of 4) on a 6×6 grid of small cells, every leader heading for
   // the field's centre where a box stands: the groups meet (robot–robot contacts) and
   // touch the box (robot–obstacle contacts) while sensing the random obstacles with noise.
+  // 400 robots, so 2 and 3 threads really split them (Simulation runs fewer than 128 robots
+  // per thread on one thread).
   BenchWorkloadDef def;
-  def.robots = 40;
+  def.robots = 400;
   def.cell = 12.0;
-  def.duration = 14.0;
-  def.leader_speed = 0.8;
+  def.duration = 8.0;
+  def.leader_speed = 1.5;
   def.seed = 3;
   ScenarioSpec spec = benchScenario(def);
-  const Vec2 centre(def.cell, def.cell);
+  const Vec2 centre(3 * def.cell, 3 * def.cell);
   for (LeaderPath& path : spec.group_leaders) {
     const Vec2 start = path.waypoints.front();
     path.waypoints = {start, centre + 0.3 * (start - centre)};
@@ -79,6 +86,7 @@ TEST(ThreadDeterminism, GroupsWithObstaclesNoiseAndContacts) {
   box.shape = BoxObstacle{centre, Vec2(1.0, 1.0), 0.3};
   spec.obstacles.push_back(box);
   spec.output.trajectory_every = 3;
+  ASSERT_GE(spec.count / 128, 3);
   ASSERT_GT(spec.robot.sensor.noise_stddev, 0.0);
 
   RunFiles one;
@@ -92,7 +100,8 @@ TEST(ThreadDeterminism, GroupsWithObstaclesNoiseAndContacts) {
 
 TEST(ThreadDeterminism, SingleGroupScenarioFile) {
   // The loader's scenario with every key (obstacles, noise, robot avoidance, a leader
-  // through a passage): one group, the classic path.
+  // through a passage): one group, the classic path (12 robots: one chunk whatever the
+  // thread count, so this checks that the thread setting alone changes nothing).
   LoadOptions options;
   options.overrides = {"sim.duration=30", "output.frames=false", "output.video=false"};
   const ScenarioSpec spec = loadScenarioFile(std::string(FORMSIM_TEST_DATA_DIR) + "/scenarios_good/full.yaml", options);
@@ -109,6 +118,38 @@ TEST(ThreadDeterminism, ThreadsKeyIsLoaded) {
   EXPECT_ANY_THROW(loadScenarioFile(std::string(FORMSIM_TEST_DATA_DIR) + "/scenarios_good/full.yaml", options));
   options.overrides = {"sim.threads=65"};
   EXPECT_ANY_THROW(loadScenarioFile(std::string(FORMSIM_TEST_DATA_DIR) + "/scenarios_good/full.yaml", options));
+}
+
+TEST(WorkerPool, RunsEveryChunkOnItsOwnThreadAndRethrows) {
+  WorkerPool pool(3);
+  ASSERT_EQ(pool.size(), 3);
+  for (int round = 0; round < 50; ++round) {  // the pool is reused, step after step
+    std::vector<std::thread::id> ids(3);
+    std::vector<int> calls(3, 0);
+    pool.run([&](int c) {
+      ids[static_cast<std::size_t>(c)] = std::this_thread::get_id();
+      ++calls[static_cast<std::size_t>(c)];
+    });
+    EXPECT_EQ(calls, (std::vector<int>{1, 1, 1}));
+    EXPECT_EQ(ids[0], std::this_thread::get_id());  // chunk 0 runs on the caller
+    EXPECT_EQ(std::set<std::thread::id>(ids.begin(), ids.end()).size(), 3u);
+  }
+  EXPECT_THROW(pool.run([](int c) {
+    if (c == 2) throw std::runtime_error("chunk 2");
+  }),
+               std::runtime_error);
+  int sum = 0;
+  pool.run([&](int c) {
+    if (c == 0) sum = 1;
+  });  // still usable after an exception
+  EXPECT_EQ(sum, 1);
+  EXPECT_THROW(WorkerPool(0), std::invalid_argument);
+  EXPECT_THROW(WorkerPool(65), std::invalid_argument);
+  // Blocks differ by at most one and cover [0, n).
+  EXPECT_EQ(WorkerPool::chunkBegin(10, 3, 0), 0);
+  EXPECT_EQ(WorkerPool::chunkBegin(10, 3, 1), 3);
+  EXPECT_EQ(WorkerPool::chunkBegin(10, 3, 2), 6);
+  EXPECT_EQ(WorkerPool::chunkBegin(10, 3, 3), 10);
 }
 
 }  // namespace
