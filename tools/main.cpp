@@ -94,6 +94,8 @@ int main(int argc, char** argv) {
   reproduce->add_option("--scenarios", repro.scenario_dir, "folder of the fig*.yaml scenario files")->capture_default_str();
   reproduce->add_option("--jobs", repro.jobs, "runs at once (1..64)")->check(CLI::Range(1, 64))->capture_default_str();
   reproduce->add_flag("--quiet", repro.quiet, "no progress on stderr");
+  reproduce->add_option("--corner-starts", repro.corner_starts, "random starts of the Fig. 5.5 corner, with and without rotation (1..10000)")
+      ->check(CLI::Range(1, 10000))->capture_default_str();
 
   // ---- sweep (owner: beyond, issue 8) ----
   formsim::SweepOptions sweep_opts;

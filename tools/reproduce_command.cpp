@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <optional>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -25,7 +26,10 @@ using nlohmann::json;
 
 /// One run of the reproduction: a scenario file of scenarios/.
 struct RunEntry {
-  std::string file;  ///< e.g. "fig5_6_passage.yaml"
+  std::string file;  ///< e.g. "fig5_6_passage.yaml", relative to the scenario folder
+  std::string folder;                   ///< the run's folder under the output directory
+  std::vector<std::string> overrides;   ///< --set overrides of this run
+  std::optional<std::uint64_t> seed;    ///< --seed of this run
   int code = -1;     ///< formsim run's exit code
   json metrics;
   std::string expectations;  ///< the expect: report
@@ -146,6 +150,50 @@ std::vector<Claim> thesisClaims() {
 
 std::string stem(const std::string& file) { return file.substr(0, file.rfind('.')); }
 
+/// The report's "beyond the thesis" part: the thesis's open problems, measured.
+std::string beyondSection(const std::vector<RunEntry>& runs, std::size_t first, int corner_starts) {
+  std::ostringstream md;
+  md << "\n## Beyond the thesis\n\n"
+     << "The thesis names collisions between non-neighbours as open (ch. 6). With the dynamic neighbourhood\n"
+     << "(`controller.avoid_robots`, a short-range repulsion from every robot found through Box2D's broadphase):\n\n"
+     << "| Scenario | avoid_robots | robot–robot contacts | final formation error [m] |\n| --- | --- | --- | --- |\n";
+  std::size_t i = first;
+  for (; i < runs.size() && runs[i].file.rfind("beyond/crossing", 0) == 0; ++i) {
+    const RunEntry& r = runs[i];
+    md << "| `scenarios/" << r.file << "` | " << (r.folder.find("_avoid_on") != std::string::npos ? "on" : "off") << " | "
+       << r.metrics["collisions"]["robot_robot"].get<int>() << " | " << num(get(r.metrics, "formation_error", "final")) << " |\n";
+  }
+  // Corner of Fig. 5.5 from random starts: success = no contact of any kind and the formation
+  // recovered (converged_time not null).
+  struct Tally { int runs = 0, success = 0, obstacle = 0, robot = 0, recovered = 0; };
+  Tally off, on;
+  for (; i < runs.size(); ++i) {
+    const RunEntry& r = runs[i];
+    Tally& t = r.folder.find("rotation_on") != std::string::npos ? on : off;
+    const int ro = r.metrics["collisions"]["robot_obstacle"].get<int>(), rr = r.metrics["collisions"]["robot_robot"].get<int>();
+    const bool recovered = !r.metrics["converged_time"].is_null();
+    ++t.runs;
+    t.obstacle += ro > 0;
+    t.robot += rr > 0;
+    t.recovered += recovered;
+    t.success += ro == 0 && rr == 0 && recovered;
+  }
+  auto row = [&](const char* name, const Tally& t) {
+    md << "| " << name << " | " << t.runs << " | " << t.success << " | " << t.obstacle << " | " << t.robot << " | "
+       << t.recovered << " |\n";
+  };
+  md << "\nThe rotation of the obstacle force, which the thesis asserts on one run (Fig. 5.5), over "
+     << corner_starts << " random starts of `scenarios/beyond/corner_random.yaml` (seeds 1.." << corner_starts
+     << "): success = no contact of any kind and the formation recovered.\n\n"
+     << "| Rotation | Runs | Success | Runs touching the obstacle | Runs with robot–robot contact | Formation recovered |\n"
+     << "| --- | --- | --- | --- | --- | --- |\n";
+  row("off", off);
+  row("on", on);
+  md << "\nThe robot–robot contacts happen while the diamond forms from random starts (no repulsion between\n"
+     << "non-neighbours in the thesis's law); docs/beyond.md has the same table with the dynamic neighbourhood on.\n";
+  return md.str();
+}
+
 }  // namespace
 
 int reproduce(const ReproduceOptions& options) {
@@ -153,23 +201,54 @@ int reproduce(const ReproduceOptions& options) {
   const std::vector<Claim> claims = thesisClaims();
 
   // Every run once, in a fixed order; the results do not depend on which worker ran what.
-  std::vector<std::string> files;
+  std::vector<RunEntry> runs;
   for (const Claim& c : claims) {
     for (const std::string& f : c.runs) {
-      if (std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f);
+      if (std::none_of(runs.begin(), runs.end(), [&](const RunEntry& r) { return r.file == f; })) {
+        RunEntry r;
+        r.file = f;
+        r.folder = stem(f);
+        runs.push_back(r);
+      }
     }
   }
+  const std::size_t thesis_runs = runs.size();
+  // Beyond the thesis: the dynamic neighbourhood off and on, and the corner of Fig. 5.5 from
+  // many random starts with and without the rotation of the obstacle force.
+  for (const char* file : {"beyond/crossing_potential.yaml", "beyond/crossing_graph.yaml"}) {
+    for (const bool on : {false, true}) {
+      RunEntry r;
+      r.file = file;
+      r.folder = "beyond_" + stem(std::string(file).substr(7)) + (on ? "_avoid_on" : "_avoid_off");
+      r.overrides = {std::string("controller.avoid_robots.enabled=") + (on ? "true" : "false")};
+      runs.push_back(r);
+    }
+  }
+  for (const bool rotate : {false, true}) {
+    for (int seed = 1; seed <= options.corner_starts; ++seed) {
+      RunEntry r;
+      r.file = "beyond/corner_random.yaml";
+      r.folder = std::string("beyond_corner/rotation_") + (rotate ? "on" : "off") + "_seed" + std::to_string(seed);
+      r.overrides = {std::string("controller.rotate_obstacle_force=") + (rotate ? "true" : "false")};
+      r.seed = static_cast<std::uint64_t>(seed);
+      runs.push_back(r);
+    }
+  }
+
   std::vector<ScenarioSpec> specs;
-  for (const std::string& f : files) specs.push_back(loadScenarioFile(options.scenario_dir + "/" + f));
-  std::vector<RunEntry> runs(files.size());
+  for (const RunEntry& r : runs) {
+    LoadOptions lo;
+    lo.overrides = r.overrides;
+    lo.seed = r.seed;
+    specs.push_back(loadScenarioFile(options.scenario_dir + "/" + r.file, lo));
+  }
   std::atomic<std::size_t> next{0};
   std::mutex print;
   auto worker = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < files.size();) {
+    for (std::size_t i; (i = next.fetch_add(1)) < runs.size();) {
       RunEntry& r = runs[i];
-      r.file = files[i];
       RunOptions ro;
-      ro.out_dir = options.out_dir + "/" + stem(files[i]);
+      ro.out_dir = options.out_dir + "/" + r.folder;
       ro.quiet = true;
       r.code = runScenario(specs[i], ro);
       const std::string doc = [&] {
@@ -180,9 +259,9 @@ int reproduce(const ReproduceOptions& options) {
       }();
       r.metrics = json::parse(doc);
       checkExpectations(specs[i], doc, r.expectations);
-      if (!options.quiet) {
+      if (!options.quiet && i < thesis_runs) {
         std::lock_guard<std::mutex> lock(print);
-        std::fprintf(stderr, "formsim reproduce: %-34s %s\n", files[i].c_str(),
+        std::fprintf(stderr, "formsim reproduce: %-34s %s\n", r.file.c_str(),
                      r.code == kExitOk ? "expectations hold" : "EXPECTATIONS FAIL");
       }
     }
@@ -192,7 +271,7 @@ int reproduce(const ReproduceOptions& options) {
   for (std::thread& t : pool) t.join();
 
   std::map<std::string, const RunEntry*> by_file;
-  for (const RunEntry& r : runs) by_file[r.file] = &r;
+  for (std::size_t i = 0; i < thesis_runs; ++i) by_file[runs[i].file] = &runs[i];
   bool all = true, failed_run = false;
   for (const RunEntry& r : runs) failed_run = failed_run || r.code == kExitRunFailed;
 
@@ -217,13 +296,15 @@ int reproduce(const ReproduceOptions& options) {
     md << "| " << c.figure << " | " << c.thesis << " | " << measured << " | " << (holds ? "yes" : "**no**") << " |\n";
   }
   md << "\n## The runs\n\n| Run | Scenario | Steps | Sim time [s] | Wall time [s] | Its `expect:` checks |\n| --- | --- | --- | --- | --- | --- |\n";
-  for (const RunEntry& r : runs) {
+  for (std::size_t i = 0; i < thesis_runs; ++i) {
+    const RunEntry& r = runs[i];
     std::string checks = r.expectations;
     std::replace(checks.begin(), checks.end(), '\n', ';');
-    md << "| [" << stem(r.file) << "](" << stem(r.file) << "/) | `scenarios/" << r.file << "` | " << r.metrics.value("steps", 0)
+    md << "| [" << r.folder << "](" << r.folder << "/) | `scenarios/" << r.file << "` | " << r.metrics.value("steps", 0)
        << " | " << num(r.metrics.value("sim_seconds", 0.0), 4) << " | " << num(r.metrics.value("wall_seconds", 0.0), 3) << " | "
        << checks << " |\n";
   }
+  md << beyondSection(runs, thesis_runs, options.corner_starts);
   md << "\nRe-run with `formsim reproduce --out DIR`; each run alone with `formsim run scenarios/FILE --out DIR`.\n";
   writeFileAtomically(options.out_dir + "/REPORT.md", md.str());
   if (!options.quiet) std::fprintf(stderr, "formsim reproduce: %s; report in %s/REPORT.md\n", all ? "every claim holds" : "SOME CLAIMS DO NOT HOLD", options.out_dir.c_str());

@@ -14,6 +14,7 @@ struct ReproduceOptions {
   int jobs = 2;                ///< runs at once (each run is single-threaded and deterministic)
   bool plots = true;           ///< make each run's plots (needs gnuplot)
   bool quiet = false;
+  int corner_starts = 100;     ///< random starts of the corner scenario, with and without rotation (>= 1)
 };
 
 /// Returns 0 when every claim holds, 3 when one does not, 1 when a run failed; throws
