@@ -57,7 +57,7 @@ class RunMetrics {
  private:
   const ScenarioSpec& spec_;
   double horizon_;
-  struct ChunkResult {  ///< per chunk of robots: its minima and maxima
+  struct alignas(64) ChunkResult {  ///< per chunk of robots: its minima and maxima (own cache line)
     std::optional<double> min_robot_distance, min_obstacle_clearance;
     double max_robot_error = 0;
     int max_robot_error_robot = -1;

@@ -108,7 +108,9 @@ class Simulation {
   const PotentialTerms& potentialTerms(int i) const { return potential_terms_[static_cast<std::size_t>(i)]; }
 
  private:
-  struct Scratch {  ///< per chunk, so the hot path does not allocate once warmed up
+  /// Per chunk, so the hot path does not allocate once warmed up; a cache line of its own
+  /// (push_back writes the vectors' end pointers: two chunks must not share a line).
+  struct alignas(64) Scratch {
     std::vector<Vec2> points, nearby;
     std::vector<int> ids;
   };
