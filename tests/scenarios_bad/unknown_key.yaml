@@ -1,4 +1,4 @@
-# expect-error: unknown_key.yaml:5:3: sim.steps: unknown key 'steps' in sim (allowed: dt, duration, velocity_iterations, position_iterations)
+# expect-error: unknown_key.yaml:5:3: sim.steps: unknown key 'steps' in sim (allowed: dt, duration, velocity_iterations, position_iterations, threads)
 name: unknown_key
 sim:
   dt: 0.01

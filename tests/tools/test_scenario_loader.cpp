@@ -519,7 +519,7 @@ TEST(ScenarioLoader, MisspeltKeywordSuggestsTheNearest) {
 TEST(ScenarioLoader, UnknownKeyWithoutNearMatchListsTheAllowedKeys) {
   EXPECT_EQ(baseErrorOf({"sim.foo=1"}),
             "--set sim.foo=1: sim.foo: unknown key 'foo' in sim (allowed: dt, duration, velocity_iterations, "
-            "position_iterations)");
+            "position_iterations, threads)");
 }
 
 TEST(ScenarioLoader, MissingFileIsAnErrorNamingIt) {
