@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/common/run_files.hpp"
 #include "tools/run_command.hpp"
 #include "tools/scenario_loader.hpp"
 
@@ -29,25 +30,11 @@ using namespace formsim;
 
 namespace {
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::readFile;
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("formsim_test_hardening_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
+fs::path freshDir(const std::string& name) { return test::freshDir("hardening", name); }
 
-int run(const ScenarioSpec& spec, const fs::path& dir) {
-  RunOptions options;
-  options.out_dir = dir.string();
-  options.quiet = true;
-  return runScenario(spec, options);
-}
+int run(const ScenarioSpec& spec, const fs::path& dir) { return test::runQuiet(spec, dir); }
 
 /// What a CSV output holds, after checking that every row is complete: the file ends with a
 /// newline, every row has the header's number of fields, every non-empty field is a finite

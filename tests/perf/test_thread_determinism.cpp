@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tools/bench_workload.hpp"
+#include "tests/common/run_files.hpp"
 #include "tools/run_command.hpp"
 #include "tools/scenario_loader.hpp"
 #include "tools/worker_pool.hpp"
@@ -23,12 +24,7 @@
 namespace formsim {
 namespace {
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::readFile;
 
 struct RunFiles {
   std::string trajectory, leader, series;

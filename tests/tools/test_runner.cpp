@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "render/png_writer.hpp"
+#include "tests/common/run_files.hpp"
 #include "tools/run_command.hpp"
 #include "tools/scenario_loader.hpp"
 
@@ -20,18 +21,9 @@ using namespace formsim;
 
 namespace {
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::readFile;
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("formsim_test_runner_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
+fs::path freshDir(const std::string& name) { return test::freshDir("runner", name); }
 
 nlohmann::json metricsOf(const fs::path& dir) { return nlohmann::json::parse(readFile(dir / "metrics.json")); }
 
@@ -52,12 +44,7 @@ leader: {path: [[0, 0], [40, 0]], speed: 0.3}
 output: {trajectory_every: 5}
 )";
 
-int run(const ScenarioSpec& spec, const fs::path& dir) {
-  RunOptions options;
-  options.out_dir = dir.string();
-  options.quiet = true;
-  return runScenario(spec, options);
-}
+int run(const ScenarioSpec& spec, const fs::path& dir) { return test::runQuiet(spec, dir); }
 
 std::string withoutWallTime(nlohmann::json j) {
   j.erase("wall_seconds");
