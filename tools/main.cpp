@@ -178,6 +178,16 @@ int main(int argc, char** argv) {
     }
     if (*plot) return formsim::plotRun(plot_dir, plot_options);
     if (*reproduce) {
+      // Each thesis run's plots beside its outputs, when gnuplot is there (else the report says so).
+      if (!formsim::findGnuplot(formsim::PlotOptions{}.gnuplot).empty()) {
+        repro.plot = [](const std::string& run_dir) {
+          formsim::PlotOptions po;
+          po.quiet = true;
+          return formsim::plotRun(run_dir, po) == 0;
+        };
+      } else if (!repro.quiet) {
+        std::fprintf(stderr, "formsim reproduce: gnuplot (Debian package gnuplot-nox) not found: no plots\n");
+      }
       try {
         return formsim::reproduce(repro);
       } catch (const formsim::ScenarioError&) {

@@ -33,6 +33,7 @@ struct RunEntry {
   int code = -1;     ///< formsim run's exit code
   json metrics;
   std::string expectations;  ///< the expect: report
+  bool plotted = false;      ///< its plots/ were made
 };
 
 /// One claim of the thesis: the runs it needs and how the measurements decide it.
@@ -259,6 +260,7 @@ int reproduce(const ReproduceOptions& options) {
       }();
       r.metrics = json::parse(doc);
       checkExpectations(specs[i], doc, r.expectations);
+      if (options.plot && i < thesis_runs) r.plotted = options.plot(ro.out_dir);
       if (!options.quiet && i < thesis_runs) {
         std::lock_guard<std::mutex> lock(print);
         std::fprintf(stderr, "formsim reproduce: %-34s %s\n", r.file.c_str(),
@@ -295,12 +297,15 @@ int reproduce(const ReproduceOptions& options) {
     all = all && holds;
     md << "| " << c.figure << " | " << c.thesis << " | " << measured << " | " << (holds ? "yes" : "**no**") << " |\n";
   }
-  md << "\n## The runs\n\n| Run | Scenario | Steps | Sim time [s] | Wall time [s] | Its `expect:` checks |\n| --- | --- | --- | --- | --- | --- |\n";
+  md << "\n## The runs\n\n| Run | Scenario | Plots | Steps | Sim time [s] | Wall time [s] | Its `expect:` checks |\n| --- | --- | --- | --- | --- | --- | --- |\n";
   for (std::size_t i = 0; i < thesis_runs; ++i) {
     const RunEntry& r = runs[i];
     std::string checks = r.expectations;
     std::replace(checks.begin(), checks.end(), '\n', ';');
-    md << "| [" << r.folder << "](" << r.folder << "/) | `scenarios/" << r.file << "` | " << r.metrics.value("steps", 0)
+    const std::string plots = r.plotted ? "[paths](" + r.folder + "/plots/trajectory.png), [offsets](" + r.folder +
+                                              "/plots/offsets.png), [errors](" + r.folder + "/plots/series.png)"
+                                        : "–";
+    md << "| [" << r.folder << "](" << r.folder << "/) | `scenarios/" << r.file << "` | " << plots << " | " << r.metrics.value("steps", 0)
        << " | " << num(r.metrics.value("sim_seconds", 0.0), 4) << " | " << num(r.metrics.value("wall_seconds", 0.0), 3) << " | "
        << checks << " |\n";
   }

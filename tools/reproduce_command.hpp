@@ -4,6 +4,7 @@
 // row per claim (the thesis's sentence, what formsim measured, whether it holds), plus each
 // run's folder (and plots when gnuplot is there) beside it.
 
+#include <functional>
 #include <string>
 
 namespace formsim {
@@ -12,7 +13,9 @@ struct ReproduceOptions {
   std::string out_dir;         ///< where REPORT.md and the run folders go
   std::string scenario_dir;    ///< where the fig*.yaml files are
   int jobs = 2;                ///< runs at once (each run is single-threaded and deterministic)
-  bool plots = true;           ///< make each run's plots (needs gnuplot)
+  /// Makes one run's plots in RUN_DIR/plots/ and returns whether it did (the CLI passes
+  /// formsim plot; empty: no plots). Called for every thesis run, from the worker threads.
+  std::function<bool(const std::string& run_dir)> plot;
   bool quiet = false;
   int corner_starts = 100;     ///< random starts of the corner scenario, with and without rotation (>= 1)
 };
