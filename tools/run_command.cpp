@@ -218,7 +218,13 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   std::signal(SIGTERM, old_term);
 
   const std::string doc = metrics.toJson(sim, elapsed(), status, message).dump(2) + "\n";
-  writeFileAtomically(dir + "/metrics.json", doc);
+  try {
+    writeFileAtomically(dir + "/metrics.json", doc);
+  } catch (const std::exception& e) {
+    // E.g. the disk filled up during the run: the run happened, its summary could not be kept.
+    std::fprintf(stderr, "formsim: run %s, but %s\n", status.c_str(), e.what());
+    return kExitRunFailed;
+  }
 
   if (code != kExitOk) {
     std::fprintf(stderr, "formsim: run %s: %s\n", status.c_str(), message.c_str());

@@ -10,6 +10,9 @@ gtest_discover_tests(test_scenario_loader)
 add_executable(test_runner test_runner.cpp)
 target_link_libraries(test_runner PRIVATE formsim_runner formsim_scenario GTest::gtest_main formsim_warnings)
 gtest_discover_tests(test_runner)
+add_executable(test_csv_writer test_csv_writer.cpp)
+target_link_libraries(test_csv_writer PRIVATE formsim_runner GTest::gtest_main formsim_warnings)
+gtest_discover_tests(test_csv_writer)
 # ---- end of run loop tests ---------------------------------------------------------------
 
 # ---- command-line tests (owner: runner) ---------------------------------------------------

@@ -1,0 +1,62 @@
+// CsvWriter: exact text of numbers, and a full disk is an error that names the file.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "tools/atomic_file.hpp"
+#include "tools/csv_writer.hpp"
+
+using formsim::CsvWriter;
+
+TEST(CsvWriter, WritesShortestRoundTripNumbers) {
+  const auto path = std::filesystem::temp_directory_path() / "formsim_test_csv_writer.csv";
+  {
+    CsvWriter w(path.string(), {"a", "b", "c"});
+    w.field(0.1).field(1e-300).field(static_cast<long long>(-42));
+    w.endRow();
+    w.field(1.0 / 3.0).empty().field(2.5);
+    w.endRow();
+    w.close();
+  }
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  EXPECT_EQ(s.str(), "a,b,c\n0.1,1e-300,-42\n0.3333333333333333,,2.5\n");
+  // Every number reads back to the same double.
+  EXPECT_EQ(std::stod("0.3333333333333333"), 1.0 / 3.0);
+}
+
+TEST(CsvWriter, FullDiskIsAClearErrorNamingTheFile) {
+  if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full here";
+  CsvWriter w("/dev/full", {"t", "x"});
+  try {
+    for (int i = 0; i < 200000; ++i) {  // more than the writer's buffer
+      w.field(static_cast<double>(i)).field(0.5);
+      w.endRow();
+    }
+    w.flush();
+    FAIL() << "writing to a full disk did not fail";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("/dev/full"), std::string::npos) << m;
+    EXPECT_NE(m.find("No space left on device"), std::string::npos) << m;
+  }
+}
+
+TEST(AtomicFile, FailedWriteLeavesNoFileBehind) {
+  const auto dir = std::filesystem::temp_directory_path() / "formsim_test_atomic";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string target = (dir / "metrics.json").string();
+  formsim::writeFileAtomically(target, "{\"a\": 1}\n");
+  EXPECT_TRUE(std::filesystem::exists(target));
+  EXPECT_FALSE(std::filesystem::exists(target + ".tmp"));
+  // A directory that is gone: an error naming the path, and nothing half-written appears.
+  const std::string missing = (dir / "gone" / "metrics.json").string();
+  EXPECT_THROW(formsim::writeFileAtomically(missing, "x"), std::runtime_error);
+  EXPECT_FALSE(std::filesystem::exists(missing));
+}
