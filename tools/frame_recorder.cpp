@@ -129,7 +129,10 @@ void FrameRecorder::buildScene(const Simulation& sim) {
 
   for (std::size_t i = 0; i < snap.size(); ++i) {
     const RobotSnapshot& r = snap[i];
-    render::SceneRobot robot{pt(r.state.p_WA), r.state.theta, spec_.robot.params.radius, pt(r.handle.p_WH), 0, false};
+    // One colour per robot in a single formation (as the thesis draws its vehicles, and as the
+    // plots colour them); one per formation when there are several.
+    const int colour = sim.hasGroups() ? sim.groupOf(static_cast<int>(i)) : static_cast<int>(i);
+    render::SceneRobot robot{pt(r.state.p_WA), r.state.theta, spec_.robot.params.radius, pt(r.handle.p_WH), colour, false};
     for (const Mark& m : marks_) {
       if (m.time >= t - 1.0 && (m.a == static_cast<int>(i) || (m.robot_pair && m.b == static_cast<int>(i)))) {
         robot.colliding = true;
