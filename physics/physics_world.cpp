@@ -148,20 +148,11 @@ bool castRayFanCulled(const detail::ObstacleIndex& index, const detail::RayFan& 
   }
   for (std::size_t k = 0; k < hits.size(); ++k) {
     const Vec2 d = detail::worldDirection(fan, static_cast<int>(k));
-    b2RayCastInput input;
-    input.p1 = fan.origin;
-    input.p2 = fan.origin + fan.range * toB2(d);
-    input.maxFraction = 1.0f;
+    b2RayCastInput input = detail::rayInput(fan, d);
     detail::RayHit best;
     for (const FanCandidate& fc : near) {
       if (fc.min_cosine > -1.0 && d.dot(fc.direction) < fc.min_cosine) continue;
-      const detail::ObstacleChild* c = fc.child;
-      b2RayCastOutput out;
-      if (c->fixture->RayCast(&out, input, c->child) && (best.obstacle < 0 || out.fraction < best.fraction)) {
-        best.obstacle = c->obstacle;
-        best.fraction = out.fraction;
-        input.maxFraction = out.fraction;
-      }
+      detail::keepNearerHit(*fc.child, input, best);
     }
     hits[k] = best;
   }

@@ -38,21 +38,9 @@ bool castRayFan(const ObstacleIndex& obstacles, const RayFan& fan, std::vector<c
   if (candidates.empty()) return false;
 
   for (std::size_t k = 0; k < hits.size(); ++k) {
-    const Vec2 d = worldDirection(fan, static_cast<int>(k));
-    b2RayCastInput input;
-    input.p1 = fan.origin;
-    input.p2 = fan.origin + fan.range * toB2(d);
-    input.maxFraction = 1.0f;
+    b2RayCastInput input = rayInput(fan, worldDirection(fan, static_cast<int>(k)));
     RayHit best;
-    for (const ObstacleChild* c : candidates) {
-      b2RayCastOutput out;
-      // maxFraction shrinks to the nearest hit: farther surfaces are rejected early.
-      if (c->fixture->RayCast(&out, input, c->child) && (best.obstacle < 0 || out.fraction < best.fraction)) {
-        best.obstacle = c->obstacle;
-        best.fraction = out.fraction;
-        input.maxFraction = out.fraction;
-      }
-    }
+    for (const ObstacleChild* c : candidates) keepNearerHit(*c, input, best);
     hits[k] = best;
   }
   return true;

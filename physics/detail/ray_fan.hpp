@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "physics/detail/box2d_tags.hpp"
 #include "physics/detail/obstacle_index.hpp"
 
 namespace formsim::detail {
@@ -37,6 +38,26 @@ struct RayFan {
 /// Unit directions of K rays evenly spaced around the robot frame, ray 0 along +x (the
 /// heading): (cos 2πk/K, sin 2πk/K).
 std::vector<Vec2> evenRayDirections(int rays);
+
+/// Box2D's input for the fan's ray along the world direction d (unit), at full range.
+inline b2RayCastInput rayInput(const RayFan& fan, const Vec2& d) {
+  b2RayCastInput input;
+  input.p1 = fan.origin;
+  input.p2 = fan.origin + fan.range * toB2(d);
+  input.maxFraction = 1.0f;
+  return input;
+}
+
+/// Intersects the ray with one obstacle child and keeps the nearer of that hit and `best`.
+/// input.maxFraction shrinks to the nearest hit, so farther surfaces are rejected early.
+inline void keepNearerHit(const ObstacleChild& c, b2RayCastInput& input, RayHit& best) {
+  b2RayCastOutput out;
+  if (c.fixture->RayCast(&out, input, c.child) && (best.obstacle < 0 || out.fraction < best.fraction)) {
+    best.obstacle = c.obstacle;
+    best.fraction = out.fraction;
+    input.maxFraction = out.fraction;
+  }
+}
 
 /// Direction of ray k in the world, in double (from the same float rotation Box2D uses).
 Vec2 worldDirection(const RayFan& fan, int k);
