@@ -69,13 +69,13 @@ UnicycleState readState(const Value& value) {
   if (value.isList()) {
     if (value.node().size() != 3) value.expected("a start [x, y, theta] (theta in radians) or {x, y, theta_deg}");
     auto parts = value.list(3, 3);
-    state.p_WA = Vec2(parts[0].number(), parts[1].number());
+    state.p_WA = Vec2(parts[0].number(coordinateRange()), parts[1].number(coordinateRange()));
     state.theta = parts[2].number();
     return state;
   }
   if (!value.isMap()) value.expected("a start [x, y, theta] (theta in radians) or {x, y, theta_deg}");
   MapReader map = value.map({"x", "y", "theta", "theta_deg"});
-  state.p_WA = Vec2(map.require("x").number(), map.require("y").number());
+  state.p_WA = Vec2(map.require("x").number(coordinateRange()), map.require("y").number(coordinateRange()));
   state.theta = map.angle("theta", "theta_deg").value_or(0.0);
   return state;
 }

@@ -307,7 +307,7 @@ std::vector<Value> Value::list(std::size_t min, std::size_t max) const {
 Vec2 Value::point() const {
   if (!node_.IsSequence() || node_.size() != 2) expected("a point [x, y]");
   auto items = list(2, 2);
-  return Vec2(items[0].number(), items[1].number());
+  return Vec2(items[0].number(coordinateRange()), items[1].number(coordinateRange()));
 }
 
 MapReader Value::map(std::vector<std::string> allowed) const { return MapReader(*this, std::move(allowed)); }

@@ -70,6 +70,14 @@ struct Range {
   std::string describe() const;
 };
 
+/// The largest |x| or |y| of any point of a scenario [m]: Box2D's single-precision bodies keep
+/// about 1 cm resolution out to 1e5 m; beyond it positions are meaningless (and grid indices of
+/// the start sampler would overflow).
+inline constexpr double kWorldLimit = 1e5;
+
+/// A coordinate of a point: a finite number in [−kWorldLimit, kWorldLimit].
+inline Range coordinateRange() { return Range::closed(-kWorldLimit, kWorldLimit); }
+
 /// A number as messages show it: shortest round-trip-ish form ("0.2", "1e-09", ".inf").
 std::string numberText(double x);
 

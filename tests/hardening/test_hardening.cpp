@@ -98,7 +98,7 @@ robots:
 formation: {shape: line, spacing: 3.0}
 controller: {type: potential, k_vl: 100.0, k_iv: 0, k_f: 0}
 robot: {max_force: 1e12, max_torque: 1e12}
-leader: {path: [[0, 0], [1e7, 0]], speed: 1e5, start_time: 0.5}
+leader: {path: [[0, 0], [1e5, 0]], speed: 1e5, start_time: 0.5}
 output: {trajectory_every: 1}
 )";
 
