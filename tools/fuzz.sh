@@ -51,8 +51,9 @@ export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
 log="$build_dir/fuzz.log"
 status=0
 # -timeout: an input the loader needs more than 10 s for is a hang; -rss_limit_mb: memory
-# blow-ups are findings too. One process: the machine is shared.
-"$build_dir/tests/fuzz/fuzz_scenario" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+# blow-ups are findings too. One process: the machine is shared. -seed: the same mutations in
+# every run (FORMSIM_FUZZ_SEED=0 lets libFuzzer pick one), so a CI result can be reproduced.
+"$build_dir/tests/fuzz/fuzz_scenario" -max_total_time="$seconds" -seed="${FORMSIM_FUZZ_SEED:-1}" -timeout=10 -rss_limit_mb=2048 \
   -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" "$seeds" >"$log" 2>&1 || status=$?
 execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
 if ((status != 0)); then
