@@ -130,7 +130,7 @@ bool castRayFanCulled(const detail::ObstacleIndex& index, const detail::RayFan& 
   const double range = static_cast<double>(fan.range);
   near.clear();
   for (const detail::ObstacleChild* c : candidates) {
-    const b2AABB& aabb = c->fixture->GetAABB(c->child);
+    const b2AABB& aabb = c->aabb;  // = c->fixture->GetAABB(c->child)
     const Vec2 centre = toVec2(aabb.GetCenter());
     const double radius = toVec2(aabb.GetExtents()).norm() * (1.0 + 1e-4) + 1e-3;
     const Vec2 rel = centre - origin;
@@ -170,23 +170,6 @@ struct PhysicsWorld::Impl {
   detail::ContactRecorder recorder;
   b2World world;
   std::unique_ptr<detail::ObstacleIndex> obstacle_index;  // built once the obstacles exist
-  // Cells of a coarse grid within sensor range of some obstacle (1) or not (0): a robot in
-  // a 0 cell, or off the grid, senses nothing, without a tree query (most robots in open
-  // space). Built once: obstacles are static.
-  std::vector<std::uint8_t> near_obstacle;
-  Vec2 near_lo = Vec2::Zero();
-  double near_cell = 1.0;
-  int near_w = 0, near_h = 0;
-
-  void buildNearObstacleGrid(double max_range);
-  /// False only when no obstacle can be within `max_range` of p (so a fan from p hits none).
-  bool mayBeNearObstacle(const b2Vec2& p) const {
-    if (near_w == 0) return false;
-    const double cx = std::floor((static_cast<double>(p.x) - near_lo.x()) / near_cell);
-    const double cy = std::floor((static_cast<double>(p.y) - near_lo.y()) / near_cell);
-    if (!(cx >= 0.0 && cy >= 0.0 && cx < near_w && cy < near_h)) return std::isnan(cx) || std::isnan(cy);  // NaN: let the query decide
-    return near_obstacle[static_cast<std::size_t>(cy) * static_cast<std::size_t>(near_w) + static_cast<std::size_t>(cx)] != 0;
-  }
   std::vector<RobotBody> robots;
   std::vector<ContactEvent> contacts;  // began during the last step
   double time = 0.0;
@@ -210,44 +193,6 @@ struct PhysicsWorld::Impl {
   }
 };
 
-void PhysicsWorld::Impl::buildNearObstacleGrid(double max_range) {
-  // Every fixture child's AABB grown by the range, Box2D's proxy fattening and a float slack:
-  // a fan's query box (origin ± range) can only meet an obstacle proxy if the origin is in it.
-  std::vector<b2AABB> boxes;
-  const double grow = max_range * (1.0 + 1e-5) + static_cast<double>(b2_aabbExtension) + 0.05;
-  for (const b2Body* b = world.GetBodyList(); b != nullptr; b = b->GetNext()) {
-    if (b->GetType() != b2_staticBody) continue;
-    for (const b2Fixture* f = b->GetFixtureList(); f != nullptr; f = f->GetNext()) {
-      if (!detail::isObstacle(*f)) continue;
-      for (int c = 0; c < f->GetShape()->GetChildCount(); ++c) boxes.push_back(f->GetAABB(c));
-    }
-  }
-  if (boxes.empty()) return;  // near_w = 0: nothing is ever near
-  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const b2AABB& box : boxes) {
-    lo = lo.cwiseMin(toVec2(box.lowerBound) - Vec2(grow, grow));
-    hi = hi.cwiseMax(toVec2(box.upperBound) + Vec2(grow, grow));
-  }
-  // Cells of half the range, fewer if the field would need more than 64 per obstacle child.
-  double cell = std::max(0.5 * max_range, 0.1);
-  const double budget = std::max(4096.0, 64.0 * static_cast<double>(boxes.size()));
-  while (std::ceil((hi.x() - lo.x()) / cell) * std::ceil((hi.y() - lo.y()) / cell) > budget) cell *= 2.0;
-  near_lo = lo;
-  near_cell = cell;
-  near_w = static_cast<int>(std::ceil((hi.x() - lo.x()) / cell)) + 1;
-  near_h = static_cast<int>(std::ceil((hi.y() - lo.y()) / cell)) + 1;
-  near_obstacle.assign(static_cast<std::size_t>(near_w) * static_cast<std::size_t>(near_h), 0);
-  for (const b2AABB& box : boxes) {
-    const int x0 = static_cast<int>(std::floor((static_cast<double>(box.lowerBound.x) - grow - lo.x()) / cell));
-    const int y0 = static_cast<int>(std::floor((static_cast<double>(box.lowerBound.y) - grow - lo.y()) / cell));
-    const int x1 = static_cast<int>(std::floor((static_cast<double>(box.upperBound.x) + grow - lo.x()) / cell));
-    const int y1 = static_cast<int>(std::floor((static_cast<double>(box.upperBound.y) + grow - lo.y()) / cell));
-    for (int y = std::max(y0, 0); y <= std::min(y1, near_h - 1); ++y)
-      for (int x = std::max(x0, 0); x <= std::min(x1, near_w - 1); ++x)
-        near_obstacle[static_cast<std::size_t>(y) * static_cast<std::size_t>(near_w) + static_cast<std::size_t>(x)] = 1;
-  }
-}
-
 PhysicsWorld::PhysicsWorld(const PhysicsConfig& config, const std::vector<Obstacle>& obstacles,
                            const std::vector<RobotBodyDef>& robots) {
   validateConfig(config);
@@ -263,9 +208,14 @@ PhysicsWorld::PhysicsWorld(const PhysicsConfig& config, const std::vector<Obstac
   world.SetContactListener(&impl_->recorder);
 
   const detail::FixtureMaterial material{static_cast<float>(config.friction), static_cast<float>(config.restitution)};
-  for (std::size_t i = 0; i < obstacles.size(); ++i)
-    detail::createObstacleBody(world, obstacles[i], static_cast<int>(i), material);
-  impl_->obstacle_index = std::make_unique<detail::ObstacleIndex>(world);
+  if (!obstacles.empty()) {
+    b2Body& obstacle_body = *detail::createObstacleBody(world);
+    for (std::size_t i = 0; i < obstacles.size(); ++i)
+      detail::addObstacleFixtures(obstacle_body, obstacles[i], static_cast<int>(i), material);
+  }
+  double max_range = 0.0;
+  for (const RobotBodyDef& def : robots) max_range = std::max(max_range, def.sensor.range);
+  impl_->obstacle_index = std::make_unique<detail::ObstacleIndex>(world, max_range);
 
   impl_->robots.reserve(robots.size());
   for (std::size_t i = 0; i < robots.size(); ++i) {
@@ -314,9 +264,6 @@ PhysicsWorld::PhysicsWorld(const PhysicsConfig& config, const std::vector<Obstac
     rb.ray_dirs = detail::evenRayDirections(def.sensor.rays);
     impl_->robots.push_back(std::move(rb));
   }
-  double max_range = 0.0;
-  for (const RobotBodyDef& def : robots) max_range = std::max(max_range, def.sensor.range);
-  impl_->buildNearObstacleGrid(max_range);
 }
 
 PhysicsWorld::~PhysicsWorld() = default;
@@ -353,7 +300,6 @@ void PhysicsWorld::sense(int i, std::uint64_t step, std::vector<SensedObstacle>&
   thread_local std::vector<FanCandidate> near;
   hits.resize(r.ray_dirs.size());
 
-  if (!impl_->mayBeNearObstacle(r.body->GetPosition())) return;  // open space: nothing in range
   const detail::RayFan fan = impl_->fan(r);
   if (!castRayFanCulled(*impl_->obstacle_index, fan, candidates, near, hits)) return;
 

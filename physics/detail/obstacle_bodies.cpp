@@ -79,14 +79,16 @@ void validateObstacle(const Obstacle& obstacle, int index) {
       obstacle.shape);
 }
 
-b2Body* createObstacleBody(b2World& world, const Obstacle& obstacle, int index, const FixtureMaterial& material) {
+b2Body* createObstacleBody(b2World& world) {
   b2BodyDef bd;
   bd.type = b2_staticBody;
   bd.position.SetZero();
   bd.angle = 0.0f;
-  bd.userData.pointer = encodeIndex(index);
-  b2Body* body = world.CreateBody(&bd);
+  return world.CreateBody(&bd);
+}
 
+void addObstacleFixtures(b2Body& body_ref, const Obstacle& obstacle, int index, const FixtureMaterial& material) {
+  b2Body* body = &body_ref;
   std::visit(
       [&](const auto& s) {
         using T = std::decay_t<decltype(s)>;
@@ -122,7 +124,6 @@ b2Body* createObstacleBody(b2World& world, const Obstacle& obstacle, int index, 
         }
       },
       obstacle.shape);
-  return body;
 }
 
 }  // namespace formsim::detail

@@ -21,8 +21,15 @@ struct FixtureMaterial {
 /// consecutive points closer than b2_linearSlop, any non-finite coordinate.
 void validateObstacle(const Obstacle& obstacle, int index);
 
-/// Creates one static body at the world origin whose fixtures are the obstacle, in world
-/// coordinates, tagged with `index` and the obstacle filter category:
+/// Creates the one static body, at the world origin, that holds every obstacle's fixtures.
+/// One body and not one per obstacle: Box2D 2.4 walks its whole body list several times a
+/// step (island search, force clearing, continuous collision), so 10,000 static bodies cost
+/// as much per step as the robots themselves (profile in docs/performance.md). A static
+/// body's fixtures are never moved, and contacts name fixtures, so nothing else changes.
+b2Body* createObstacleBody(b2World& world);
+
+/// Adds the obstacle to `body` (from createObstacleBody) as fixtures in world coordinates,
+/// tagged with `index` and the obstacle filter category:
 ///  - BoxObstacle: b2PolygonShape::SetAsBox(half size, centre, angle);
 ///  - CircleObstacle: b2CircleShape;
 ///  - PolygonObstacle: b2PolygonShape::Set (convex hull of the vertices = the polygon);
@@ -31,6 +38,6 @@ void validateObstacle(const Obstacle& obstacle, int index);
 ///    are hit by rays from, the right-hand side of the point order only), while a wall of
 ///    formsim is a thin wall that blocks and is seen from both sides.
 /// The obstacle must have passed validateObstacle.
-b2Body* createObstacleBody(b2World& world, const Obstacle& obstacle, int index, const FixtureMaterial& material);
+void addObstacleFixtures(b2Body& body, const Obstacle& obstacle, int index, const FixtureMaterial& material);
 
 }  // namespace formsim::detail
