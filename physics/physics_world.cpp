@@ -175,6 +175,7 @@ struct PhysicsWorld::Impl {
   double time = 0.0;
   double max_lateral_speed = 0.0;
   double last_max_lateral_speed = 0.0;
+  bool any_external_force = false;  // some applyExternalForce() since the last step
 
   const RobotBody& robot(int i) const {
     if (i < 0 || i >= static_cast<int>(robots.size()))
@@ -389,6 +390,7 @@ void PhysicsWorld::applyExternalForce(int i, const Vec2& f_W) {
     throw std::invalid_argument("PhysicsWorld::applyExternalForce: non-finite force");
   RobotBody& r = impl_->robot(i);
   r.external_force += f_W;
+  impl_->any_external_force = true;
   r.body->ApplyForceToCenter(toB2(f_W), true);
 }
 
@@ -398,17 +400,20 @@ void PhysicsWorld::step(double dt) {
 
   // 1. Wheel friction against known sideways pushes, from the same per-step budget as the
   //    impulse of step 3: without it a push would make the axle slide by f dt²/m during
-  //    every step before step 3 could cancel the velocity it left.
-  for (RobotBody& r : w.robots) {
-    r.lateral_budget = r.def.max_lateral_impulse;
-    if (r.external_force == Vec2::Zero()) continue;
-    const Vec2 n = leftNormal(*r.body);
-    const double f_lat = r.external_force.dot(n);
-    const double max_f = r.def.max_lateral_impulse / dt;
-    const double counter = std::clamp(-f_lat, -max_f, max_f);
-    r.body->ApplyForceToCenter(toB2(counter * n), true);
-    r.lateral_budget -= std::abs(counter) * dt;
-    r.external_force.setZero();
+  //    every step before step 3 could cancel the velocity it left. Without pushes (the
+  //    usual step) the budget is reset in step 3 and this pass over the robots is skipped.
+  if (w.any_external_force) {
+    for (RobotBody& r : w.robots) {
+      r.lateral_budget = r.def.max_lateral_impulse;
+      if (r.external_force == Vec2::Zero()) continue;
+      const Vec2 n = leftNormal(*r.body);
+      const double f_lat = r.external_force.dot(n);
+      const double max_f = r.def.max_lateral_impulse / dt;
+      const double counter = std::clamp(-f_lat, -max_f, max_f);
+      r.body->ApplyForceToCenter(toB2(counter * n), true);
+      r.lateral_budget -= std::abs(counter) * dt;
+      r.external_force.setZero();
+    }
   }
 
   // 2. Rigid-body step: integration, contacts, continuous collision against obstacles.
@@ -422,13 +427,14 @@ void PhysicsWorld::step(double dt) {
     b2Body& b = *r.body;
     const Vec2 n = leftNormal(b);
     const double v_lat = toVec2(b.GetLinearVelocity()).dot(n);
-    const double left = std::max(r.lateral_budget, 0.0);
+    const double left = w.any_external_force ? std::max(r.lateral_budget, 0.0) : r.def.max_lateral_impulse;
     const double impulse = std::clamp(-static_cast<double>(b.GetMass()) * v_lat, -left, left);
     b.ApplyLinearImpulseToCenter(toB2(impulse * n), true);
     const double residual = std::abs(toVec2(b.GetLinearVelocity()).dot(n));
     w.last_max_lateral_speed = std::max(w.last_max_lateral_speed, residual);
   }
   w.max_lateral_speed = std::max(w.max_lateral_speed, w.last_max_lateral_speed);
+  w.any_external_force = false;
 
   // 4. Contacts that began during this step.
   w.recorder.drain(w.time, w.contacts);

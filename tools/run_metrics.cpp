@@ -47,9 +47,13 @@ RunMetrics::RunMetrics(const ScenarioSpec& spec) : spec_(spec) {
   std::vector<Vec2>& hi = obstacle_hi_;
   lo.resize(spec.obstacles.size());
   hi.resize(spec.obstacles.size());
+  box_lo_.resize(spec.obstacles.size());
+  box_hi_.resize(spec.obstacles.size());
   const Vec2 grow = Vec2::Constant(range * (1.0 + 1e-9) + 1e-9);
   for (std::size_t m = 0; m < spec.obstacles.size(); ++m) {
     bounds(spec.obstacles[m], lo[m], hi[m]);
+    box_lo_[m] = lo[m];
+    box_hi_[m] = hi[m];
     lo[m] -= grow;
     hi[m] += grow;
   }
@@ -92,6 +96,12 @@ MetricsSample RunMetrics::sample(const Simulation& sim) {
     r.min_obstacle_clearance.reset();
     r.max_robot_error = 0;
     r.max_robot_error_robot = -1;
+    // The chunk's smallest squared robot distance and obstacle clearance so far. Each
+    // search only looks where it could still find a smaller one (the box shrinks to the
+    // best distance; an obstacle whose bounding box is farther than the best clearance is
+    // not measured), which gives the same minimum as measuring every pair.
+    double best_sq = std::numeric_limits<double>::infinity();
+    double best_clearance = std::numeric_limits<double>::infinity();
     for (int i = begin; i < end; ++i) {
       const auto k = static_cast<std::size_t>(i);
       if (potential) {
@@ -102,24 +112,34 @@ MetricsSample RunMetrics::sample(const Simulation& sim) {
         }
       }
       const Vec2& p_i = snap[k].state.p_WA;
-      // Pairs (i, j > i) within the horizon, from the snapshot's grid of axles.
-      const Vec2 h(horizon_, horizon_);
+      // Pairs (i, j > i) from the snapshot's grid of axles.
+      const double reach = std::min(horizon_, std::sqrt(best_sq));
+      const Vec2 h(reach, reach);
       grid.query(p_i - h, p_i + h, [&](int j) {
         if (j <= i) return;  // each pair once
-        const double d = (axles[static_cast<std::size_t>(j)] - p_i).norm();
-        if (d <= horizon_ && (!r.min_robot_distance || d < *r.min_robot_distance)) r.min_robot_distance = d;
+        const double d_sq = (axles[static_cast<std::size_t>(j)] - p_i).squaredNorm();
+        if (d_sq < best_sq) best_sq = d_sq;
       });
       // Obstacles within the sensor range (signed distance <= R), each listed once in p's cell.
       obstacle_grid_.query(p_i, p_i, [&](int m) {
         const auto km = static_cast<std::size_t>(m);
         // Outside the grown bounds the obstacle is farther than R: skip the exact distance.
         if ((p_i.array() < obstacle_lo_[km].array()).any() || (p_i.array() > obstacle_hi_[km].array()).any()) return;
+        // Outside its own bounds, the distance to them is a lower bound of the signed
+        // distance (inside them the signed distance can be negative: always measure). The
+        // 1e-9 m margin keeps rounding in either distance from skipping a smaller one.
+        const Vec2 gap = (box_lo_[km] - p_i).cwiseMax(p_i - box_hi_[km]).cwiseMax(0.0);
+        if (gap.squaredNorm() > 0.0 && gap.norm() - radius >= best_clearance + 1e-9) return;
         const double sd = signedDistance(spec_.obstacles[km], p_i);
         if (sd > range) return;  // the test of PhysicsWorld::obstaclesNear
         const double cl = sd - radius;
-        if (!r.min_obstacle_clearance || cl < *r.min_obstacle_clearance) r.min_obstacle_clearance = cl;
+        if (cl < best_clearance) best_clearance = cl;
       });
     }
+    // sqrt is monotonic: the square root of the smallest square is the smallest distance.
+    const double best = std::sqrt(best_sq);
+    if (best <= horizon_) r.min_robot_distance = best;
+    if (best_clearance < std::numeric_limits<double>::infinity()) r.min_obstacle_clearance = best_clearance;
   });
   // Combined in chunk order with the serial loop's strict comparisons: the first robot (by
   // index) with the largest error wins, as it would in one pass.
