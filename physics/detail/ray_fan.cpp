@@ -19,12 +19,6 @@ std::vector<Vec2> evenRayDirections(int rays) {
   return dirs;
 }
 
-Vec2 worldDirection(const RayFan& fan, int k) {
-  const Vec2& u = fan.local_dirs[static_cast<std::size_t>(k)];
-  const double c = fan.rotation.c, s = fan.rotation.s;
-  return Vec2(c * u.x() - s * u.y(), s * u.x() + c * u.y());
-}
-
 bool castRayFan(const ObstacleIndex& obstacles, const RayFan& fan, std::vector<const ObstacleChild*>& candidates,
                 std::span<RayHit> hits) {
   assert(hits.size() == fan.local_dirs.size());

@@ -61,7 +61,12 @@ inline void keepNearerHit(const ObstacleChild& c, b2RayCastInput& input, RayHit&
 }
 
 /// Direction of ray k in the world, in double (from the same float rotation Box2D uses).
-Vec2 worldDirection(const RayFan& fan, int k);
+/// Inline: it runs for every ray of every robot near an obstacle.
+inline Vec2 worldDirection(const RayFan& fan, int k) {
+  const Vec2& u = fan.local_dirs[static_cast<std::size_t>(k)];
+  const double c = fan.rotation.c, s = fan.rotation.s;
+  return Vec2(c * u.x() - s * u.y(), s * u.x() + c * u.y());
+}
 
 /// Fills hits[k] (hits.size() == fan.local_dirs.size()) with the nearest obstacle hit of ray
 /// k: a ray stops at the first surface it meets. Returns false, without casting, when no
