@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -169,7 +170,9 @@ double memoryPerRobot(const BenchWorkloadDef& def, int warmup, int steps) {
 /// Frames per second of rendering + PNG encoding a 1,000-robot bench scene at 1280×720
 /// through FrameRecorder (PNG on its 2 encoder threads, rendering on this one). About 30
 /// frames are due per step, so the simulation between them costs a few percent at most;
-/// only the recorder's calls are timed.
+/// only the recorder's calls are timed. The frames go to a temporary folder, or to
+/// $FORMSIM_BENCH_FRAMES_DIR/frames when that is set (kept, to inspect or compare them).
+/// png_bytes_per_frame is the mean file size, counted after the timing.
 nlohmann::json renderBench(const BenchOptions& options) {
   BenchWorkloadDef def;
   def.robots = 1000;
@@ -184,8 +187,10 @@ nlohmann::json renderBench(const BenchOptions& options) {
   spec.output.speedup = spec.sim.dt * spec.output.fps / kFramesPerStep;
   spec.output.trail_seconds = 5.0 * spec.output.speedup;  // the same trail length in frames as a real-time video
   TempDir dir;
+  const char* keep = std::getenv("FORMSIM_BENCH_FRAMES_DIR");
+  const std::string out = keep != nullptr && *keep != '\0' ? std::string(keep) : dir.path;
   Simulation sim(spec);
-  FrameRecorder recorder(spec, dir.path);
+  FrameRecorder recorder(spec, out);
   double seconds = 0;
   for (;;) {
     sim.senseAndControl();
@@ -199,8 +204,13 @@ nlohmann::json renderBench(const BenchOptions& options) {
   recorder.finish();
   seconds += since(start);
   const auto frames = recorder.framesRendered();
+  std::uintmax_t png_bytes = 0;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(out + "/frames", ec))
+    if (e.path().extension() == ".png") png_bytes += e.file_size(ec);
   return {{"robots", def.robots}, {"width", 1280}, {"height", 720}, {"frames", frames}, {"seconds", seconds},
-          {"frames_per_second", static_cast<double>(frames) / seconds}, {"png_threads", 2}};
+          {"frames_per_second", static_cast<double>(frames) / seconds}, {"png_threads", 2},
+          {"png_bytes_per_frame", frames > 0 ? static_cast<double>(png_bytes) / frames : 0.0}};
 }
 
 std::string cpuModel() {
