@@ -8,9 +8,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "render/background.hpp"
@@ -111,7 +113,19 @@ struct Renderer::Impl {
   Image image;
   Image background;        // grid and background colour for background_view
   CameraView background_view{{0, 0}, 0};  // mpp 0: not painted yet
-  TriangleBatch under;  // layers below the robots
+  // The static layers (leader path, obstacles, walls) are drawn once and composited over
+  // the grid into `baked`, which then serves as every frame's background while the view
+  // and these layers stay the same (StaticKey). Only the moving layers are drawn per frame.
+  Image baked;
+  struct StaticKey {
+    bool valid = false;
+    CameraView view{{0, 0}, 0};
+    std::vector<Point> leader_path;
+    std::vector<SceneObstacle> polygons;
+    std::vector<SceneCircle> circles;
+  } baked_key;
+  TriangleBatch statics;  // leader path, obstacles, walls
+  TriangleBatch under;  // moving layers below the robots
   TriangleBatch over;   // collision marks, leader, title and scale bar
   std::unique_ptr<RobotSprites> sprites;  // needs the context: made in Renderer()
   FontFace font;
@@ -120,7 +134,13 @@ struct Renderer::Impl {
   Impl(const RenderOptions& o, const std::string& font_path)
       : opt(o), font(font_path, std::clamp(static_cast<int>(std::lround(o.height * 0.025)), 10, 64)) {}
 
+  Transform transform(const CameraView& view) const;
+  bool bakedMatches(const Scene& s, const CameraView& view) const;
+  void bakeStatic(const Scene& s, const CameraView& view);
+  void drawStatic(const Scene& s, const CameraView& view);
   void drawScene(const Scene& s, const CameraView& view);
+  void beginPass();
+  void endPass(const char* what);
   Overlay layoutOverlay(const Scene& s, const CameraView& view);
   void drawOverlayPanels(const Overlay& ov);
   void drawOverlayText(const Overlay& ov);
@@ -173,26 +193,43 @@ std::array<int, 2> Renderer::worldToPixel(const CameraView& view, Point p) const
   return {static_cast<int>(std::floor(col)), static_cast<int>(std::floor(row))};
 }
 
-void Renderer::Impl::drawScene(const Scene& s, const CameraView& view) {
+Transform Renderer::Impl::transform(const CameraView& view) const {
   const double ss = opt.supersample;
-  const Transform X{view.center.x, view.center.y, ss / view.meters_per_pixel, 0.5 * fb_w,
-                    0.5 * fb_h};
-  const float px = static_cast<float>(ss);  // one output pixel in framebuffer pixels
-  TriangleBatch& b = under;
+  return {view.center.x, view.center.y, ss / view.meters_per_pixel, 0.5 * fb_w, 0.5 * fb_h};
+}
+
+namespace {
+
+// Bitwise equality of trivially copyable elements (NaN equals itself, so a scene with a
+// non-finite point does not force a redraw of the static layers every frame).
+template <class T>
+bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+}  // namespace
+
+bool Renderer::Impl::bakedMatches(const Scene& s, const CameraView& view) const {
+  const StaticKey& k = baked_key;
+  if (!k.valid || std::memcmp(&k.view, &view, sizeof view) != 0) return false;
+  if (!sameBits(k.leader_path, s.leader_path) || !sameBits(k.circles, s.circles)) return false;
+  if (k.polygons.size() != s.polygons.size()) return false;
+  for (std::size_t i = 0; i < s.polygons.size(); ++i) {
+    if (k.polygons[i].closed_solid != s.polygons[i].closed_solid ||
+        !sameBits(k.polygons[i].outline, s.polygons[i].outline))
+      return false;
+  }
+  return true;
+}
+
+// The layers that do not move: the leader's path, obstacles and walls, into `statics`.
+void Renderer::Impl::drawStatic(const Scene& s, const CameraView& view) {
+  const Transform X = transform(view);
+  const float px = static_cast<float>(opt.supersample);  // one output pixel in framebuffer pixels
+  TriangleBatch& b = statics;
   b.clear();
-  over.clear();
-  sprites->clear();
   using palette::toRgba8;
-
-  // Marker sizes follow the robots' size on screen so that a dense swarm and a sparse one
-  // both look proportionate: r_typ is the mean robot radius [output px], clamped.
-  double r_sum = 0.0;
-  int r_count = 0;
-  for (const auto& r : s.robots)
-    if (std::isfinite(r.radius) && r.radius > 0) { r_sum += r.radius; ++r_count; }
-  const float r_typ = static_cast<float>(std::clamp(
-      r_count > 0 ? r_sum / r_count / view.meters_per_pixel : 8.0, 4.0, 30.0));
-
   auto polyline = [&](const std::vector<Point>& world, float width, palette::Rgba8 c,
                       bool closed, float a0 = 1.0f, float a1 = 1.0f, float min_step = 0.0f) {
     pts.clear();
@@ -202,26 +239,6 @@ void Renderer::Impl::drawScene(const Scene& s, const CameraView& view) {
 
   // Leader path: thin, under everything that moves.
   if (s.leader_path.size() >= 2) polyline(s.leader_path, 1.5f * px, toRgba8(palette::kLeaderPath), false);
-
-  // Trails: fading from transparent (oldest) to the trail colour (newest). Points closer
-  // than 4 output px to the previous kept one are skipped: invisible on a smooth path, and
-  // llvmpipe's cost is per triangle (a 1,000-robot run with dense trails is mostly trails).
-  {
-    const float w = std::clamp(0.3f * r_typ, 1.5f, 5.0f) * px;
-    for (std::size_t i = 0; i < s.trails.size(); ++i) {
-      const int group = i < s.robots.size() ? s.robots[i].group : 0;
-      polyline(s.trails[i], w, toRgba8(palette::trail(group)), false, 0.0f, 1.0f, 4.0f * px);
-    }
-  }
-
-  if (opt.show_rays) {
-    const auto c = toRgba8(palette::kRay);
-    for (const auto& [from, to] : s.rays) {
-      if (!finite(from) || !finite(to)) continue;
-      pts.assign({X(from), X(to)});
-      b.polyline(pts, 1.0f * px, c, false);
-    }
-  }
 
   // Obstacles: filled polygons with an outline centred on the boundary; circles likewise.
   {
@@ -253,6 +270,52 @@ void Renderer::Impl::drawScene(const Scene& s, const CameraView& view) {
       polyline(o.outline, wall_w, wall, false);
       for (const auto& p : o.outline)
         if (finite(p)) b.disk(X(p), 0.5f * wall_w, TriangleBatch::segmentsFor(0.5f * wall_w), wall);
+    }
+  }
+}
+
+void Renderer::Impl::drawScene(const Scene& s, const CameraView& view) {
+  const Transform X = transform(view);
+  const float px = static_cast<float>(opt.supersample);  // one output pixel in framebuffer pixels
+  TriangleBatch& b = under;
+  b.clear();
+  over.clear();
+  sprites->clear();
+  using palette::toRgba8;
+
+  // Marker sizes follow the robots' size on screen so that a dense swarm and a sparse one
+  // both look proportionate: r_typ is the mean robot radius [output px], clamped.
+  double r_sum = 0.0;
+  int r_count = 0;
+  for (const auto& r : s.robots)
+    if (std::isfinite(r.radius) && r.radius > 0) { r_sum += r.radius; ++r_count; }
+  const float r_typ = static_cast<float>(std::clamp(
+      r_count > 0 ? r_sum / r_count / view.meters_per_pixel : 8.0, 4.0, 30.0));
+
+  auto polyline = [&](const std::vector<Point>& world, float width, palette::Rgba8 c,
+                      bool closed, float a0 = 1.0f, float a1 = 1.0f, float min_step = 0.0f) {
+    pts.clear();
+    for (const auto& p : world) pts.push_back(X(p));  // non-finite points are skipped there
+    b.polyline(pts, width, c, closed, a0, a1, min_step);
+  };
+
+  // Trails: fading from transparent (oldest) to the trail colour (newest). Points closer
+  // than 4 output px to the previous kept one are skipped: invisible on a smooth path, and
+  // llvmpipe's cost is per triangle (a 1,000-robot run with dense trails is mostly trails).
+  {
+    const float w = std::clamp(0.3f * r_typ, 1.5f, 5.0f) * px;
+    for (std::size_t i = 0; i < s.trails.size(); ++i) {
+      const int group = i < s.robots.size() ? s.robots[i].group : 0;
+      polyline(s.trails[i], w, toRgba8(palette::trail(group)), false, 0.0f, 1.0f, 4.0f * px);
+    }
+  }
+
+  if (opt.show_rays) {
+    const auto c = toRgba8(palette::kRay);
+    for (const auto& [from, to] : s.rays) {
+      if (!finite(from) || !finite(to)) continue;
+      pts.assign({X(from), X(to)});
+      b.polyline(pts, 1.0f * px, c, false);
     }
   }
 
@@ -365,26 +428,12 @@ void Renderer::Impl::drawScene(const Scene& s, const CameraView& view) {
   }
 }
 
-const Image& Renderer::render(const Scene& scene, const CameraView& view) {
-  if (!(std::isfinite(view.meters_per_pixel) && view.meters_per_pixel > 0) ||
-      !finite(view.center)) {
-    throw std::invalid_argument("Renderer::render: the camera needs a finite centre and "
-                                "meters_per_pixel > 0 (got " +
-                                std::to_string(view.meters_per_pixel) + ")");
-  }
-  Impl& m = *impl_;
-  if (!OSMesaMakeCurrent(m.ctx, m.fb.data(), GL_UNSIGNED_BYTE, m.fb_w, m.fb_h))
-    throw std::runtime_error("Renderer::render: OSMesa could not make its context current");
-  OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 of the buffer = top of the picture
-
-  const Overlay ov = m.layoutOverlay(scene, view);
-  m.drawScene(scene, view);
-  m.drawOverlayPanels(ov);
-
-  glViewport(0, 0, m.fb_w, m.fb_h);
+// Sets up the framebuffer-pixel projection and "over" blending onto transparent black.
+void Renderer::Impl::beginPass() {
+  glViewport(0, 0, fb_w, fb_h);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
-  glOrtho(0.0, m.fb_w, m.fb_h, 0.0, -1.0, 1.0);  // framebuffer pixels, y down
+  glOrtho(0.0, fb_w, fb_h, 0.0, -1.0, 1.0);  // framebuffer pixels, y down
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
   glDisable(GL_DEPTH_TEST);
@@ -398,7 +447,64 @@ const Image& Renderer::render(const Scene& scene, const CameraView& view) {
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   glClear(GL_COLOR_BUFFER_BIT);
+}
 
+// Waits for llvmpipe (OSMesa then holds the pixels in fb) and reports a GL error.
+void Renderer::Impl::endPass(const char* what) {
+  glFinish();
+  if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
+    char code[16];
+    std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(err));
+    throw std::runtime_error(std::string("Renderer::") + what + ": OpenGL error " + code);
+  }
+}
+
+// Draws the static layers and composites them over the grid into `baked`, the background
+// of the frames that follow. Their pixels are the same as when they were drawn with the
+// moving layers in one pass, except where a moving layer's anti-aliased edge overlaps one
+// (composited after the box filter instead of before it: a rounding-level difference).
+void Renderer::Impl::bakeStatic(const Scene& s, const CameraView& view) {
+  baked_key.valid = false;
+  if (background_view.center.x != view.center.x || background_view.center.y != view.center.y ||
+      background_view.meters_per_pixel != view.meters_per_pixel) {
+    paintBackground(background, opt.width, opt.height, view);
+    background_view = view;
+  }
+  drawStatic(s, view);
+  if (statics.indices().empty()) {
+    baked = background;
+  } else {
+    beginPass();
+    drawBatch(statics);
+    endPass("render (static layers)");
+    resolveOver(fb.data(), opt.supersample, background, baked);
+  }
+  baked_key.view = view;
+  baked_key.leader_path = s.leader_path;
+  baked_key.polygons = s.polygons;
+  baked_key.circles = s.circles;
+  baked_key.valid = true;
+}
+
+const Image& Renderer::render(const Scene& scene, const CameraView& view) {
+  if (!(std::isfinite(view.meters_per_pixel) && view.meters_per_pixel > 0) ||
+      !finite(view.center)) {
+    throw std::invalid_argument("Renderer::render: the camera needs a finite centre and "
+                                "meters_per_pixel > 0 (got " +
+                                std::to_string(view.meters_per_pixel) + ")");
+  }
+  Impl& m = *impl_;
+  if (!OSMesaMakeCurrent(m.ctx, m.fb.data(), GL_UNSIGNED_BYTE, m.fb_w, m.fb_h))
+    throw std::runtime_error("Renderer::render: OSMesa could not make its context current");
+  OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 of the buffer = top of the picture
+
+  if (!m.bakedMatches(scene, view)) m.bakeStatic(scene, view);
+
+  const Overlay ov = m.layoutOverlay(scene, view);
+  m.drawScene(scene, view);
+  m.drawOverlayPanels(ov);
+
+  m.beginPass();
   drawBatch(m.under);
   // Every robot pixel the shader keeps is opaque: no blending (saves llvmpipe a read
   // of the destination per fragment).
@@ -406,19 +512,8 @@ const Image& Renderer::render(const Scene& scene, const CameraView& view) {
   m.sprites->draw(palette::toRgba8(palette::kWheel), palette::toRgba8(palette::kHandleDot));
   glEnable(GL_BLEND);
   drawBatch(m.over);
-  glFinish();
-  if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
-    char code[16];
-    std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(err));
-    throw std::runtime_error(std::string("Renderer::render: OpenGL error ") + code);
-  }
-
-  if (m.background_view.center.x != view.center.x || m.background_view.center.y != view.center.y ||
-      m.background_view.meters_per_pixel != view.meters_per_pixel) {
-    paintBackground(m.background, m.opt.width, m.opt.height, view);
-    m.background_view = view;
-  }
-  resolveOver(m.fb.data(), m.opt.supersample, m.background, m.image);
+  m.endPass("render");
+  resolveOver(m.fb.data(), m.opt.supersample, m.baked, m.image);
 
   m.drawOverlayText(ov);  // at output resolution, over its panels
   return m.image;

@@ -29,7 +29,7 @@ void validate(const RenderOptions& o);
 /// std::runtime_error if OSMesa or the font (see locateFont) cannot be set up.
 ///
 /// Layers, bottom to top: background colour and metre grid (see paintBackground), leader
-/// path, trails, sensor rays, obstacles (fill, outline), walls, sensed points, formation
+/// path, obstacles (fill, outline), walls, trails, sensor rays, sensed points, formation
 /// places, neighbour links, collision halos, robots (chassis fill and rim, wheels, heading
 /// wedge, handle dot; see robot_sprites.hpp), collision marks, leader marker, the title
 /// panel and the scale bar, then the text. Nothing from the scene is drawn over a robot
@@ -41,7 +41,11 @@ void validate(const RenderOptions& o);
 /// How: the layers are drawn at supersample× size onto transparent black (premultiplied
 /// alpha), box-filtered down and composited over the CPU-painted background
 /// (resolveOver); robots are one shader-drawn quad each; everything else is one indexed
-/// triangle batch below the robots and one above.
+/// triangle batch below the robots and one above. The static layers (leader path,
+/// obstacles, walls) are drawn and composited over the grid only when they or the view
+/// change, and the result is the background of the following frames: with a fixed camera
+/// a frame draws only what moves. The output is a function of (scene, view) alone,
+/// whatever was rendered before.
 class Renderer {
  public:
   explicit Renderer(const RenderOptions& options);

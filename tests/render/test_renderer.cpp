@@ -260,6 +260,59 @@ TEST_F(RendererTest, RenderersInTwoThreadsAgreeWithOneThread) {
   EXPECT_EQ(b.rgba, reference.rgba);
 }
 
+// The static layers are drawn once per (static content, view) and reused: the output
+// must not depend on what was rendered before.
+TEST_F(RendererTest, StaticLayersAreRedrawnWhenTheyOrTheViewChange) {
+  Scene a;
+  a.title = "static cache";
+  a.polygons.push_back(box({1, 1}, 1, 0.5));
+  a.circles.push_back({{-2, -1}, 0.4});
+  a.leader_path = {{-3, -2}, {3, 2}};
+  SceneObstacle wall;
+  wall.closed_solid = false;
+  wall.outline = {{-3, 2.5}, {3, 2.5}};
+  a.polygons.push_back(wall);
+  for (int i = 0; i < 10; ++i) a.robots.push_back(robotAt({-3 + 0.6 * i, 0.2 * i - 1}, 0.5 * i, 0.2, i));
+  a.trails = {{{-3, -2}, {0, -2.5}, {3, -1}}};
+  Scene moved = a;
+  moved.polygons[0] = box({1.2, 1}, 1, 0.5);
+  Scene fewer = a;
+  fewer.circles.clear();
+  Scene bad = a;  // a non-finite vertex is skipped, and must not defeat the reuse
+  bad.polygons[0].outline[1].x = NAN;
+  const CameraView other_view{{0.5, -0.25}, 0.02};
+  auto fresh = [&](const Scene& s, const CameraView& v) {
+    Renderer r(options());
+    return r.render(s, v).rgba;
+  };
+  const auto ref_a = fresh(a, kView);
+  EXPECT_EQ(renderer_.render(a, kView).rgba, ref_a);
+  EXPECT_EQ(renderer_.render(a, kView).rgba, ref_a);  // reused
+  EXPECT_EQ(renderer_.render(moved, kView).rgba, fresh(moved, kView));
+  EXPECT_EQ(renderer_.render(fewer, kView).rgba, fresh(fewer, kView));
+  EXPECT_EQ(renderer_.render(a, other_view).rgba, fresh(a, other_view));
+  EXPECT_EQ(renderer_.render(bad, kView).rgba, fresh(bad, kView));
+  EXPECT_EQ(renderer_.render(bad, kView).rgba, fresh(bad, kView));
+  EXPECT_EQ(renderer_.render(Scene{}, kView).rgba, fresh(Scene{}, kView));
+  EXPECT_EQ(renderer_.render(a, kView).rgba, ref_a);
+}
+
+// Moving layers are drawn over the static ones (obstacles, walls, leader path).
+TEST_F(RendererTest, MovingLayersAreDrawnOverObstacles) {
+  Scene s;
+  s.polygons.push_back(box({1, 0}, 2, 2));
+  s.robots.push_back(robotAt({0.5, 0.5}, 0.0, 0.3, 4));
+  s.trails = {{{0.0, -0.5}, {2.0, -0.5}}};
+  for (int k = 0; k < 2; ++k) {  // once with the static layers drawn, once reused
+    const Image& img = renderer_.render(s, kView);
+    EXPECT_LE(colorDistance(at(img, {0.5, 0.5}), palette::toRgba8(palette::robot(4))), 1);
+    const auto fill = palette::toRgba8(palette::kObstacleFill);
+    EXPECT_LE(colorDistance(at(img, {1.5, 0.5}), fill), 1);
+    // The trail's newest end, over the obstacle, is not the obstacle's colour.
+    EXPECT_GT(colorDistance(at(img, {1.9, -0.5}), fill), 10);
+  }
+}
+
 TEST_F(RendererTest, CentreColourIsExactAtEverySupersampling) {
   Scene s;
   s.robots.push_back(robotAt({0.5, 0.5}, 1.0, 0.5, 2));
