@@ -20,28 +20,6 @@ void CellGrid::layout(const Vec2& lo, const Vec2& hi, double cell, std::size_t n
   start_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) + 1, 0);
 }
 
-int CellGrid::cellX(double x) const {
-  const double c = std::floor((x - origin_.x()) * inv_cell_);
-  if (!(c >= 0.0)) return 0;  // also NaN
-  return c >= width_ ? width_ - 1 : static_cast<int>(c);
-}
-
-int CellGrid::cellY(double y) const {
-  const double c = std::floor((y - origin_.y()) * inv_cell_);
-  if (!(c >= 0.0)) return 0;
-  return c >= height_ ? height_ - 1 : static_cast<int>(c);
-}
-
-bool CellGrid::cellRange(const Vec2& lo, const Vec2& hi, int& x0, int& y0, int& x1, int& y1) const {
-  const double gx1 = origin_.x() + width_ * cell_, gy1 = origin_.y() + height_ * cell_;
-  if (hi.x() < origin_.x() || hi.y() < origin_.y() || lo.x() > gx1 || lo.y() > gy1) return false;
-  x0 = cellX(lo.x());
-  y0 = cellY(lo.y());
-  x1 = cellX(hi.x());
-  y1 = cellY(hi.y());
-  return true;
-}
-
 void CellGrid::buildPoints(std::span<const Vec2> points, double cell) {
   Vec2 lo(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
   Vec2 hi = -lo;

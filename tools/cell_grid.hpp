@@ -61,4 +61,27 @@ class CellGrid {
   std::vector<int> cell_of_;  ///< scratch of buildPoints: each point's cell
 };
 
+// Inline: every query of every robot in every step computes its cell range.
+inline int CellGrid::cellX(double x) const {
+  const double c = std::floor((x - origin_.x()) * inv_cell_);
+  if (!(c >= 0.0)) return 0;  // also NaN
+  return c >= width_ ? width_ - 1 : static_cast<int>(c);
+}
+
+inline int CellGrid::cellY(double y) const {
+  const double c = std::floor((y - origin_.y()) * inv_cell_);
+  if (!(c >= 0.0)) return 0;
+  return c >= height_ ? height_ - 1 : static_cast<int>(c);
+}
+
+inline bool CellGrid::cellRange(const Vec2& lo, const Vec2& hi, int& x0, int& y0, int& x1, int& y1) const {
+  const double gx1 = origin_.x() + width_ * cell_, gy1 = origin_.y() + height_ * cell_;
+  if (hi.x() < origin_.x() || hi.y() < origin_.y() || lo.x() > gx1 || lo.y() > gy1) return false;
+  x0 = cellX(lo.x());
+  y0 = cellY(lo.y());
+  x1 = cellX(hi.x());
+  y1 = cellY(hi.y());
+  return true;
+}
+
 }  // namespace formsim
