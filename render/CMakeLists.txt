@@ -34,6 +34,7 @@ add_library(formsim_render STATIC
   text.cpp
   renderer.cpp
   png_writer.cpp
+  fast_png.cpp  # internal (not installed); zlib's crc32 comes with PNG::PNG (FindPNG links ZLIB::ZLIB)
   frame_sink.cpp
   video_encoder.cpp
 )

@@ -1,5 +1,7 @@
 #include "render/png_writer.hpp"
 
+#include "render/fast_png.hpp"
+
 #include <png.h>
 
 #include <cerrno>
@@ -88,16 +90,25 @@ void writePng(const std::string& path, const Image& img, const PngOptions& optio
     throw std::invalid_argument("writePng: compression_level must be in [0, 9]");
   }
   const std::string tmp = path + ".tmp";
+  std::vector<char> buffer;  // the stream's buffer: declared first, so it outlives the FILE
   std::unique_ptr<std::FILE, FileCloser> f(std::fopen(tmp.c_str(), "wb"));
   if (!f) {
     throw std::runtime_error("writePng: cannot create " + path + ": " + std::strerror(errno));
   }
-  std::vector<char> buffer(1 << 18);
-  std::setvbuf(f.get(), buffer.data(), _IOFBF, buffer.size());
-  std::vector<png_bytep> rows(static_cast<std::size_t>(img.height));
-  for (int r = 0; r < img.height; ++r)
-    rows[static_cast<std::size_t>(r)] = const_cast<png_bytep>(img.rgba.data() + img.offset(0, r));
-  std::string reason = encode(f.get(), img, options.compression_level, rows.data());
+  std::string reason;
+  // The whole file in memory (reused per thread: no allocation per frame), one write.
+  thread_local std::vector<std::uint8_t> file;
+  if (options.fast && fastpng::encodeRgb(img, file)) {
+    std::setvbuf(f.get(), nullptr, _IONBF, 0);
+    if (std::fwrite(file.data(), 1, file.size(), f.get()) != file.size()) reason = std::strerror(errno);
+  } else {
+    buffer.resize(1 << 18);
+    std::setvbuf(f.get(), buffer.data(), _IOFBF, buffer.size());
+    std::vector<png_bytep> rows(static_cast<std::size_t>(img.height));
+    for (int r = 0; r < img.height; ++r)
+      rows[static_cast<std::size_t>(r)] = const_cast<png_bytep>(img.rgba.data() + img.offset(0, r));
+    reason = encode(f.get(), img, options.compression_level, rows.data());
+  }
   if (reason.empty() && std::fflush(f.get()) != 0) reason = std::strerror(errno);
   if (reason.empty() && std::ferror(f.get())) reason = "write error";
   const int close_rc = std::fclose(f.release());

@@ -1,5 +1,5 @@
 #pragma once
-// PNG files of rendered frames (libpng), and a background writer for frame sequences.
+// PNG files of rendered frames (a fast built-in encoder or libpng), and reading them back.
 
 #include <string>
 
@@ -10,14 +10,21 @@ namespace formsim::render {
 
 /// PNG encoding settings. The defaults favour speed (frames of a long run) over size.
 struct PngOptions {
-  /// zlib level 0..9 (0 = store, 9 = smallest, slowest). 2 is as fast as 1 on rendered
-  /// frames (about 16 ms for a dense 1280×720 frame here) and 6 % smaller; 3 is ~10 %
-  /// slower for 8 % less; 0 is ~6× faster but writes the raw 2.7 MB.
+  /// zlib level 0..9 (0 = store, 9 = smallest, slowest), used when `fast` is false or the
+  /// image has translucent pixels. 2 is as fast as 1 on rendered frames and 6 % smaller;
+  /// 3 is ~10 % slower for 8 % less; 0 is ~6× faster but writes the raw 2.7 MB.
   int compression_level = 2;
+  /// Opaque images with formsim's own deflate (render/fast_png.hpp: matches with the pixel
+  /// to the left or above only, dynamic Huffman codes). On the 1,000-robot bench frames at
+  /// 1280×720 it takes about half the CPU time of zlib level 2 (4.5-5 ms instead of
+  /// 8.5-9 ms) for files about 30 % larger (226 KB instead of 175 KB). false: libpng and
+  /// zlib at compression_level, filter NONE.
+  bool fast = true;
 };
 
 /// Writes img as an 8-bit PNG: colour type RGB when every pixel is opaque (alpha 255, as
 /// every Renderer frame is), RGBA otherwise; readPng gives back the same RGBA pixels.
+/// The bytes are a function of the pixels and the options only.
 /// The file appears atomically (written to "<path>.tmp", then renamed).
 /// Throws std::invalid_argument for an image whose rgba size does not match
 /// width × height × 4 or that is empty, std::runtime_error with the path and the reason
