@@ -37,6 +37,7 @@ FrameSink::FrameSink(std::string frames_dir, std::size_t queue_capacity, int thr
     }
   }
   fs::remove(probe, ec);
+  spare_limit_ = capacity_ + static_cast<std::size_t>(threads);
   workers_.reserve(static_cast<std::size_t>(threads));
   for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
 }
@@ -49,7 +50,22 @@ FrameSink::~FrameSink() {
   }
 }
 
-void FrameSink::push(Image frame) {
+void FrameSink::push(const Image& frame) {
+  Image copy;
+  {
+    std::lock_guard lock(mutex_);
+    if (!spare_.empty()) {
+      copy = std::move(spare_.back());
+      spare_.pop_back();
+    }
+  }
+  copy.width = frame.width;
+  copy.height = frame.height;
+  copy.rgba.assign(frame.rgba.begin(), frame.rgba.end());  // reuses the capacity
+  push(std::move(copy));
+}
+
+void FrameSink::push(Image&& frame) {
   std::unique_lock lock(mutex_);
   if (closing_) throw std::logic_error("FrameSink::push after finish()");
   if (error_ && !error_reported_) {
@@ -104,6 +120,7 @@ void FrameSink::work() {
       writePng(path, job.frame);
       std::lock_guard lock(mutex_);
       ++written_;
+      if (spare_.size() < spare_limit_) spare_.push_back(std::move(job.frame));
     } catch (...) {
       std::lock_guard lock(mutex_);
       if (!error_) error_ = std::current_exception();

@@ -35,7 +35,10 @@ class FrameSink {
   /// Queues the next frame, blocking while the queue is full. Throws the first write
   /// error already seen by an encoder (so a run stops early on a full disk), and
   /// std::logic_error after finish().
-  void push(Image frame);
+  void push(Image&& frame);
+  /// The same with a copy of `frame`, made into the pixel buffer of an already written
+  /// frame when there is one (no allocation, no page faults per frame).
+  void push(const Image& frame);
 
   /// Waits until every pushed frame is written and joins the threads; then rethrows the
   /// first write error, if any (once). Calling it again does nothing.
@@ -59,6 +62,8 @@ class FrameSink {
   mutable std::mutex mutex_;
   std::condition_variable not_full_, not_empty_;
   std::deque<Job> queue_;
+  std::vector<Image> spare_;  // buffers of written frames, for push(const Image&)
+  std::size_t spare_limit_ = 0;  // capacity + threads: every buffer in flight at most
   std::size_t next_index_ = 0;
   std::size_t written_ = 0;
   bool closing_ = false;

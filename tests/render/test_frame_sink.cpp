@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <vector>
 
 #include "render/png_writer.hpp"
 #include "test_helpers.hpp"
@@ -49,6 +50,38 @@ TEST(FrameSink, WritesNumberedFramesInOrderWithSeveralThreads) {
     EXPECT_EQ(img.rgba[1], static_cast<std::uint8_t>(i * 3)) << i;
   }
   EXPECT_FALSE(std::filesystem::exists(dir / FrameSink::frameName(n)));
+}
+
+// push(const Image&) copies into the buffers of frames already written: each file must
+// still hold exactly its own frame, also when the size changes between frames.
+TEST(FrameSink, CopiedFramesReuseBuffersWithoutMixingThem) {
+  const auto dir = test::freshDir("frames");
+  const std::size_t n = 40;
+  std::vector<Image> sent;
+  {
+    FrameSink sink(dir.string(), 2, 2);
+    Image frame;
+    for (std::size_t i = 0; i < n; ++i) {
+      frame = numbered(i);
+      if (i % 7 == 3) {  // a different size now and then
+        frame.width = 5;
+        frame.height = 3;
+        frame.rgba.assign(5 * 3 * 4, 255);
+        frame.rgba[0] = static_cast<std::uint8_t>(i);
+      }
+      frame.rgba[frame.rgba.size() - 2] = static_cast<std::uint8_t>(200 - i);
+      sink.push(frame);  // a copy: frame is changed right after
+      sent.push_back(frame);
+      frame.rgba.assign(frame.rgba.size(), 0);
+    }
+    sink.finish();
+    EXPECT_EQ(sink.written(), n);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Image back = readPng((dir / FrameSink::frameName(i)).string());
+    EXPECT_EQ(back.width, sent[i].width) << i;
+    EXPECT_EQ(back.rgba, sent[i].rgba) << i;
+  }
 }
 
 TEST(FrameSink, DestructorFinishesTheQueue) {
