@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -109,7 +110,22 @@ struct Renderer::Impl {
   RenderOptions opt;
   int fb_w = 0, fb_h = 0;
   OSMesaContext ctx = nullptr;
-  std::vector<std::uint8_t> fb;
+  // The layers are drawn into an off-screen framebuffer object (fbo, rbo) that covers only
+  // the bounding box of the regions that hold something (its top-left corner is
+  // framebuffer pixel org_x, org_y; its size rb_w × rb_h is that box's rounded up to 64
+  // pixels, so it is reallocated only now and then). llvmpipe clears, and the regions are
+  // read back into fb, only there. OSMesa's own framebuffer, which it would copy out whole
+  // after every frame, is a 16 × 16 dummy. The projection depends on the regions alone,
+  // so the pixels do not depend on earlier frames.
+  std::array<std::uint8_t, 16 * 16 * 4> dummy{};
+  GLuint fbo = 0, rbo = 0;
+  int rb_w = 0, rb_h = 0, org_x = 0, org_y = 0;
+  std::vector<std::uint8_t> fb;  // rb_w × rb_h RGBA, as GL stores it: bottom row first
+  FramebufferView fbView() const {
+    return {fb.data() + static_cast<std::size_t>(rb_h - 1) * rb_w * 4, -static_cast<std::ptrdiff_t>(rb_w) * 4,
+            org_x, org_y};
+  }
+  std::vector<PixelRect> regions;  // output pixels
   Image image;
   Image background;        // grid and background colour for background_view
   CameraView background_view{{0, 0}, 0};  // mpp 0: not painted yet
@@ -126,7 +142,7 @@ struct Renderer::Impl {
   } baked_key;
   TriangleBatch statics;  // leader path, obstacles, walls
   TriangleBatch under;  // moving layers below the robots
-  TriangleBatch over;   // collision marks, leader, title and scale bar
+  TriangleBatch over;   // collision marks and the leader
   std::unique_ptr<RobotSprites> sprites;  // needs the context: made in Renderer()
   FontFace font;
   std::vector<PixelPoint> pts;  // scratch for polylines
@@ -139,8 +155,12 @@ struct Renderer::Impl {
   void bakeStatic(const Scene& s, const CameraView& view);
   void drawStatic(const Scene& s, const CameraView& view);
   void drawScene(const Scene& s, const CameraView& view);
+  bool makeCurrent();
+  bool resizeRenderbuffer(int w, int h);
   void beginPass();
   void endPass(const char* what);
+  void addRegion(float x0, float y0, float x1, float y1);
+  void mergeRegions();
   Overlay layoutOverlay(const Scene& s, const CameraView& view);
   void drawOverlayPanels(const Overlay& ov);
   void drawOverlayText(const Overlay& ov);
@@ -152,37 +172,59 @@ Renderer::Renderer(const RenderOptions& options) {
   Impl& m = *impl_;
   m.fb_w = options.width * options.supersample;
   m.fb_h = options.height * options.supersample;
-  m.fb.assign(static_cast<std::size_t>(m.fb_w) * m.fb_h * 4, 0);
   m.image.width = options.width;
   m.image.height = options.height;
   m.image.rgba.assign(static_cast<std::size_t>(options.width) * options.height * 4, 0);
   // No depth, stencil or accumulation buffers: layers are composited in draw order.
   m.ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
   if (m.ctx == nullptr) throw std::runtime_error("Renderer: OSMesa could not create a context");
-  if (!OSMesaMakeCurrent(m.ctx, m.fb.data(), GL_UNSIGNED_BYTE, m.fb_w, m.fb_h)) {
-    OSMesaDestroyContext(m.ctx);
-    m.ctx = nullptr;
-    throw std::runtime_error("Renderer: OSMesa could not bind a " + std::to_string(m.fb_w) +
-                             "x" + std::to_string(m.fb_h) + " framebuffer");
-  }
-  try {
-    m.sprites = std::make_unique<RobotSprites>();
-  } catch (...) {
+  auto fail = [&](const std::string& what) {
+    if (m.fbo != 0) glDeleteFramebuffers(1, &m.fbo);
+    if (m.rbo != 0) glDeleteRenderbuffers(1, &m.rbo);
+    m.sprites.reset();
     OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(m.ctx);
     m.ctx = nullptr;
-    throw;
+    throw std::runtime_error("Renderer: " + what);
+  };
+  if (!m.makeCurrent()) fail("OSMesa could not make its context current");
+  glGenRenderbuffers(1, &m.rbo);
+  glGenFramebuffers(1, &m.fbo);
+  if (!m.resizeRenderbuffer(std::min(m.fb_w, 64), std::min(m.fb_h, 64)))
+    fail("OSMesa could not make an off-screen framebuffer");
+  try {
+    m.sprites = std::make_unique<RobotSprites>();
+  } catch (const std::exception& e) {
+    fail(e.what());
   }
 }
 
 Renderer::~Renderer() {
   if (impl_ && impl_->ctx != nullptr) {
-    // The shader program is deleted in its own context, which may not be current here.
-    OSMesaMakeCurrent(impl_->ctx, impl_->fb.data(), GL_UNSIGNED_BYTE, impl_->fb_w, impl_->fb_h);
+    // GL objects are deleted in their own context, which may not be current here.
+    impl_->makeCurrent();
     impl_->sprites.reset();
+    glDeleteFramebuffers(1, &impl_->fbo);
+    glDeleteRenderbuffers(1, &impl_->rbo);
     OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(impl_->ctx);
   }
+}
+
+bool Renderer::Impl::makeCurrent() {
+  return OSMesaMakeCurrent(ctx, dummy.data(), GL_UNSIGNED_BYTE, 16, 16) != 0;
+}
+
+// RGBA8, the layout glReadPixels(GL_RGBA, GL_UNSIGNED_BYTE) copies without conversion.
+bool Renderer::Impl::resizeRenderbuffer(int w, int h) {
+  glBindRenderbuffer(GL_RENDERBUFFER, rbo);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rbo);
+  rb_w = w;
+  rb_h = h;
+  fb.resize(static_cast<std::size_t>(w) * h * 4);
+  return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE && glGetError() == GL_NO_ERROR;
 }
 
 const RenderOptions& Renderer::options() const { return impl_->opt; }
@@ -428,12 +470,76 @@ void Renderer::Impl::drawScene(const Scene& s, const CameraView& view) {
   }
 }
 
-// Sets up the framebuffer-pixel projection and "over" blending onto transparent black.
+// Adds the output pixels that the framebuffer box [x0, x1] × [y0, y1] touches, with a
+// pixel of margin (nothing if the box is empty or off the picture).
+void Renderer::Impl::addRegion(float x0, float y0, float x1, float y1) {
+  if (!(x0 <= x1 && y0 <= y1)) return;
+  const float ss = static_cast<float>(opt.supersample);
+  auto lo = [&](float v, int size) {
+    return static_cast<int>(std::clamp(std::floor(v / ss) - 1.0f, 0.0f, static_cast<float>(size)));
+  };
+  auto hi = [&](float v, int size) {
+    return static_cast<int>(std::clamp(std::ceil(v / ss) + 1.0f, 0.0f, static_cast<float>(size)));
+  };
+  const PixelRect r{lo(x0, opt.width), lo(y0, opt.height), hi(x1, opt.width), hi(y1, opt.height)};
+  if (r.x0 < r.x1 && r.y0 < r.y1) regions.push_back(r);
+}
+
+// Replaces overlapping regions by their bounding box, so no pixel is cleared or read twice.
+void Renderer::Impl::mergeRegions() {
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (std::size_t i = 0; i < regions.size() && !merged; ++i) {
+      for (std::size_t j = i + 1; j < regions.size(); ++j) {
+        PixelRect& a = regions[i];
+        const PixelRect& b = regions[j];
+        if (a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1) {
+          a = {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+          regions.erase(regions.begin() + static_cast<std::ptrdiff_t>(j));
+          merged = true;
+          break;
+        }
+      }
+    }
+  }
+}
+
+namespace {
+
+void extendBounds(const TriangleBatch& b, std::size_t from, float& x0, float& y0, float& x1, float& y1) {
+  const auto& v = b.vertices();
+  for (std::size_t i = from; i < v.size(); ++i) {
+    x0 = std::min(x0, v[i].x);
+    y0 = std::min(y0, v[i].y);
+    x1 = std::max(x1, v[i].x);
+    y1 = std::max(y1, v[i].y);
+  }
+}
+
+constexpr float kEmpty = std::numeric_limits<float>::infinity();
+
+}  // namespace
+
+// Fits the renderbuffer to the regions (not empty), sets up the framebuffer-pixel
+// projection and "over" blending onto transparent black, and clears.
 void Renderer::Impl::beginPass() {
-  glViewport(0, 0, fb_w, fb_h);
+  PixelRect u = regions.front();
+  for (const PixelRect& r : regions)
+    u = {std::min(u.x0, r.x0), std::min(u.y0, r.y0), std::max(u.x1, r.x1), std::max(u.y1, r.y1)};
+  const int ss = opt.supersample;
+  org_x = u.x0 * ss;
+  org_y = u.y0 * ss;
+  auto round64 = [](int v, int limit) { return std::min((v + 63) / 64 * 64, std::max(v, limit)); };
+  const int w = round64((u.x1 - u.x0) * ss, fb_w), h = round64((u.y1 - u.y0) * ss, fb_h);
+  if ((w != rb_w || h != rb_h) && !resizeRenderbuffer(w, h))
+    throw std::runtime_error("Renderer::render: OSMesa could not make a " + std::to_string(w) + "x" +
+                             std::to_string(h) + " framebuffer");
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glViewport(0, 0, rb_w, rb_h);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
-  glOrtho(0.0, fb_w, fb_h, 0.0, -1.0, 1.0);  // framebuffer pixels, y down
+  // Framebuffer pixels, y down, the renderbuffer's top-left corner at (org_x, org_y).
+  glOrtho(org_x, org_x + rb_w, org_y + rb_h, org_y, -1.0, 1.0);
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
   glDisable(GL_DEPTH_TEST);
@@ -446,12 +552,23 @@ void Renderer::Impl::beginPass() {
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  // All of it: llvmpipe clears whole tiles cheaply, but a scissored clear (only the
+  // regions) is drawn with a shader and costs 2-3× more.
   glClear(GL_COLOR_BUFFER_BIT);
 }
 
-// Waits for llvmpipe (OSMesa then holds the pixels in fb) and reports a GL error.
+// Reads the regions back into fb (which waits for llvmpipe) and reports a GL error.
 void Renderer::Impl::endPass(const char* what) {
-  glFinish();
+  const int ss = opt.supersample;
+  glPixelStorei(GL_PACK_ROW_LENGTH, rb_w);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  for (const PixelRect& r : regions) {
+    const int x = r.x0 * ss - org_x;
+    const int gl_row = rb_h - (r.y1 * ss - org_y);  // the region's bottom row, counted from the bottom
+    const std::size_t at = (static_cast<std::size_t>(gl_row) * rb_w + static_cast<std::size_t>(x)) * 4;
+    glReadPixels(x, gl_row, (r.x1 - r.x0) * ss, (r.y1 - r.y0) * ss, GL_RGBA, GL_UNSIGNED_BYTE, fb.data() + at);
+  }
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
   if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
     char code[16];
     std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(err));
@@ -471,13 +588,19 @@ void Renderer::Impl::bakeStatic(const Scene& s, const CameraView& view) {
     background_view = view;
   }
   drawStatic(s, view);
-  if (statics.indices().empty()) {
+  regions.clear();
+  if (!statics.indices().empty()) {
+    float x0 = kEmpty, y0 = kEmpty, x1 = -kEmpty, y1 = -kEmpty;
+    extendBounds(statics, 0, x0, y0, x1, y1);
+    addRegion(x0, y0, x1, y1);
+  }
+  if (regions.empty()) {
     baked = background;
   } else {
     beginPass();
     drawBatch(statics);
     endPass("render (static layers)");
-    resolveOver(fb.data(), opt.supersample, background, baked);
+    resolveOver(fbView(), opt.supersample, background, baked, regions);
   }
   baked_key.view = view;
   baked_key.leader_path = s.leader_path;
@@ -494,15 +617,29 @@ const Image& Renderer::render(const Scene& scene, const CameraView& view) {
                                 std::to_string(view.meters_per_pixel) + ")");
   }
   Impl& m = *impl_;
-  if (!OSMesaMakeCurrent(m.ctx, m.fb.data(), GL_UNSIGNED_BYTE, m.fb_w, m.fb_h))
+  if (!m.makeCurrent())
     throw std::runtime_error("Renderer::render: OSMesa could not make its context current");
-  OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 of the buffer = top of the picture
 
   if (!m.bakedMatches(scene, view)) m.bakeStatic(scene, view);
 
   const Overlay ov = m.layoutOverlay(scene, view);
   m.drawScene(scene, view);
-  m.drawOverlayPanels(ov);
+  // Regions: what moves (with the collision marks and the leader), and the two panels.
+  m.regions.clear();
+  {
+    float x0 = kEmpty, y0 = kEmpty, x1 = -kEmpty, y1 = -kEmpty;
+    extendBounds(m.under, 0, x0, y0, x1, y1);
+    extendBounds(m.over, 0, x0, y0, x1, y1);
+    m.sprites->extendBounds(x0, y0, x1, y1);
+    m.addRegion(x0, y0, x1, y1);
+  }
+  m.mergeRegions();
+  if (m.regions.empty()) {  // nothing moves in the picture
+    m.image = m.baked;
+    m.drawOverlayPanels(ov);
+    m.drawOverlayText(ov);
+    return m.image;
+  }
 
   m.beginPass();
   drawBatch(m.under);
@@ -513,9 +650,10 @@ const Image& Renderer::render(const Scene& scene, const CameraView& view) {
   glEnable(GL_BLEND);
   drawBatch(m.over);
   m.endPass("render");
-  resolveOver(m.fb.data(), m.opt.supersample, m.baked, m.image);
+  resolveOver(m.fbView(), m.opt.supersample, m.baked, m.image, m.regions);
 
-  m.drawOverlayText(ov);  // at output resolution, over its panels
+  m.drawOverlayPanels(ov);  // at output resolution, over everything
+  m.drawOverlayText(ov);    // over its panels
   return m.image;
 }
 
@@ -557,23 +695,55 @@ Overlay Renderer::Impl::layoutOverlay(const Scene& s, const CameraView& view) {
   return ov;
 }
 
+namespace {
+
+// Blends colour c over img in [x0, x1) × [y0, y1) [output pixels, row 0 at the top], each
+// pixel weighted by the part of it the rectangle covers (the same as drawing the rectangle
+// into the supersampled framebuffer and box-filtering, up to rounding).
+void blendRect(Image& img, float x0, float y0, float x1, float y1, palette::Rgba8 c) {
+  x0 = std::max(x0, 0.0f);
+  y0 = std::max(y0, 0.0f);
+  x1 = std::min(x1, static_cast<float>(img.width));
+  y1 = std::min(y1, static_cast<float>(img.height));
+  if (!(x0 < x1 && y0 < y1)) return;
+  auto cover = [](int i, float a, float b) {
+    return std::clamp(std::min(b, i + 1.0f) - std::max(a, static_cast<float>(i)), 0.0f, 1.0f);
+  };
+  for (int row = static_cast<int>(y0); row < static_cast<int>(std::ceil(y1)); ++row) {
+    const float cy = cover(row, y0, y1);
+    std::uint8_t* d = img.rgba.data() + img.offset(0, row);
+    for (int col = static_cast<int>(x0); col < static_cast<int>(std::ceil(x1)); ++col) {
+      // Blend weight in 0..255·255: coverage × alpha, as FontFace::draw blends glyphs.
+      const unsigned w = static_cast<unsigned>(std::lround(cy * cover(col, x0, x1) * 255.0f)) * c[3];
+      std::uint8_t* p = d + 4 * col;
+      for (int ch = 0; ch < 3; ++ch)
+        p[ch] = static_cast<std::uint8_t>((c[ch] * w + p[ch] * (255u * 255u - w) + 255u * 255u / 2) / (255u * 255u));
+    }
+  }
+}
+
+}  // namespace
+
+// The title panel and the scale bar, blended into the output picture (their edges lie on
+// whole pixels, except maybe the ticks' inner edges).
 void Renderer::Impl::drawOverlayPanels(const Overlay& ov) {
-  const float ss = static_cast<float>(opt.supersample);
   const auto panel = palette::toRgba8(palette::kTextPanel);
   auto rect = [&](const int r[4], palette::Rgba8 c) {
-    over.rect(r[0] * ss, r[1] * ss, r[2] * ss, r[3] * ss, c);
+    blendRect(image, static_cast<float>(r[0]), static_cast<float>(r[1]), static_cast<float>(r[2]),
+              static_cast<float>(r[3]), c);
   };
   rect(ov.title_panel, panel);
   if (!ov.scale_bar) return;
   rect(ov.bar_panel, panel);
   const auto c = palette::toRgba8(palette::kScaleBar);
-  const float x0 = ov.bar_x0 * ss, x1 = ov.bar_x1 * ss;
-  const float bottom = ov.bar_bottom * ss, top = (ov.bar_bottom - ov.bar_thickness) * ss;
-  const float tick_top = ov.tick_top * ss;
-  const float tick_w = std::max(1.0f, 0.5f * ov.bar_thickness) * ss;
-  over.rect(x0, top, x1, bottom, c);                    // the bar
-  over.rect(x0, tick_top, x0 + tick_w, bottom, c);      // end ticks
-  over.rect(x1 - tick_w, tick_top, x1, bottom, c);
+  const float x0 = static_cast<float>(ov.bar_x0), x1 = static_cast<float>(ov.bar_x1);
+  const float bottom = static_cast<float>(ov.bar_bottom);
+  const float top = static_cast<float>(ov.bar_bottom - ov.bar_thickness);
+  const float tick_top = static_cast<float>(ov.tick_top);
+  const float tick_w = std::max(1.0f, 0.5f * ov.bar_thickness);
+  blendRect(image, x0, top, x1, bottom, c);                // the bar
+  blendRect(image, x0, tick_top, x0 + tick_w, top, c);     // end ticks, above the bar
+  blendRect(image, x1 - tick_w, tick_top, x1, top, c);
 }
 
 void Renderer::Impl::drawOverlayText(const Overlay& ov) {

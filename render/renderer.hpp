@@ -44,8 +44,10 @@ void validate(const RenderOptions& o);
 /// triangle batch below the robots and one above. The static layers (leader path,
 /// obstacles, walls) are drawn and composited over the grid only when they or the view
 /// change, and the result is the background of the following frames: with a fixed camera
-/// a frame draws only what moves. The output is a function of (scene, view) alone,
-/// whatever was rendered before.
+/// a frame draws only what moves. Only the bounding box of what is drawn is cleared, read
+/// back and filtered (an off-screen framebuffer of about that size); the title panel and
+/// the scale bar are blended on the CPU at output resolution, like the text. The output is
+/// a function of (scene, view) alone, whatever was rendered before.
 class Renderer {
  public:
   explicit Renderer(const RenderOptions& options);

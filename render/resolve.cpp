@@ -22,26 +22,25 @@ inline std::uint8_t over(unsigned c, unsigned a, unsigned bg) {
 }
 
 template <int SS>
-void resolveGeneric(const std::uint8_t* fb, const Image& bg, Image& out) {
-  const int w = out.width, h = out.height;
-  const std::size_t fb_w = static_cast<std::size_t>(w) * SS;
+void resolveGeneric(const FramebufferView& fb, const Image& bg, Image& out, const PixelRect& r) {
   constexpr unsigned n = SS * SS;
-  std::vector<unsigned> acc(static_cast<std::size_t>(w) * 4);
-  for (int y = 0; y < h; ++y) {
+  const auto w = static_cast<std::size_t>(r.x1 - r.x0);
+  std::vector<unsigned> acc(w * 4);
+  for (int y = r.y0; y < r.y1; ++y) {
     std::fill(acc.begin(), acc.end(), 0u);
     for (int sy = 0; sy < SS; ++sy) {
-      const std::uint8_t* row = fb + (static_cast<std::size_t>(y) * SS + sy) * fb_w * 4;
-      for (int x = 0; x < w; ++x) {
-        unsigned* a = &acc[static_cast<std::size_t>(x) * 4];
-        const std::uint8_t* p = row + static_cast<std::size_t>(x) * SS * 4;
+      const std::uint8_t* row = fb.at(r.x0 * SS, y * SS + sy);
+      for (std::size_t x = 0; x < w; ++x) {
+        unsigned* a = &acc[x * 4];
+        const std::uint8_t* p = row + x * SS * 4;
         for (int sx = 0; sx < SS; ++sx)
           for (int ch = 0; ch < 4; ++ch) a[ch] += p[sx * 4 + ch];
       }
     }
-    const std::uint8_t* b = bg.rgba.data() + bg.offset(0, y);
-    std::uint8_t* o = out.rgba.data() + out.offset(0, y);
-    for (int x = 0; x < w; ++x) {
-      const unsigned* a = &acc[static_cast<std::size_t>(x) * 4];
+    const std::uint8_t* b = bg.rgba.data() + bg.offset(r.x0, y);
+    std::uint8_t* o = out.rgba.data() + out.offset(r.x0, y);
+    for (std::size_t x = 0; x < w; ++x) {
+      const unsigned* a = &acc[x * 4];
       const unsigned alpha = (a[3] + n / 2) / n;
       for (int ch = 0; ch < 3; ++ch) o[4 * x + ch] = over((a[ch] + n / 2) / n, alpha, b[4 * x + ch]);
       o[4 * x + 3] = 255;
@@ -51,14 +50,13 @@ void resolveGeneric(const std::uint8_t* fb, const Image& bg, Image& out) {
 
 // The default 2 × 2 case, 4 output pixels per SSE2 step; the scalar tail uses the same
 // integer formulas, so both paths give identical bytes.
-void resolve2(const std::uint8_t* fb, const Image& bg, Image& out) {
-  const int w = out.width, h = out.height;
-  const std::size_t fb_stride = static_cast<std::size_t>(w) * 8;
-  for (int y = 0; y < h; ++y) {
-    const std::uint8_t* a = fb + static_cast<std::size_t>(y) * 2 * fb_stride;
-    const std::uint8_t* b = a + fb_stride;
-    const std::uint8_t* g = bg.rgba.data() + bg.offset(0, y);
-    std::uint8_t* o = out.rgba.data() + out.offset(0, y);
+void resolve2(const FramebufferView& fb, const Image& bg, Image& out, const PixelRect& r) {
+  const int w = r.x1 - r.x0;  // pointers and x below are relative to the region's left edge
+  for (int y = r.y0; y < r.y1; ++y) {
+    const std::uint8_t* a = fb.at(2 * r.x0, 2 * y);
+    const std::uint8_t* b = fb.at(2 * r.x0, 2 * y + 1);
+    const std::uint8_t* g = bg.rgba.data() + bg.offset(r.x0, y);
+    std::uint8_t* o = out.rgba.data() + out.offset(r.x0, y);
     int x = 0;
 #if defined(__SSE2__)
     const __m128i zero = _mm_setzero_si128();
@@ -100,15 +98,28 @@ void resolve2(const std::uint8_t* fb, const Image& bg, Image& out) {
 }  // namespace
 
 void resolveOver(const std::uint8_t* fb, int ss, const Image& background, Image& out) {
+  const FramebufferView view{fb, static_cast<std::ptrdiff_t>(background.width) * ss * 4, 0, 0};
+  resolveOver(view, ss, background, out, {{0, 0, background.width, background.height}});
+}
+
+void resolveOver(const FramebufferView& fb, int ss, const Image& background, Image& out,
+                 const std::vector<PixelRect>& regions) {
+  if (ss < 1 || ss > 4) throw std::invalid_argument("resolveOver: supersample must be in [1, 4]");
   out.width = background.width;
   out.height = background.height;
-  out.rgba.resize(background.rgba.size());
-  switch (ss) {
-    case 1: resolveGeneric<1>(fb, background, out); break;
-    case 2: resolve2(fb, background, out); break;
-    case 3: resolveGeneric<3>(fb, background, out); break;
-    case 4: resolveGeneric<4>(fb, background, out); break;
-    default: throw std::invalid_argument("resolveOver: supersample must be in [1, 4]");
+  out.rgba = background.rgba;  // same size every frame: no reallocation
+  for (PixelRect r : regions) {
+    r.x0 = std::max(r.x0, 0);
+    r.y0 = std::max(r.y0, 0);
+    r.x1 = std::min(r.x1, out.width);
+    r.y1 = std::min(r.y1, out.height);
+    if (r.x0 >= r.x1 || r.y0 >= r.y1) continue;
+    switch (ss) {
+      case 1: resolveGeneric<1>(fb, background, out, r); break;
+      case 2: resolve2(fb, background, out, r); break;
+      case 3: resolveGeneric<3>(fb, background, out, r); break;
+      default: resolveGeneric<4>(fb, background, out, r); break;
+    }
   }
 }
 

@@ -6,6 +6,7 @@
 // 1,000-robot frame, not its fill rate. The shapes are exact (a true circle), with hard
 // edges; supersampling anti-aliases them like every other layer.
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -51,6 +52,15 @@ class RobotSprites {
   void clear();
   void add(const RobotSprite& r);
   std::size_t size() const { return vertices_.size() / 4; }
+  /// Grows [x0, x1] × [y0, y1] to hold every quad's corners [px].
+  void extendBounds(float& x0, float& y0, float& x1, float& y1) const {
+    for (const Vertex& v : vertices_) {
+      x0 = std::min(x0, v.x);
+      y0 = std::min(y0, v.y);
+      x1 = std::max(x1, v.x);
+      y1 = std::max(y1, v.y);
+    }
+  }
 
   /// Draws the robots in the order added, with the current modelview-projection matrix
   /// and blending state; leaves the fixed-function pipeline active afterwards.

@@ -297,6 +297,36 @@ TEST_F(RendererTest, StaticLayersAreRedrawnWhenTheyOrTheViewChange) {
   EXPECT_EQ(renderer_.render(a, kView).rgba, ref_a);
 }
 
+// Only the bounding box of what moves is drawn, cleared and read back, at an offset that
+// depends on that box: a robot looks the same wherever the rest of the scene puts the box.
+TEST_F(RendererTest, DrawnRegionDoesNotShiftOrClipWhatMoves) {
+  Scene one;
+  one.robots.push_back(robotAt({0.3, 0.2}, 0.8, 0.4, 1));
+  one.trails = {{{-0.5, -0.4}, {0.0, 0.0}, {0.3, 0.2}}};
+  one.formation_places = {{0.6, 0.5}};
+  Scene two = one;
+  two.robots.push_back(robotAt({3.5, -2.5}, 2.0, 0.4, 2));  // far corner: a much larger box
+  two.collision_marks = {{3.6, 2.6}};
+  const Image a = renderer_.render(one, kView);
+  const Image& b = renderer_.render(two, kView);
+  const auto lo = renderer_.worldToPixel(kView, {-0.8, 0.9});
+  const auto hi = renderer_.worldToPixel(kView, {1.0, -0.7});
+  int differ = 0, total = 0, worst = 0;
+  for (int y = lo[1]; y <= hi[1]; ++y)
+    for (int x = lo[0]; x <= hi[0]; ++x) {
+      const int d = colorDistance(pixel(a, x, y), pixel(b, x, y));
+      worst = std::max(worst, d);
+      differ += d > 2;
+      ++total;
+    }
+  // llvmpipe snaps vertices to 1/256 pixel after the projection, so an edge sample may
+  // flip; nothing more.
+  EXPECT_LE(differ, total / 200) << "of " << total << ", worst " << worst;
+  EXPECT_LE(colorDistance(at(b, {0.3, 0.2}), palette::toRgba8(palette::robot(1))), 1);
+  EXPECT_LE(colorDistance(at(b, {3.5, -2.5}), palette::toRgba8(palette::robot(2))), 1);
+  EXPECT_LE(colorDistance(at(b, {3.6, 2.6}), palette::toRgba8(palette::kCollision)), 1);
+}
+
 // Moving layers are drawn over the static ones (obstacles, walls, leader path).
 TEST_F(RendererTest, MovingLayersAreDrawnOverObstacles) {
   Scene s;
