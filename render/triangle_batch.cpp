@@ -86,12 +86,15 @@ void TriangleBatch::polyline(const std::vector<PixelPoint>& points, float width,
                              palette::Rgba8 color, bool closed, float alpha_first,
                              float alpha_last, float min_step) {
   // Distinct consecutive points, keeping each point's original index for the alpha ramp.
-  std::vector<PixelPoint> p;
-  std::vector<float> t;  // position along the original list, 0..1
-  p.reserve(points.size());
-  t.reserve(points.size());
+  // (Scratch kept between calls: a frame has a polyline per trail.)
+  std::vector<PixelPoint>& p = scratch_points_;
+  std::vector<float>& t = scratch_t_;  // position along the original list, 0..1
+  p.clear();
+  t.clear();
   const float denom = points.size() > 1 ? static_cast<float>(points.size() - 1) : 1.0f;
   min_step = std::max(min_step, 1e-3f);
+  // Squared distances: the same test as hypot(dx, dy) < limit without its cost.
+  const float min_step2 = min_step * min_step, eps2 = 1e-3f * 1e-3f;
   std::size_t last_finite = points.size();
   for (std::size_t i = points.size(); i-- > 0;) {
     if (std::isfinite(points[i].x) && std::isfinite(points[i].y)) { last_finite = i; break; }
@@ -100,10 +103,11 @@ void TriangleBatch::polyline(const std::vector<PixelPoint>& points, float width,
     const PixelPoint q = points[i];
     if (!std::isfinite(q.x) || !std::isfinite(q.y)) continue;
     if (!p.empty()) {
-      const float step = std::hypot(q.x - p.back().x, q.y - p.back().y);
-      if (step < 1e-3f) continue;
-      if (step < min_step && i != last_finite) continue;
-      if (step < min_step && p.size() > 1) {  // the last point replaces a too-close one
+      const float dx = q.x - p.back().x, dy = q.y - p.back().y;
+      const float step2 = dx * dx + dy * dy;
+      if (step2 < eps2) continue;
+      if (step2 < min_step2 && i != last_finite) continue;
+      if (step2 < min_step2 && p.size() > 1) {  // the last point replaces a too-close one
         p.back() = q;
         t.back() = static_cast<float>(i) / denom;
         continue;
@@ -131,7 +135,8 @@ void TriangleBatch::polyline(const std::vector<PixelPoint>& points, float width,
   };
   // Offset vector at point i: the miter of its two segments (or the segment normal at
   // an open end), scaled so the line keeps its width along both segments.
-  std::vector<PixelPoint> off(n);
+  std::vector<PixelPoint>& off = scratch_offsets_;
+  off.resize(n);
   const std::size_t segs = closed ? n : n - 1;
   for (std::size_t i = 0; i < n; ++i) {
     const bool has_in = closed || i > 0;

@@ -88,6 +88,8 @@ class TriangleBatch {
   std::vector<BatchVertex> vertices_;
   std::vector<std::uint32_t> indices_;
   std::unordered_map<int, std::vector<PixelPoint>> circles_;
+  std::vector<PixelPoint> scratch_points_, scratch_offsets_;  // polyline's, reused
+  std::vector<float> scratch_t_;
 };
 
 }  // namespace formsim::render
