@@ -133,6 +133,12 @@ struct Renderer::Impl {
   // the grid into `baked`, which then serves as every frame's background while the view
   // and these layers stay the same (StaticKey). Only the moving layers are drawn per frame.
   Image baked;
+  std::uint64_t baked_generation = 0;  // counts bakeStatic calls
+  // `image` equals `baked` outside `dirty` (what the last frame drew: its regions and its
+  // panels with their text) when image_generation == baked_generation: the next frame
+  // restores only those pixels instead of copying the whole background.
+  std::uint64_t image_generation = 0;
+  std::vector<PixelRect> dirty;
   struct StaticKey {
     bool valid = false;
     CameraView view{{0, 0}, 0};
@@ -164,6 +170,8 @@ struct Renderer::Impl {
   Overlay layoutOverlay(const Scene& s, const CameraView& view);
   void drawOverlayPanels(const Overlay& ov);
   void drawOverlayText(const Overlay& ov);
+  void restoreBackground();
+  void finishFrame(const Overlay& ov);
 };
 
 Renderer::Renderer(const RenderOptions& options) {
@@ -602,6 +610,7 @@ void Renderer::Impl::bakeStatic(const Scene& s, const CameraView& view) {
     endPass("render (static layers)");
     resolveOver(fbView(), opt.supersample, background, baked, regions);
   }
+  ++baked_generation;
   baked_key.view = view;
   baked_key.leader_path = s.leader_path;
   baked_key.polygons = s.polygons;
@@ -635,9 +644,8 @@ const Image& Renderer::render(const Scene& scene, const CameraView& view) {
   }
   m.mergeRegions();
   if (m.regions.empty()) {  // nothing moves in the picture
-    m.image = m.baked;
-    m.drawOverlayPanels(ov);
-    m.drawOverlayText(ov);
+    m.restoreBackground();
+    m.finishFrame(ov);
     return m.image;
   }
 
@@ -650,11 +658,46 @@ const Image& Renderer::render(const Scene& scene, const CameraView& view) {
   glEnable(GL_BLEND);
   drawBatch(m.over);
   m.endPass("render");
-  resolveOver(m.fbView(), m.opt.supersample, m.baked, m.image, m.regions);
-
-  m.drawOverlayPanels(ov);  // at output resolution, over everything
-  m.drawOverlayText(ov);    // over its panels
+  m.restoreBackground();
+  resolveRegions(m.fbView(), m.opt.supersample, m.baked, m.image, m.regions);
+  m.finishFrame(ov);
   return m.image;
+}
+
+// Makes `image` the background (`baked`): all of it after a new bake, else only the
+// pixels the last frame drew on.
+void Renderer::Impl::restoreBackground() {
+  if (image_generation != baked_generation || image.rgba.size() != baked.rgba.size()) {
+    image = baked;
+    image_generation = baked_generation;
+    return;
+  }
+  for (const PixelRect& r : dirty) {
+    const auto n = static_cast<std::size_t>(r.x1 - r.x0) * 4;
+    for (int y = r.y0; y < r.y1; ++y)
+      std::memcpy(image.rgba.data() + image.offset(r.x0, y), baked.rgba.data() + baked.offset(r.x0, y), n);
+  }
+}
+
+// Panels and text over the picture, and what the next frame must restore.
+void Renderer::Impl::finishFrame(const Overlay& ov) {
+  drawOverlayPanels(ov);  // at output resolution, over everything
+  drawOverlayText(ov);    // over its panels
+  dirty = regions;
+  // The panels, with a margin of a font size for glyphs that overhang them.
+  const int m = font.pixelSize();
+  auto add = [&](const int r[4]) {
+    dirty.push_back({std::max(r[0] - m, 0), std::max(r[1] - m, 0), std::min(r[2] + m, opt.width),
+                     std::min(r[3] + m, opt.height)});
+  };
+  add(ov.title_panel);
+  if (ov.scale_bar) add(ov.bar_panel);
+  for (PixelRect& r : dirty) {
+    r.x0 = std::clamp(r.x0, 0, opt.width);
+    r.x1 = std::clamp(r.x1, r.x0, opt.width);
+    r.y0 = std::clamp(r.y0, 0, opt.height);
+    r.y1 = std::clamp(r.y1, r.y0, opt.height);
+  }
 }
 
 Overlay Renderer::Impl::layoutOverlay(const Scene& s, const CameraView& view) {

@@ -104,10 +104,17 @@ void resolveOver(const std::uint8_t* fb, int ss, const Image& background, Image&
 
 void resolveOver(const FramebufferView& fb, int ss, const Image& background, Image& out,
                  const std::vector<PixelRect>& regions) {
-  if (ss < 1 || ss > 4) throw std::invalid_argument("resolveOver: supersample must be in [1, 4]");
   out.width = background.width;
   out.height = background.height;
   out.rgba = background.rgba;  // same size every frame: no reallocation
+  resolveRegions(fb, ss, background, out, regions);
+}
+
+void resolveRegions(const FramebufferView& fb, int ss, const Image& background, Image& out,
+                    const std::vector<PixelRect>& regions) {
+  if (ss < 1 || ss > 4) throw std::invalid_argument("resolveOver: supersample must be in [1, 4]");
+  if (out.width != background.width || out.height != background.height || out.rgba.size() != background.rgba.size())
+    throw std::invalid_argument("resolveRegions: out must have the background's size");
   for (PixelRect r : regions) {
     r.x0 = std::max(r.x0, 0);
     r.y0 = std::max(r.y0, 0);

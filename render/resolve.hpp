@@ -44,4 +44,9 @@ struct FramebufferView {
 void resolveOver(const FramebufferView& fb, int ss, const Image& background, Image& out,
                  const std::vector<PixelRect>& regions);
 
+/// The same inside the regions, and out's other pixels are left as they are (out must
+/// already have the background's size; std::invalid_argument otherwise).
+void resolveRegions(const FramebufferView& fb, int ss, const Image& background, Image& out,
+                    const std::vector<PixelRect>& regions);
+
 }  // namespace formsim::render

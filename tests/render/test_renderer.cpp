@@ -325,6 +325,16 @@ TEST_F(RendererTest, DrawnRegionDoesNotShiftOrClipWhatMoves) {
   EXPECT_LE(colorDistance(at(b, {0.3, 0.2}), palette::toRgba8(palette::robot(1))), 1);
   EXPECT_LE(colorDistance(at(b, {3.5, -2.5}), palette::toRgba8(palette::robot(2))), 1);
   EXPECT_LE(colorDistance(at(b, {3.6, 2.6}), palette::toRgba8(palette::kCollision)), 1);
+  // What the last frame drew elsewhere is gone in the next one, and a longer title is
+  // drawn whole.
+  Scene longer = one;
+  longer.title = "a much longer title than before, to widen its panel";
+  longer.time = 12345.678;
+  for (const Scene* s : {&one, &two, &longer, &one, &two, &two}) {
+    Renderer fresh(options());
+    const auto& expected = fresh.render(*s, kView).rgba;
+    EXPECT_TRUE(renderer_.render(*s, kView).rgba == expected);
+  }
 }
 
 // Moving layers are drawn over the static ones (obstacles, walls, leader path).
