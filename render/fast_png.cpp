@@ -52,8 +52,13 @@ DistCode distCode(int dist) {  // 1..32768
   static constexpr int base[30] = {1,    2,    3,    4,    5,    7,     9,     13,    17,  25,
                                    33,   49,   65,   97,   129,  193,   257,   385,   513, 769,
                                    1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
-  int code = 29;
-  while (base[code] > dist) --code;
+  // zlib's d_code: codes 0-3 are distances 1-4, then two codes per power of two.
+  const unsigned d = static_cast<unsigned>(dist - 1);
+  int code = static_cast<int>(d);
+  if (d >= 4) {
+    const int b = 31 - __builtin_clz(d);  // floor(log2 d) >= 2
+    code = 2 * b + static_cast<int>((d >> (b - 1)) & 1u);
+  }
   const int extra_bits = code < 4 ? 0 : code / 2 - 1;
   return {code, extra_bits, dist - base[code]};
 }
@@ -239,9 +244,13 @@ std::uint32_t adler32Fast(std::uint32_t adler, const std::uint8_t* p, std::size_
 // Token: a literal byte (< 256) or kMatch | length << 16 | distance.
 constexpr std::uint32_t kMatch = 0x80000000u;
 
+constexpr int kHashBits = 14;  // 16 Ki entries (64 KiB): fits the L2 cache beside the rows
+constexpr std::uint32_t kNoPosition = 0xFFFFFFFFu;
+
 struct Scratch {
   std::vector<std::uint8_t> raw;  // filter byte 0 + RGB per row
   std::vector<std::uint32_t> tokens;
+  std::vector<std::uint32_t> last;  // last position of each hashed 4-byte string
 };
 
 void put32(std::vector<std::uint8_t>& out, std::size_t at, std::uint32_t v) {
@@ -264,13 +273,16 @@ void appendChunk(std::vector<std::uint8_t>& out, const char type[4], const std::
 // Writes one dynamic-Huffman deflate block of `tokens` (plus end-of-block).
 void writeBlock(BitWriter& bw, const std::vector<std::uint32_t>& tokens, int dist_row, bool final) {
   const auto& lc = lengthCodes();
-  const DistCode d_left = distCode(3), d_up = distCode(dist_row);  // the only two distances
+  const DistCode d_left = distCode(3), d_up = distCode(dist_row);  // the usual ones
+  auto dcode = [&](std::uint32_t dist) {
+    return dist == 3 ? d_left : dist == static_cast<std::uint32_t>(dist_row) ? d_up : distCode(static_cast<int>(dist));
+  };
   std::array<std::uint32_t, kLitLenSymbols> lit_freq{};
   std::array<std::uint32_t, kDistSymbols> dist_freq{};
   for (const std::uint32_t t : tokens) {
     if (t & kMatch) {
       ++lit_freq[lc[(t >> 16) & 0x1FF].symbol];
-      ++dist_freq[static_cast<std::size_t>((t & 0xFFFF) == 3 ? d_left.code : d_up.code)];
+      ++dist_freq[static_cast<std::size_t>(dcode(t & 0xFFFF).code)];
     } else {
       ++lit_freq[t];
     }
@@ -352,7 +364,7 @@ void writeBlock(BitWriter& bw, const std::vector<std::uint32_t>& tokens, int dis
       const LengthCode& l = lc[(t >> 16) & 0x1FF];
       bw.put(lit_code[l.symbol], lit_len[l.symbol]);
       if (l.extra_bits != 0) bw.put(l.extra, l.extra_bits);
-      const DistCode& d = (t & 0xFFFF) == 3 ? d_left : d_up;
+      const DistCode d = dcode(t & 0xFFFF);
       bw.put(dist_code[static_cast<std::size_t>(d.code)], dist_len[static_cast<std::size_t>(d.code)]);
       if (d.extra_bits != 0) bw.put(static_cast<std::uint32_t>(d.extra), d.extra_bits);
     } else {
@@ -409,6 +421,8 @@ bool encodeRgb(const Image& img, std::vector<std::uint8_t>& out) {
   out.push_back(0x01);  // no dictionary, "fastest" level; (0x78 · 256 + 0x01) % 31 == 0
 
   std::vector<std::uint32_t>& tokens = scratch.tokens;
+  std::vector<std::uint32_t>& last = scratch.last;
+  last.assign(std::size_t{1} << kHashBits, kNoPosition);
   const std::size_t n = stride * static_cast<std::size_t>(h);
   const std::uint8_t* d = raw.data();
   const auto dist_row = static_cast<unsigned>(stride);
@@ -429,6 +443,17 @@ bool encodeRgb(const Image& img, std::vector<std::uint8_t>& out) {
       };
       consider(3);  // the pixel to the left
       if (match_up && best < limit) consider(dist_row);  // the pixel above
+      if (best < 32 && i + 4 <= n) {  // the last place these 4 bytes were seen
+        std::uint32_t key;
+        std::memcpy(&key, d + i, 4);
+        std::uint32_t& slot = last[(key * 2654435761u) >> (32 - kHashBits)];
+        const std::uint32_t at = slot;
+        slot = static_cast<std::uint32_t>(i);
+        if (at != kNoPosition && i - at <= 32768) {
+          const unsigned len = matchLength(d + i, d + at, limit);
+          if (len > best) { best = len; dist = static_cast<unsigned>(i - at); }
+        }
+      }
       if (best >= kMinMatch) {
         tokens.push_back(kMatch | (best << 16) | dist);
         i += best;

@@ -15,10 +15,11 @@ struct PngOptions {
   /// 3 is ~10 % slower for 8 % less; 0 is ~6× faster but writes the raw 2.7 MB.
   int compression_level = 2;
   /// Opaque images with formsim's own deflate (render/fast_png.hpp: matches with the pixel
-  /// to the left or above only, dynamic Huffman codes). On the 1,000-robot bench frames at
-  /// 1280×720 it takes about half the CPU time of zlib level 2 (4.5-5 ms instead of
-  /// 8.5-9 ms) for files about 30 % larger (226 KB instead of 175 KB). false: libpng and
-  /// zlib at compression_level, filter NONE.
+  /// to the left, the pixel above or the last place of the next 4 bytes; dynamic Huffman
+  /// codes). At 1280×720, on the 1,000-robot bench frames it takes about half the CPU time
+  /// of zlib level 2 (4.5-5 ms instead of 8.5-9 ms) and its files are 10 % smaller (157
+  /// instead of 175 KB); on the obstacle passage's frames 2.5-3 ms instead of 10 ms, 72
+  /// instead of 87 KB. false: libpng and zlib at compression_level, filter NONE.
   bool fast = true;
 };
 

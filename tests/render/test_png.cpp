@@ -183,6 +183,12 @@ TEST(FastPng, RoundTripsFlatNoisyAndRepeatingImages) {
     for (int x = 0; x < 300; ++x)
       for (int c = 0; c < 3; ++c) mixed.rgba[mixed.offset(x, y) + c] = next();
   expectFastRoundTrip(mixed, "mixed");
+  // Noise with chunks repeated from distances 5 .. 31616 bytes: the hashed matches use
+  // most distance codes.
+  std::vector<std::uint8_t> echoes = noise;
+  for (std::size_t dist = 5, at = 40000; at + 64 < echoes.size() && dist <= 32769; dist = dist * 3 / 2 + 1, at += 900)
+    std::copy_n(echoes.begin() + static_cast<std::ptrdiff_t>(at - dist), 64, echoes.begin() + static_cast<std::ptrdiff_t>(at));
+  expectFastRoundTrip(fromBytes(400, 150, echoes), "echoes");
 }
 
 // Literal counts 1, 1, 2, 3, 5, 8, ... give a Huffman tree deeper than deflate's 15 bits:
@@ -241,8 +247,8 @@ TEST(FastPng, WritePngIsDeterministicAndDecodesLikeZlib) {
   EXPECT_EQ(readHeader(a).color_type, PNG_COLOR_TYPE_RGB);
   EXPECT_EQ(readPng(a).rgba, img.rgba);
   EXPECT_EQ(readPng(z).rgba, img.rgba);
-  // Larger than zlib's, but not by much on a rendered frame.
-  EXPECT_LT(fileBytes(a).size(), 2 * fileBytes(z).size());
+  // About as small as zlib's on a rendered frame.
+  EXPECT_LT(fileBytes(a).size(), fileBytes(z).size() * 3 / 2);
 }
 
 TEST(Png, ErrorsNameThePath) {
