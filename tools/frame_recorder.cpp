@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <mutex>
+#include <string>
+#include <thread>
 
 #include "core/geometry.hpp"
 
@@ -14,6 +18,25 @@ render::Point pt(const Vec2& v) { return {v.x(), v.y()}; }
 
 /// How long a collision stays marked in the frames [s of sim time].
 constexpr double kMarkSeconds = 3.0;
+
+/// PNG encoder threads of the frame sink.
+constexpr int kEncoderThreads = 2;
+
+/// llvmpipe starts one rasterizer thread per core (LP_NUM_THREADS), and they compete with
+/// the PNG encoder threads for the cores. On the 2-core bench machine, rasterizing on the
+/// recording thread itself (LP_NUM_THREADS=0) gave 15 % more frames/s with 11 % less CPU
+/// time (1,000 robots at 1280×720, 600 frames, medians of 4). So llvmpipe gets the cores
+/// the encoders leave: cores − 2, at least 0. llvmpipe reads the variable once, when the
+/// process makes its first OSMesa context, so this runs before the first Renderer; a value
+/// the user set is kept.
+void leaveCoresToTheEncoders() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    const int cores = static_cast<int>(std::thread::hardware_concurrency());
+    const int raster = std::max(0, (cores > 0 ? cores : 2) - kEncoderThreads);
+    ::setenv("LP_NUM_THREADS", std::to_string(raster).c_str(), /*overwrite=*/0);
+  });
+}
 
 }  // namespace
 
@@ -55,6 +78,7 @@ render::Scene staticScene(const ScenarioSpec& spec) {
 
 FrameRecorder::FrameRecorder(const ScenarioSpec& spec, const std::string& out_dir)
     : spec_(spec), renderer_([&] {
+        leaveCoresToTheEncoders();
         render::RenderOptions o;
         o.width = spec.output.width;
         o.height = spec.output.height;
@@ -75,7 +99,7 @@ FrameRecorder::FrameRecorder(const ScenarioSpec& spec, const std::string& out_di
       const std::string name = entry.path().filename().string();
       if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") std::filesystem::remove(entry.path());
     }
-    frames_ = std::make_unique<render::FrameSink>(dir, 8, 2);
+    frames_ = std::make_unique<render::FrameSink>(dir, 8, kEncoderThreads);
   }
   frame_interval_ = spec.output.speedup / spec.output.fps;
   total_frames_ = frameCount(spec.sim.duration, spec.output.fps, spec.output.speedup);
