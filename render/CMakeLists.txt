@@ -6,6 +6,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(Threads REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # PNG frames (fast_png.cpp)
 
 set(FORMSIM_RENDER_HEADERS
   scene.hpp
@@ -34,7 +35,7 @@ add_library(formsim_render STATIC
   text.cpp
   renderer.cpp
   png_writer.cpp
-  fast_png.cpp  # internal (not installed); zlib's crc32 comes with PNG::PNG (FindPNG links ZLIB::ZLIB)
+  fast_png.cpp  # internal (not installed): opaque frames compressed with libdeflate
   frame_sink.cpp
   video_encoder.cpp
 )
@@ -45,7 +46,7 @@ target_include_directories(formsim_render PUBLIC
   $<INSTALL_INTERFACE:include/formsim>)
 # Only the implementation needs GL, FreeType and libpng: the headers are plain C++.
 target_link_libraries(formsim_render
-  PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype $<BUILD_INTERFACE:formsim_warnings>
+  PRIVATE PkgConfig::OSMESA PkgConfig::LIBDEFLATE PNG::PNG Freetype::Freetype $<BUILD_INTERFACE:formsim_warnings>
   PUBLIC Threads::Threads)
 # Imported as formsim::render from the installed package (cmake/formsim_install.cmake).
 set_target_properties(formsim_render PROPERTIES EXPORT_NAME render POSITION_INDEPENDENT_CODE ON)

@@ -1,5 +1,5 @@
 #pragma once
-// PNG files of rendered frames (a fast built-in encoder or libpng), and reading them back.
+// PNG files of rendered frames (libdeflate for opaque frames, else libpng), and reading them back.
 
 #include <string>
 
@@ -14,12 +14,11 @@ struct PngOptions {
   /// image has translucent pixels. 2 is as fast as 1 on rendered frames and 6 % smaller;
   /// 3 is ~10 % slower for 8 % less; 0 is ~6× faster but writes the raw 2.7 MB.
   int compression_level = 2;
-  /// Opaque images with formsim's own deflate (render/fast_png.hpp: matches with the pixel
-  /// to the left, the pixel above or the last place of the next 4 bytes; dynamic Huffman
-  /// codes). At 1280×720, on the 1,000-robot bench frames it takes about half the CPU time
-  /// of zlib level 2 (4.5-5 ms instead of 8.5-9 ms) and its files are 10 % smaller (157
-  /// instead of 175 KB); on the obstacle passage's frames 2.5-3 ms instead of 10 ms, 72
-  /// instead of 87 KB. false: libpng and zlib at compression_level, filter NONE.
+  /// Opaque images compressed with libdeflate at its level 1 inside a minimal PNG container
+  /// (render/fast_png.hpp). Measured at 1280×720 on saved frames, compression alone, same
+  /// session: the 1,000-robot bench frames 6.1 ms and 162 KB per frame against zlib level 2's
+  /// 8.3 ms and 171 KB; the obstacle passage's frames 3.3 ms and 78 KB against 6.0 ms and
+  /// 87 KB. false: libpng and zlib at compression_level, filter NONE.
   bool fast = true;
 };
 

@@ -183,8 +183,8 @@ TEST(FastPng, RoundTripsFlatNoisyAndRepeatingImages) {
     for (int x = 0; x < 300; ++x)
       for (int c = 0; c < 3; ++c) mixed.rgba[mixed.offset(x, y) + c] = next();
   expectFastRoundTrip(mixed, "mixed");
-  // Noise with chunks repeated from distances 5 .. 31616 bytes: the hashed matches use
-  // most distance codes.
+  // Noise with chunks repeated from distances 5 .. 31616 bytes: matches that use most of
+  // deflate's distance codes.
   std::vector<std::uint8_t> echoes = noise;
   for (std::size_t dist = 5, at = 40000; at + 64 < echoes.size() && dist <= 32769; dist = dist * 3 / 2 + 1, at += 900)
     std::copy_n(echoes.begin() + static_cast<std::ptrdiff_t>(at - dist), 64, echoes.begin() + static_cast<std::ptrdiff_t>(at));
@@ -192,7 +192,7 @@ TEST(FastPng, RoundTripsFlatNoisyAndRepeatingImages) {
 }
 
 // Literal counts 1, 1, 2, 3, 5, 8, ... give a Huffman tree deeper than deflate's 15 bits:
-// the code lengths must be limited and still form a complete code.
+// an encoder must limit the code lengths and still form a complete code.
 TEST(FastPng, SkewedStatisticsNeedLengthLimitedCodes) {
   std::vector<std::uint8_t> bytes;
   std::uint32_t a = 1, b = 1;
@@ -207,7 +207,7 @@ TEST(FastPng, SkewedStatisticsNeedLengthLimitedCodes) {
     seed = seed * 1664525u + 1013904223u;
     std::swap(bytes[i], bytes[(seed >> 8) % (i + 1)]);
   }
-  const int w = 8192, h = static_cast<int>(bytes.size() / (3 * w));  // 12 rows: one block
+  const int w = 8192, h = static_cast<int>(bytes.size() / (3 * w));  // 12 rows
   expectFastRoundTrip(fromBytes(w, h, bytes), "fibonacci");
 }
 
