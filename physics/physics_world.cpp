@@ -130,10 +130,8 @@ bool castRayFanCulled(const detail::ObstacleIndex& index, const detail::RayFan& 
   const double range = static_cast<double>(fan.range);
   near.clear();
   for (const detail::ObstacleChild* c : candidates) {
-    const b2AABB& aabb = c->aabb;  // = c->fixture->GetAABB(c->child)
-    const Vec2 centre = toVec2(aabb.GetCenter());
-    const double radius = toVec2(aabb.GetExtents()).norm() * (1.0 + 1e-4) + 1e-3;
-    const Vec2 rel = centre - origin;
+    const double radius = c->bound_radius;
+    const Vec2 rel = c->bound_centre - origin;
     const double d = rel.norm();
     if (d > range + radius) continue;  // the circle is beyond every ray's end
     FanCandidate fc{c, Vec2::Zero(), -2.0};

@@ -161,6 +161,8 @@ struct Renderer::Impl {
   void bakeStatic(const Scene& s, const CameraView& view);
   void drawStatic(const Scene& s, const CameraView& view);
   void drawScene(const Scene& s, const CameraView& view);
+  void worldPolyline(TriangleBatch& b, const Transform& X, const std::vector<Point>& world, float width,
+                     palette::Rgba8 c, bool closed, float a0 = 1.0f, float a1 = 1.0f, float min_step = 0.0f);
   bool makeCurrent();
   bool resizeRenderbuffer(int w, int h);
   void beginPass();
@@ -273,6 +275,14 @@ bool Renderer::Impl::bakedMatches(const Scene& s, const CameraView& view) const 
   return true;
 }
 
+// A polyline given in world coordinates, through the scratch `pts` (TriangleBatch::polyline).
+void Renderer::Impl::worldPolyline(TriangleBatch& b, const Transform& X, const std::vector<Point>& world, float width,
+                                   palette::Rgba8 c, bool closed, float a0, float a1, float min_step) {
+  pts.clear();
+  for (const auto& p : world) pts.push_back(X(p));  // non-finite points are skipped there
+  b.polyline(pts, width, c, closed, a0, a1, min_step);
+}
+
 // The layers that do not move: the leader's path, obstacles and walls, into `statics`.
 void Renderer::Impl::drawStatic(const Scene& s, const CameraView& view) {
   const Transform X = transform(view);
@@ -280,12 +290,7 @@ void Renderer::Impl::drawStatic(const Scene& s, const CameraView& view) {
   TriangleBatch& b = statics;
   b.clear();
   using palette::toRgba8;
-  auto polyline = [&](const std::vector<Point>& world, float width, palette::Rgba8 c,
-                      bool closed, float a0 = 1.0f, float a1 = 1.0f, float min_step = 0.0f) {
-    pts.clear();
-    for (const auto& p : world) pts.push_back(X(p));  // non-finite points are skipped there
-    b.polyline(pts, width, c, closed, a0, a1, min_step);
-  };
+  auto polyline = [&](const std::vector<Point>& world, auto... style) { worldPolyline(b, X, world, style...); };
 
   // Leader path: thin, under everything that moves.
   if (s.leader_path.size() >= 2) polyline(s.leader_path, 1.5f * px, toRgba8(palette::kLeaderPath), false);
@@ -342,12 +347,7 @@ void Renderer::Impl::drawScene(const Scene& s, const CameraView& view) {
   const float r_typ = static_cast<float>(std::clamp(
       r_count > 0 ? r_sum / r_count / view.meters_per_pixel : 8.0, 4.0, 30.0));
 
-  auto polyline = [&](const std::vector<Point>& world, float width, palette::Rgba8 c,
-                      bool closed, float a0 = 1.0f, float a1 = 1.0f, float min_step = 0.0f) {
-    pts.clear();
-    for (const auto& p : world) pts.push_back(X(p));  // non-finite points are skipped there
-    b.polyline(pts, width, c, closed, a0, a1, min_step);
-  };
+  auto polyline = [&](const std::vector<Point>& world, auto... style) { worldPolyline(b, X, world, style...); };
 
   // Trails: fading from transparent (oldest) to the trail colour (newest). Points closer
   // than 4 output px to the previous kept one are skipped: invisible on a smooth path, and

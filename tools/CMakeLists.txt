@@ -12,7 +12,7 @@ target_link_libraries(formsim_scenario PUBLIC formsim_core formsim_physics PRIVA
 
 # The run: simulation step, metrics, outputs, frames.
 add_library(formsim_runner STATIC
-  simulation.cpp worker_pool.cpp cell_grid.cpp run_metrics.cpp csv_writer.cpp atomic_file.cpp frame_recorder.cpp run_spec_json.cpp run_command.cpp reproduce_command.cpp sweep_plan.cpp sweep_command.cpp bench_workload.cpp bench_command.cpp)
+  simulation.cpp worker_pool.cpp cell_grid.cpp run_metrics.cpp csv_writer.cpp trajectory_csv.cpp atomic_file.cpp frame_recorder.cpp run_spec_json.cpp run_command.cpp reproduce_command.cpp sweep_plan.cpp sweep_command.cpp bench_workload.cpp bench_command.cpp)
 add_library(formsim::runner ALIAS formsim_runner)
 target_include_directories(formsim_runner PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/formsim>)
 target_link_libraries(formsim_runner PUBLIC formsim_core formsim_physics formsim_render nlohmann_json::nlohmann_json

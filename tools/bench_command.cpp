@@ -21,6 +21,7 @@
 #include "tools/frame_recorder.hpp"
 #include "tools/run_metrics.hpp"
 #include "tools/simulation.hpp"
+#include "tools/trajectory_csv.hpp"
 
 namespace formsim {
 namespace {
@@ -68,7 +69,7 @@ struct PipelineTimes {
 PipelineTimes runPipeline(const ScenarioSpec& spec, int warmup, int steps, const std::string& dir) {
   Simulation sim(spec);
   RunMetrics metrics(spec);
-  CsvWriter trajectory(dir + "/trajectory.csv", {"t", "robot", "x", "y", "theta", "v", "omega", "hx", "hy", "F", "T"});
+  CsvWriter trajectory(dir + "/trajectory.csv", trajectoryColumns());
   StepTiming timing;
   double record = 0, total = 0;
   for (int s = 0; s < warmup + steps; ++s) {
@@ -79,17 +80,7 @@ PipelineTimes runPipeline(const ScenarioSpec& spec, int warmup, int steps, const
     const Clock::time_point r0 = Clock::now();
     metrics.sample(sim);
     const std::int64_t k = sim.stepIndex();
-    if (k % spec.output.trajectory_every == 0) {
-      const double t = sim.time();
-      const auto snap = sim.snapshot();
-      for (std::size_t i = 0; i < snap.size(); ++i) {
-        const RobotSnapshot& r = snap[i];
-        trajectory.field(t).field(static_cast<long long>(i)).field(r.state.p_WA.x()).field(r.state.p_WA.y())
-            .field(r.state.theta).field(r.state.v).field(r.state.omega).field(r.handle.p_WH.x())
-            .field(r.handle.p_WH.y()).field(r.input.force).field(r.input.torque);
-        trajectory.endRow();
-      }
-    }
+    if (k % spec.output.trajectory_every == 0) writeTrajectoryRows(trajectory, sim.time(), sim.snapshot());
     double rec = since(r0);
     sim.advance();
     const Clock::time_point r1 = Clock::now();

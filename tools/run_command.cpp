@@ -18,6 +18,7 @@
 #include "tools/run_metrics.hpp"
 #include "tools/run_spec_json.hpp"
 #include "tools/simulation.hpp"
+#include "tools/trajectory_csv.hpp"
 
 namespace formsim {
 namespace {
@@ -140,7 +141,7 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   std::unique_ptr<FrameRecorder> frames;
   if (spec.output.frames || spec.output.video) frames = std::make_unique<FrameRecorder>(spec, dir);
 
-  CsvWriter trajectory(dir + "/trajectory.csv", {"t", "robot", "x", "y", "theta", "v", "omega", "hx", "hy", "F", "T"});
+  CsvWriter trajectory(dir + "/trajectory.csv", trajectoryColumns());
   CsvWriter leader(dir + "/leader.csv", {"t", "x", "y", "vx", "vy"});
   CsvWriter series(dir + "/series.csv",
                    {"t", "formation_error", "shape_error", "min_robot_distance", "min_obstacle_clearance"});
@@ -170,13 +171,7 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
         if (!problem.empty()) throw std::runtime_error("the run diverged: " + problem);
       }
       if (k % spec.output.trajectory_every == 0 || sim.finished()) {
-        for (std::size_t i = 0; i < snap.size(); ++i) {
-          const RobotSnapshot& r = snap[i];
-          trajectory.field(t).field(static_cast<long long>(i)).field(r.state.p_WA.x()).field(r.state.p_WA.y())
-              .field(r.state.theta).field(r.state.v).field(r.state.omega).field(r.handle.p_WH.x())
-              .field(r.handle.p_WH.y()).field(r.input.force).field(r.input.torque);
-          trajectory.endRow();
-        }
+        writeTrajectoryRows(trajectory, t, snap);
         const LeaderSample& l = sim.leader();
         leader.field(t).field(l.p_WVL.x()).field(l.p_WVL.y()).field(l.v_WVL.x()).field(l.v_WVL.y());
         leader.endRow();

@@ -3,37 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <variant>
+#include <tuple>
 
+#include "core/geometry.hpp"
 #include "core/metrics.hpp"
 
 namespace formsim {
 
 using nlohmann::json;
-
-namespace {
-
-/// Axis-aligned bounds of an obstacle [m].
-void bounds(const Obstacle& o, Vec2& lo, Vec2& hi) {
-  lo = Vec2::Constant(std::numeric_limits<double>::infinity());
-  hi = -lo;
-  const auto add = [&](const Vec2& p) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  };
-  if (const auto* b = std::get_if<BoxObstacle>(&o.shape)) {
-    for (const Vec2& v : boxVertices(*b)) add(v);
-  } else if (const auto* c = std::get_if<CircleObstacle>(&o.shape)) {
-    add(c->center - Vec2(c->radius, c->radius));
-    add(c->center + Vec2(c->radius, c->radius));
-  } else if (const auto* p = std::get_if<PolygonObstacle>(&o.shape)) {
-    for (const Vec2& v : p->vertices) add(v);
-  } else if (const auto* w = std::get_if<WallObstacle>(&o.shape)) {
-    for (const Vec2& v : w->points) add(v);
-  }
-}
-
-}  // namespace
 
 RunMetrics::RunMetrics(const ScenarioSpec& spec) : spec_(spec) {
   // Two robots farther apart than a few chassis diameters are of no interest to a
@@ -43,19 +20,15 @@ RunMetrics::RunMetrics(const ScenarioSpec& spec) : spec_(spec) {
   // point: the grid's cell of the point lists it (then the exact distance decides, as
   // PhysicsWorld::obstaclesNear would). The slack covers rounding in the growth.
   const double range = spec.robot.sensor.range;
-  std::vector<Vec2>& lo = obstacle_lo_;
-  std::vector<Vec2>& hi = obstacle_hi_;
-  lo.resize(spec.obstacles.size());
-  hi.resize(spec.obstacles.size());
-  box_lo_.resize(spec.obstacles.size());
-  box_hi_.resize(spec.obstacles.size());
-  const Vec2 grow = Vec2::Constant(range * (1.0 + 1e-9) + 1e-9);
-  for (std::size_t m = 0; m < spec.obstacles.size(); ++m) {
-    bounds(spec.obstacles[m], lo[m], hi[m]);
-    box_lo_[m] = lo[m];
-    box_hi_[m] = hi[m];
-    lo[m] -= grow;
-    hi[m] += grow;
+  grow_ = range * (1.0 + 1e-9) + 1e-9;
+  const std::size_t n = spec.obstacles.size();
+  box_lo_.resize(n);
+  box_hi_.resize(n);
+  std::vector<Vec2> lo(n), hi(n);  // the grown boxes, for the grid
+  for (std::size_t m = 0; m < n; ++m) {
+    std::tie(box_lo_[m], box_hi_[m]) = boundingBox(spec.obstacles[m]);
+    lo[m] = box_lo_[m] - Vec2::Constant(grow_);
+    hi[m] = box_hi_[m] + Vec2::Constant(grow_);
   }
   obstacle_grid_.buildBoxes(lo, hi, std::max(range, 1e-3));
 }
@@ -124,7 +97,7 @@ MetricsSample RunMetrics::sample(const Simulation& sim) {
       obstacle_grid_.query(p_i, p_i, [&](int m) {
         const auto km = static_cast<std::size_t>(m);
         // Outside the grown bounds the obstacle is farther than R: skip the exact distance.
-        if ((p_i.array() < obstacle_lo_[km].array()).any() || (p_i.array() > obstacle_hi_[km].array()).any()) return;
+        if ((p_i.array() < box_lo_[km].array() - grow_).any() || (p_i.array() > box_hi_[km].array() + grow_).any()) return;
         // Outside its own bounds, the distance to them is a lower bound of the signed
         // distance (inside them the signed distance can be negative: always measure). The
         // 1e-9 m margin keeps rounding in either distance from skipping a smaller one.

@@ -65,8 +65,8 @@ class RunMetrics {
   std::vector<ChunkResult> chunks_;
   std::vector<Vec2> relative_;  ///< groups: h_i − q_VL,g(i)
   CellGrid obstacle_grid_;      ///< obstacles' boxes grown by the sensor range (static)
-  std::vector<Vec2> obstacle_lo_, obstacle_hi_;  ///< those grown boxes [m]
-  std::vector<Vec2> box_lo_, box_hi_;            ///< the obstacles' own bounds [m]
+  std::vector<Vec2> box_lo_, box_hi_;  ///< the obstacles' bounding boxes [m]
+  double grow_ = 0.0;                  ///< the growth of the grid's boxes: the sensor range and a slack [m]
   std::vector<ContactEvent> events_;
   std::int64_t robot_robot_ = 0, robot_obstacle_ = 0;
   std::int64_t samples_ = 0;

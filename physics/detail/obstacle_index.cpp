@@ -44,10 +44,11 @@ ObstacleIndex::ObstacleIndex(const b2World& world, double reach) {
   for (const b2Fixture* f : fixtures)
     for (int c = 0; c < f->GetShape()->GetChildCount(); ++c) {
       ObstacleChild oc;
-      oc.fixture = f;
       oc.shape = f->GetShape();
       oc.xf = f->GetBody()->GetTransform();
       oc.shape->ComputeAABB(&oc.aabb, oc.xf, c);
+      oc.bound_centre = toVec2(oc.aabb.GetCenter());
+      oc.bound_radius = toVec2(oc.aabb.GetExtents()).norm() * (1.0 + 1e-4) + 1e-3;
       oc.child = c;
       oc.obstacle = tagIndex(*f);
       children_.push_back(oc);

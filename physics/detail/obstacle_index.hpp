@@ -21,17 +21,22 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/types.hpp"
+
 namespace formsim::detail {
 
 /// One child shape of an obstacle fixture (an edge, polygon or circle has exactly one).
-/// The shape, its body's transform and its tight AABB are copied here so that a sensor
-/// reaches them without following the fixture and body pointers (cache misses that were
-/// most of the sensing time at 10,000 robots, docs/performance.md).
+/// The fixture's shape, its body's transform and the child's tight AABB are copied here so
+/// that a sensor reaches them without following the fixture and body pointers (cache misses
+/// that were most of the sensing time at 10,000 robots, docs/performance.md).
 struct ObstacleChild {
-  const b2Fixture* fixture = nullptr;
-  const b2Shape* shape = nullptr;  ///< fixture->GetShape()
+  const b2Shape* shape = nullptr;  ///< the fixture's shape
   b2Transform xf;                  ///< the fixture's body transform (static: fixed)
   b2AABB aabb;                     ///< the child's tight AABB in the world
+  /// A circle around the AABB, grown a little for float rounding: a ray that misses it
+  /// misses the shape (the sensors' culling, physics_world.cpp). Fixed, so computed once.
+  Vec2 bound_centre = Vec2::Zero();  ///< [m]
+  double bound_radius = 0.0;         ///< [m]
   int child = 0;
   int obstacle = -1;  ///< obstacle index
 };

@@ -52,7 +52,7 @@ inline b2RayCastInput rayInput(const RayFan& fan, const Vec2& d) {
 /// input.maxFraction shrinks to the nearest hit, so farther surfaces are rejected early.
 inline void keepNearerHit(const ObstacleChild& c, b2RayCastInput& input, RayHit& best) {
   b2RayCastOutput out;
-  // = c.fixture->RayCast(&out, input, c.child), from the copies in ObstacleChild.
+  // What b2Fixture::RayCast does, from the copies in ObstacleChild.
   if (c.shape->RayCast(&out, input, c.xf, c.child) && (best.obstacle < 0 || out.fraction < best.fraction)) {
     best.obstacle = c.obstacle;
     best.fraction = out.fraction;

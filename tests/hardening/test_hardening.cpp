@@ -80,6 +80,14 @@ double timeIn(const std::string& message) {
   return at == std::string::npos ? std::nan("") : std::strtod(message.c_str() + at + 4, nullptr);
 }
 
+// metrics.json of a run that failed: checks it says so, and returns its message.
+std::string failedRunMessage(const fs::path& dir) {
+  const auto m = nlohmann::json::parse(readFile(dir / "metrics.json"));
+  EXPECT_FALSE(m["complete"].get<bool>());
+  EXPECT_EQ(m["status"], "failed");
+  return m["message"].get<std::string>();
+}
+
 void expectNoTemporaryFiles(const fs::path& dir) {
   for (const auto& entry : fs::directory_iterator(dir))
     EXPECT_NE(entry.path().extension(), ".tmp") << entry.path() << " left behind";
@@ -109,10 +117,7 @@ TEST(Hardening, RunawaySpeedFailsNamingRobotTimeAndQuantityAndKeepsTheRowsBefore
   const fs::path dir = freshDir("runaway");
   EXPECT_EQ(run(spec, dir), kExitRunFailed);
 
-  const auto m = nlohmann::json::parse(readFile(dir / "metrics.json"));
-  EXPECT_FALSE(m["complete"].get<bool>());
-  EXPECT_EQ(m["status"], "failed");
-  const std::string message = m["message"].get<std::string>();
+  const std::string message = failedRunMessage(dir);
   EXPECT_NE(message.find("robot 0"), std::string::npos) << message;
   EXPECT_NE(message.find("speed"), std::string::npos) << message;
   const double t_fail = timeIn(message);
@@ -137,10 +142,7 @@ TEST(Hardening, InfiniteForceFailsAtTheFirstStep) {
   const ScenarioSpec spec = loadScenarioString(kRunaway, "runaway.yaml", {{"controller.k_vl=1e308"}, {}});
   const fs::path dir = freshDir("inf_force");
   EXPECT_EQ(run(spec, dir), kExitRunFailed);
-  const auto m = nlohmann::json::parse(readFile(dir / "metrics.json"));
-  EXPECT_FALSE(m["complete"].get<bool>());
-  EXPECT_EQ(m["status"], "failed");
-  const std::string message = m["message"].get<std::string>();
+  const std::string message = failedRunMessage(dir);
   EXPECT_NE(message.find("robot 0"), std::string::npos) << message;
   // Which input overflows first depends on the heading and the offset; either is named.
   EXPECT_TRUE(message.find("force = inf") != std::string::npos || message.find("torque = inf") != std::string::npos)
