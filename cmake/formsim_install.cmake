@@ -6,7 +6,7 @@
 # what the exported targets link, and a version file. A user then writes
 #
 #   find_package(formsim 0.1 REQUIRED)
-#   target_link_libraries(app PRIVATE formsim::runner formsim::scenario)
+#   target_link_libraries(app PRIVATE formsim::sim formsim::scenario)
 #
 # (docs/library.md). The test that installs formsim and builds a consumer against the
 # installed tree out of the source tree is registered at the end of this file.
@@ -16,13 +16,14 @@ include(CMakePackageConfigHelpers)
 set(FORMSIM_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/formsim" CACHE STRING
     "Where formsimConfig.cmake is installed, relative to the install prefix")
 
-# The imported names are formsim::<EXPORT_NAME>: core, physics, render, scenario, runner,
+# The imported names are formsim::<EXPORT_NAME>: core, physics, render, scenario, sim,
 # whatever the targets are called in the build tree. Each module sets its own EXPORT_NAME;
 # this checks that they agree with the package's names (and sets a missing one), so that a
 # rename in a module cannot silently change what users link.
 set(formsim_exported_targets)
 foreach(pair IN ITEMS "formsim_core:core" "formsim_physics:physics" "formsim_render:render"
-                      "formsim_scenario:scenario" "formsim_runner:runner")
+                      "formsim_scenario:scenario" "formsim_sim:sim"
+                      "formsim_plot:plot" "formsim_cli:cli")
   string(REPLACE ":" ";" pair "${pair}")
   list(GET pair 0 target)
   list(GET pair 1 export_name)
@@ -34,17 +35,17 @@ foreach(pair IN ITEMS "formsim_core:core" "formsim_physics:physics" "formsim_ren
     set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
   elseif(NOT current STREQUAL export_name)
     message(FATAL_ERROR "formsim_install: ${target} has EXPORT_NAME '${current}', expected '${export_name}' "
-                        "(the package's targets are formsim::core, ::physics, ::render, ::scenario, ::runner)")
+                        "(the package's targets are formsim::core, ::physics, ::render, ::scenario, ::sim, ::plot, ::cli)")
   endif()
   list(APPEND formsim_exported_targets ${export_name})
 endforeach()
 
-# Only a full build (all library modules) makes a usable package: runner links render and
+# Only a full build (all library modules) makes a usable package: sim links render and
 # physics, scenario links physics. A partial configure (e.g. FORMSIM_MODULES=core) installs
 # nothing of the package so that `cmake --install` of a partial build does not produce a
 # config whose targets refer to targets that were never exported.
 set(formsim_package_complete TRUE)
-foreach(name IN ITEMS core physics render scenario runner)
+foreach(name IN ITEMS core physics render scenario sim plot cli)
   if(NOT name IN_LIST formsim_exported_targets)
     set(formsim_package_complete FALSE)
   endif()

@@ -10,7 +10,7 @@ find_package(nlohmann_json 3 REQUIRED)
 set(FORMSIM_DEFAULT_SCENARIO "${CMAKE_CURRENT_SOURCE_DIR}/fig5_1_diamond.yaml")
 
 add_executable(stop_when_formed programs/stop_when_formed.cpp)
-target_link_libraries(stop_when_formed PRIVATE formsim_runner formsim_scenario CLI11::CLI11
+target_link_libraries(stop_when_formed PRIVATE formsim_sim formsim_scenario CLI11::CLI11
                                                nlohmann_json::nlohmann_json formsim_warnings)
 target_compile_definitions(stop_when_formed PRIVATE FORMSIM_DEFAULT_SCENARIO="${FORMSIM_DEFAULT_SCENARIO}")
 

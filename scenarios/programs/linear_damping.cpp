@@ -44,7 +44,7 @@
 #include "core/robot_model.hpp"
 #include "core/saturation.hpp"
 #include "physics/physics_world.hpp"
-#include "tools/scenario_loader.hpp"
+#include "scenario/loader.hpp"
 
 namespace {
 

@@ -22,9 +22,9 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "tools/run_metrics.hpp"
-#include "tools/scenario_loader.hpp"
-#include "tools/simulation.hpp"
+#include "sim/run_metrics.hpp"
+#include "scenario/loader.hpp"
+#include "sim/simulation.hpp"
 
 namespace {
 

@@ -3,7 +3,7 @@
 # pacing on the passage, the planned leader path, and formsim sweep (runs, --emit-jobs,
 # --collect, bad --vary).
 add_executable(test_beyond test_beyond.cpp)
-target_link_libraries(test_beyond PRIVATE formsim_runner formsim_scenario
+target_link_libraries(test_beyond PRIVATE formsim_sim formsim_scenario
                                           GTest::gtest_main formsim_warnings)
 target_compile_definitions(test_beyond PRIVATE FORMSIM_BIN="$<TARGET_FILE:formsim>"
                                                FORMSIM_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios/beyond"

@@ -14,9 +14,9 @@
 #include <nlohmann/json.hpp>
 
 #include "core/geometry.hpp"
-#include "tools/run_command.hpp"
-#include "tools/scenario_error.hpp"
-#include "tools/scenario_loader.hpp"
+#include "sim/run.hpp"
+#include "scenario/error.hpp"
+#include "scenario/loader.hpp"
 
 namespace formsim {
 namespace {

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "tools/run_command.hpp"
+#include "sim/run.hpp"
 
 namespace formsim::test {
 

@@ -18,7 +18,7 @@
 #include <typeinfo>
 #include <vector>
 
-#include "tools/scenario_loader.hpp"
+#include "scenario/loader.hpp"
 
 namespace {
 

@@ -22,8 +22,8 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/common/run_files.hpp"
-#include "tools/run_command.hpp"
-#include "tools/scenario_loader.hpp"
+#include "sim/run.hpp"
+#include "scenario/loader.hpp"
 
 namespace fs = std::filesystem;
 using namespace formsim;

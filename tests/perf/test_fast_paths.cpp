@@ -1,5 +1,5 @@
 // The fast paths of the run against the plain computations they replace:
-//  - CellGrid (tools/cell_grid.hpp) finds exactly the points and boxes a brute-force scan does;
+//  - CellGrid (tools/sim/cell_grid.hpp) finds exactly the points and boxes a brute-force scan does;
 //  - PhysicsWorld::sense's culled ray fan sees what the unculled fan of senseRays sees.
 
 #include <gtest/gtest.h>
@@ -10,8 +10,8 @@
 
 #include "core/rng.hpp"
 #include "physics/physics_world.hpp"
-#include "tools/bench_workload.hpp"
-#include "tools/cell_grid.hpp"
+#include "cli/bench_workload.hpp"
+#include "sim/cell_grid.hpp"
 
 namespace formsim {
 namespace {

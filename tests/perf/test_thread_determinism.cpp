@@ -1,6 +1,6 @@
 // The same scenario run with 1, 2 and 3 threads writes byte-identical trajectory.csv,
 // leader.csv, series.csv and metrics.json (except its wall_seconds): the parallel sense,
-// control and metrics phases must not change a single bit (tools/simulation.hpp).
+// control and metrics phases must not change a single bit (tools/sim/simulation.hpp).
 
 #include <gtest/gtest.h>
 
@@ -11,11 +11,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tools/bench_workload.hpp"
+#include "cli/bench_workload.hpp"
 #include "tests/common/run_files.hpp"
-#include "tools/run_command.hpp"
-#include "tools/scenario_loader.hpp"
-#include "tools/worker_pool.hpp"
+#include "sim/run.hpp"
+#include "scenario/loader.hpp"
+#include "sim/worker_pool.hpp"
 
 #include <set>
 #include <stdexcept>

@@ -8,9 +8,9 @@
 
 #include "render/png_writer.hpp"
 #include "test_plot_helpers.hpp"
-#include "tools/plot_command.hpp"
-#include "tools/plot_gnuplot.hpp"
-#include "tools/plot_scripts.hpp"
+#include "plot/plots.hpp"
+#include "plot/gnuplot.hpp"
+#include "plot/scripts.hpp"
 
 namespace formsim {
 namespace {

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "tools/plot_decimator.hpp"
+#include "plot/decimator.hpp"
 
 namespace formsim {
 namespace {

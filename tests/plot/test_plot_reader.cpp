@@ -5,8 +5,8 @@
 #include <functional>
 
 #include "test_plot_helpers.hpp"
-#include "tools/plot_command.hpp"
-#include "tools/plot_run_reader.hpp"
+#include "plot/plots.hpp"
+#include "plot/run_reader.hpp"
 
 namespace formsim {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "core/geometry.hpp"
 #include "test_plot_helpers.hpp"
-#include "tools/plot_scripts.hpp"
+#include "plot/scripts.hpp"
 
 namespace formsim {
 namespace {

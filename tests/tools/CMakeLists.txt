@@ -8,10 +8,10 @@ gtest_discover_tests(test_scenario_loader)
 
 # ---- run loop tests (owner: runner) -------------------------------------------------------
 add_executable(test_runner test_runner.cpp)
-target_link_libraries(test_runner PRIVATE formsim_runner formsim_scenario GTest::gtest_main formsim_warnings)
+target_link_libraries(test_runner PRIVATE formsim_sim formsim_scenario GTest::gtest_main formsim_warnings)
 gtest_discover_tests(test_runner)
 add_executable(test_csv_writer test_csv_writer.cpp)
-target_link_libraries(test_csv_writer PRIVATE formsim_runner GTest::gtest_main formsim_warnings)
+target_link_libraries(test_csv_writer PRIVATE formsim_sim GTest::gtest_main formsim_warnings)
 gtest_discover_tests(test_csv_writer)
 # ---- end of run loop tests ---------------------------------------------------------------
 
@@ -50,3 +50,11 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/tests/perf ${CMAKE_BINARY_DIR}/tests/perf
 # ---- beyond the thesis (owner: beyond; GitHub issue 8) ----
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/beyond ${CMAKE_BINARY_DIR}/tests/beyond)
 # ---- end of beyond the thesis ----
+
+# ---- folder layering (owner: architecture, issue 17) ----
+add_test(NAME tools.layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+# ---- end of folder layering ----
+
+# ---- golden motion of every scenario (owner: open control, issue 12) ----
+add_subdirectory(${PROJECT_SOURCE_DIR}/tests/golden ${CMAKE_BINARY_DIR}/tests/golden)
+# ---- end of golden motion ----

@@ -7,8 +7,8 @@
 #include <limits>
 #include <sstream>
 
-#include "tools/atomic_file.hpp"
-#include "tools/csv_writer.hpp"
+#include "sim/atomic_file.hpp"
+#include "sim/csv_writer.hpp"
 
 using formsim::CsvWriter;
 

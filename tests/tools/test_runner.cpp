@@ -13,8 +13,8 @@
 
 #include "render/png_writer.hpp"
 #include "tests/common/run_files.hpp"
-#include "tools/run_command.hpp"
-#include "tools/scenario_loader.hpp"
+#include "sim/run.hpp"
+#include "scenario/loader.hpp"
 
 namespace fs = std::filesystem;
 using namespace formsim;

@@ -13,7 +13,7 @@
 
 #include "core/rng.hpp"
 #include "core/shapes.hpp"
-#include "tools/scenario_loader.hpp"
+#include "scenario/loader.hpp"
 
 namespace formsim {
 namespace {

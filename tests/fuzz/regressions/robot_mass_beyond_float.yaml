@@ -1,6 +1,6 @@
 # Loaded fine before the fix, then aborted the run in Box2D (b2Body::ResetMassData:
 # m_I > 0 assertion): 1e300 kg over the chassis area overflows Box2D's float density.
-# The loader now rejects it with a ScenarioError (tools/scenario_robot.cpp).
+# The loader now rejects it with a ScenarioError (tools/scenario/robot.cpp).
 name: mass_beyond_float
 robot: {mass: 1e300}
 robots:

@@ -11,5 +11,5 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 find_package(formsim 0.1 REQUIRED)
 
 add_executable(formsim_consumer main.cpp)
-target_link_libraries(formsim_consumer PRIVATE formsim::runner formsim::scenario)
+target_link_libraries(formsim_consumer PRIVATE formsim::sim formsim::scenario)
 target_compile_options(formsim_consumer PRIVATE -Wall -Wextra -Wpedantic -Werror)

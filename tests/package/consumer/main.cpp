@@ -14,10 +14,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/metrics.hpp"
-#include "tools/run_command.hpp"
-#include "tools/run_metrics.hpp"
-#include "tools/scenario_loader.hpp"
-#include "tools/simulation.hpp"
+#include "sim/run.hpp"
+#include "sim/run_metrics.hpp"
+#include "scenario/loader.hpp"
+#include "sim/simulation.hpp"
 
 namespace {
 

@@ -1,0 +1,346 @@
+#include "cli/bench.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/bench_workload.hpp"
+#include "cli/subcommands.hpp"
+#include "sim/run.hpp"
+#include "sim/csv_writer.hpp"
+#include "sim/frame_recorder.hpp"
+#include "sim/run_metrics.hpp"
+#include "sim/simulation.hpp"
+#include "sim/trajectory_csv.hpp"
+
+namespace formsim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// A value of /proc/self/status in KiB (VmRSS, VmHWM), or -1 when unavailable.
+long statusKiB(const std::string& key) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind(key + ":", 0) == 0) return std::stol(line.substr(key.size() + 1));
+  }
+  return -1;
+}
+
+/// A fresh temporary folder for the trajectory file, removed by the destructor.
+struct TempDir {
+  std::string path;
+  TempDir() {
+    std::string templ = (std::filesystem::temp_directory_path() / "formsim-bench-XXXXXX").string();
+    if (!mkdtemp(templ.data())) throw std::runtime_error("bench: cannot create a temporary folder");
+    path = templ;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+};
+
+struct PipelineTimes {
+  double total = 0, sense = 0, control = 0, physics = 0, record = 0;  ///< [s/step]
+};
+
+/// The full pipeline, as runScenario drives it: sense+control, metrics every step,
+/// trajectory every trajectory_every-th step, apply+step, contacts.
+PipelineTimes runPipeline(const ScenarioSpec& spec, int warmup, int steps, const std::string& dir) {
+  Simulation sim(spec);
+  RunMetrics metrics(spec);
+  CsvWriter trajectory(dir + "/trajectory.csv", trajectoryColumns());
+  StepTiming timing;
+  double record = 0, total = 0;
+  for (int s = 0; s < warmup + steps; ++s) {
+    const bool timed = s >= warmup;
+    if (s == warmup) sim.setTiming(&timing);
+    const Clock::time_point start = Clock::now();
+    sim.senseAndControl();
+    const Clock::time_point r0 = Clock::now();
+    metrics.sample(sim);
+    const std::int64_t k = sim.stepIndex();
+    if (k % spec.output.trajectory_every == 0) writeTrajectoryRows(trajectory, sim.time(), sim.snapshot());
+    double rec = since(r0);
+    sim.advance();
+    const Clock::time_point r1 = Clock::now();
+    metrics.addContacts(sim);
+    rec += since(r1);
+    if (timed) {
+      record += rec;
+      total += since(start);
+    }
+  }
+  trajectory.close();
+  const double n = steps;
+  return {total / n, timing.sense / n, timing.control / n, timing.physics / n, record / n};
+}
+
+/// The floor: the same world (bodies, obstacles, start poses) stepped by Box2D alone with a
+/// fixed input per robot and nothing else. Each robot starts at its group leader's speed
+/// along its heading and gets zero force and torque, so the bodies move as the formations
+/// do (the broadphase sees the same motion) without sensing, control or recording.
+double runFloor(const ScenarioSpec& spec, int warmup, int steps) {
+  PhysicsConfig config;
+  config.velocity_iterations = spec.sim.velocity_iterations;
+  config.position_iterations = spec.sim.position_iterations;
+  config.seed = spec.seed;
+  std::vector<RobotBodyDef> defs(static_cast<std::size_t>(spec.count), spec.robot);
+  for (std::size_t i = 0; i < defs.size(); ++i) {
+    defs[i].initial = spec.start.states[i];
+    const auto& leaders = spec.group_leaders;
+    defs[i].initial.v = leaders.empty() ? spec.leader.speed : leaders[static_cast<std::size_t>(spec.robot_group[i])].speed;
+  }
+  PhysicsWorld world(config, spec.obstacles, defs);
+  const std::vector<WheelInput> inputs(defs.size());  // F = 0, T = 0
+  double total = 0;
+  for (int s = 0; s < warmup + steps; ++s) {
+    const Clock::time_point start = Clock::now();
+    world.applyInputs(inputs);
+    world.step(spec.sim.dt);
+    if (s >= warmup) total += since(start);
+  }
+  return total / steps;
+}
+
+/// Peak resident memory growth per robot [KiB] of one pipeline run, in a child process
+/// (so the sizes of earlier runs do not count); -1 when it cannot be measured.
+double memoryPerRobot(const BenchWorkloadDef& def, int warmup, int steps) {
+  int fds[2];
+  if (pipe(fds) != 0) return -1;
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    close(fds[0]);
+    double result = -1;
+    try {
+      { std::ofstream("/proc/self/clear_refs") << "5"; }  // reset VmHWM to the current RSS
+      const long before = statusKiB("VmRSS");
+      {
+        const ScenarioSpec spec = benchScenario(def);
+        TempDir dir;
+        runPipeline(spec, warmup, steps, dir.path);
+      }
+      const long peak = statusKiB("VmHWM");
+      if (before >= 0 && peak >= 0) result = static_cast<double>(peak - before) / def.robots;
+    } catch (...) {
+    }
+    const ssize_t w = write(fds[1], &result, sizeof result);
+    _exit(w == static_cast<ssize_t>(sizeof result) ? 0 : 1);
+  }
+  close(fds[1]);
+  double result = -1;
+  if (read(fds[0], &result, sizeof result) != static_cast<ssize_t>(sizeof result)) result = -1;
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return result;
+}
+
+/// Frames per second of rendering + PNG encoding a 1,000-robot bench scene at 1280×720
+/// through FrameRecorder (PNG on its 2 encoder threads, rendering on this one). About 30
+/// frames are due per step, so the simulation between them costs a few percent at most;
+/// only the recorder's calls are timed. The frames go to a temporary folder, or to
+/// $FORMSIM_BENCH_FRAMES_DIR/frames when that is set (kept, to inspect or compare them).
+/// png_bytes_per_frame is the mean file size, counted after the timing.
+nlohmann::json renderBench(const BenchOptions& options) {
+  BenchWorkloadDef def;
+  def.robots = 1000;
+  def.threads = 2;
+  def.seed = options.seed;
+  ScenarioSpec spec = benchScenario(def);
+  constexpr int kFramesPerStep = 30;
+  spec.output.frames = true;
+  spec.output.width = 1280;
+  spec.output.height = 720;
+  spec.output.fps = 60.0;
+  spec.output.speedup = spec.sim.dt * spec.output.fps / kFramesPerStep;
+  spec.output.trail_seconds = 5.0 * spec.output.speedup;  // the same trail length in frames as a real-time video
+  TempDir dir;
+  const char* keep = std::getenv("FORMSIM_BENCH_FRAMES_DIR");
+  const std::string out = keep != nullptr && *keep != '\0' ? std::string(keep) : dir.path;
+  Simulation sim(spec);
+  FrameRecorder recorder(spec, out);
+  double seconds = 0;
+  for (;;) {
+    sim.senseAndControl();
+    const Clock::time_point start = Clock::now();
+    recorder.onStep(sim);
+    seconds += since(start);
+    if (recorder.framesRendered() >= options.render_frames || sim.finished()) break;
+    sim.advance();
+  }
+  const Clock::time_point start = Clock::now();
+  recorder.finish();
+  seconds += since(start);
+  const auto frames = recorder.framesRendered();
+  std::uintmax_t png_bytes = 0;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(out + "/frames", ec))
+    if (e.path().extension() == ".png") png_bytes += e.file_size(ec);
+  return {{"robots", def.robots}, {"width", 1280}, {"height", 720}, {"frames", frames}, {"seconds", seconds},
+          {"frames_per_second", static_cast<double>(frames) / seconds}, {"png_threads", 2},
+          {"png_bytes_per_frame", frames > 0 ? static_cast<double>(png_bytes) / frames : 0.0}};
+}
+
+std::string cpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      return colon == std::string::npos ? line : line.substr(colon + 2);
+    }
+  }
+  return "unknown";
+}
+
+void validate(const BenchOptions& o) {
+  for (int n : o.robots)
+    if (n < 1 || n > ScenarioSpec::kMaxRobots) throw std::invalid_argument("bench: --robots values must be in 1..100000");
+  for (int t : o.threads)
+    if (t < 1 || t > 64) throw std::invalid_argument("bench: --threads values must be in 1..64");
+  if (o.steps < 1 || o.warmup < 0 || o.repeats < 1 || o.render_frames < 1)
+    throw std::invalid_argument("bench: --steps, --repeats, --render-frames must be >= 1 and --warmup >= 0");
+}
+
+}  // namespace
+
+int runBench(const BenchOptions& options) {
+  validate(options);
+  const double dt = 1.0 / 60.0;
+  nlohmann::json doc;
+  doc["machine"] = {{"cpu", cpuModel()}, {"hardware_threads", std::thread::hardware_concurrency()}};
+  doc["steps"] = options.steps;
+  doc["warmup"] = options.warmup;
+  doc["repeats"] = options.repeats;
+  doc["seed"] = options.seed;
+  doc["results"] = nlohmann::json::array();
+
+  std::printf("formsim bench: %s, %u hardware threads; %d timed steps (+%d warm-up) x %d repeats, medians\n",
+              cpuModel().c_str(), std::thread::hardware_concurrency(), options.steps, options.warmup, options.repeats);
+  std::printf("%7s %3s | %8s %7s %7s %7s %7s | %8s %6s | %6s %8s %9s\n", "robots", "thr", "ms/step", "sense",
+              "control", "physics", "record", "floor ms", "ratio", "RTF", "us/robot", "KiB/robot");
+  std::fflush(stdout);
+
+  const int max_threads = *std::max_element(options.threads.begin(), options.threads.end());
+  for (int n : options.robots) {
+    BenchWorkloadDef def;
+    def.robots = n;
+    def.seed = options.seed;
+    // Long enough that no leader stops during the timed steps.
+    def.duration = (options.warmup + options.steps + 10) * dt;
+    def.threads = max_threads;
+    const double kib = options.memory ? memoryPerRobot(def, options.warmup, options.steps) : -1;
+
+    const ScenarioSpec base = benchScenario(def);
+    std::vector<double> floors;
+    for (int r = 0; r < options.repeats; ++r) floors.push_back(runFloor(base, options.warmup, options.steps));
+    const double floor_ms = 1e3 * median(floors);
+
+    for (int threads : options.threads) {
+      ScenarioSpec spec = base;
+      spec.sim.threads = threads;
+      std::vector<double> total, sense, control, physics, record;
+      TempDir dir;
+      for (int r = 0; r < options.repeats; ++r) {
+        const PipelineTimes t = runPipeline(spec, options.warmup, options.steps, dir.path);
+        total.push_back(t.total);
+        sense.push_back(t.sense);
+        control.push_back(t.control);
+        physics.push_back(t.physics);
+        record.push_back(t.record);
+      }
+      const double ms = 1e3 * median(total);
+      for (double& t : total) t *= 1e3;  // [ms] in the JSON
+      const double rtf = dt * 1e3 / ms;
+      const double us_per_robot = 1e3 * ms / n;
+      std::printf("%7d %3d | %8.3f %7.3f %7.3f %7.3f %7.3f | %8.3f %6.2f | %6.2f %8.3f %9.2f\n", n, threads, ms,
+                  1e3 * median(sense), 1e3 * median(control), 1e3 * median(physics), 1e3 * median(record), floor_ms,
+                  ms / floor_ms, rtf, us_per_robot, kib);
+      std::fflush(stdout);
+      doc["results"].push_back({{"robots", n}, {"threads", threads}, {"ms_per_step", ms},
+                                {"sense_ms", 1e3 * median(sense)}, {"control_ms", 1e3 * median(control)},
+                                {"physics_ms", 1e3 * median(physics)}, {"record_ms", 1e3 * median(record)},
+                                {"floor_ms", floor_ms}, {"ratio_to_floor", ms / floor_ms}, {"real_time_factor", rtf},
+                                {"us_per_robot", us_per_robot}, {"obstacles", base.obstacles.size()},
+                                {"obstacle_coverage", obstacleCoverage(base, def)},
+                                {"peak_rss_growth_kib_per_robot", kib < 0 ? nlohmann::json(nullptr) : nlohmann::json(kib)},
+                                {"ms_per_step_repeats", total}});
+    }
+  }
+  if (options.render) {
+    const nlohmann::json r = renderBench(options);
+    std::printf("render: %lld frames of 1,000 robots at 1280x720 rendered + PNG-encoded in %.3f s: %.1f frames/s\n",
+                r["frames"].get<long long>(), r["seconds"].get<double>(), r["frames_per_second"].get<double>());
+    doc["render"] = r;
+  }
+  if (!options.json_path.empty()) {
+    std::ofstream out(options.json_path);
+    out << doc.dump(2) << "\n";
+    if (!out) {
+      std::fprintf(stderr, "formsim bench: cannot write %s\n", options.json_path.c_str());
+      return 1;
+    }
+  }
+  return 0;
+}
+
+}  // namespace formsim
+
+// ---- the subcommand -----------------------------------------------------------------------
+namespace formsim::cli {
+
+Subcommand addBenchCommand(CLI::App& app) {
+  struct Args {
+    BenchOptions opts;
+    bool no_render = false, no_memory = false;
+  };
+  auto a = std::make_shared<Args>();
+  BenchOptions& o = a->opts;
+  CLI::App* bench = app.add_subcommand("bench", "time the full pipeline against the bare Box2D floor (docs/performance.md)");
+  bench->add_option("--robots", o.robots, "robot counts, comma-separated (1..100000)")->delimiter(',')->capture_default_str();
+  bench->add_option("--threads", o.threads, "thread counts, comma-separated (1..64)")->delimiter(',')->capture_default_str();
+  bench->add_option("--steps", o.steps, "timed steps per repeat")->check(CLI::PositiveNumber)->capture_default_str();
+  bench->add_option("--warmup", o.warmup, "untimed steps before timing")->check(CLI::NonNegativeNumber)->capture_default_str();
+  bench->add_option("--repeats", o.repeats, "repeats per configuration (median reported)")->check(CLI::PositiveNumber)->capture_default_str();
+  bench->add_option("--render-frames", o.render_frames, "frames of the render benchmark")->check(CLI::PositiveNumber)->capture_default_str();
+  bench->add_option("--json", o.json_path, "also write the results to FILE as JSON");
+  bench->add_flag("--no-render", a->no_render, "skip the render benchmark");
+  bench->add_flag("--no-memory", a->no_memory, "skip the peak-memory child processes");
+  return {bench, [a]() -> int {
+            a->opts.render = !a->no_render;
+            a->opts.memory = !a->no_memory;
+            try {
+              return runBench(a->opts);
+            } catch (const std::invalid_argument& e) {
+              std::fprintf(stderr, "formsim: %s\n", e.what());
+              return kExitBadInput;
+            }
+          }};
+}
+
+}  // namespace formsim::cli

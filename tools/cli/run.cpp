@@ -1,0 +1,93 @@
+// `formsim run SCENARIO --out DIR [...]`: one scenario with its outputs (sim/run.hpp), and
+// its plots at the end when asked.
+#include <cstdio>
+#include <memory>
+#include <regex>
+
+#include "cli/subcommands.hpp"
+#include "plot/gnuplot.hpp"
+#include "plot/plots.hpp"
+#include "sim/run.hpp"
+
+namespace formsim::cli {
+
+namespace {
+
+struct RunArgs {
+  ScenarioArgs scenario;
+  std::string out_dir;
+  bool quiet = false, frames = false, video = false, follow = false, rays = false, plots = false;
+  std::optional<double> fps, speedup;
+  std::string size;
+  std::optional<int> threads;
+};
+
+int runCommand(const RunArgs& a) {
+  // Command-line output flags are overrides too, applied after --set, so they pass the
+  // same validation as the file.
+  ScenarioArgs args = a.scenario;
+  if (a.frames) args.overrides.push_back("output.frames=true");
+  if (a.video) args.overrides.push_back("output.video=true");
+  if (a.follow) args.overrides.push_back("output.follow=true");
+  if (a.rays) args.overrides.push_back("output.rays=true");
+  if (a.plots) args.overrides.push_back("output.plots=true");
+  if (a.threads) args.overrides.push_back("sim.threads=" + std::to_string(*a.threads));
+  if (a.fps) args.overrides.push_back("output.fps=" + std::to_string(*a.fps));
+  if (a.speedup) args.overrides.push_back("output.speedup=" + std::to_string(*a.speedup));
+  if (!a.size.empty()) {
+    static const std::regex kSize("([0-9]{1,5})x([0-9]{1,5})");
+    std::smatch m;
+    if (!std::regex_match(a.size, m, kSize)) {
+      std::fprintf(stderr, "formsim: --size: expected WIDTHxHEIGHT in pixels (e.g. 1280x720), found '%s'\n", a.size.c_str());
+      return kExitBadInput;
+    }
+    args.overrides.push_back("output.size=[" + m[1].str() + ", " + m[2].str() + "]");
+  }
+  const ScenarioSpec spec = load(args);
+  printWarnings(spec);
+  RunOptions options;
+  options.out_dir = a.out_dir;
+  options.quiet = a.quiet;
+  try {
+    // --plots needs gnuplot: say so before the run, not after it.
+    if (spec.output.plots && findGnuplot(PlotOptions{}.gnuplot).empty()) {
+      std::fprintf(stderr, "formsim: --plots / output.plots needs the gnuplot program (Debian package gnuplot-nox); nothing was run\n");
+      return kExitBadInput;
+    }
+    const int code = runScenario(spec, options);
+    if (spec.output.plots && (code == kExitOk || code == kExitExpectationFailed)) {
+      PlotOptions po;
+      po.quiet = a.quiet;
+      const int plot_code = plotRun(a.out_dir, po);
+      if (plot_code != 0) return kExitRunFailed;
+    }
+    return code;
+  } catch (const std::exception& e) {
+    // Unusable output directory, missing ffmpeg: nothing was simulated.
+    std::fprintf(stderr, "formsim: %s\n", e.what());
+    return kExitBadInput;
+  }
+}
+
+}  // namespace
+
+Subcommand addRunCommand(CLI::App& app) {
+  auto a = std::make_shared<RunArgs>();
+  CLI::App* run = app.add_subcommand("run", "simulate a scenario and write trajectory.csv, leader.csv, series.csv, metrics.json");
+  addScenarioArgs(*run, a->scenario);
+  run->add_option("--out", a->out_dir, "output directory (created if missing)")->required();
+  run->add_flag("--quiet", a->quiet, "no progress or summary on stderr");
+  run->add_flag("--frames", a->frames, "write DIR/frames/frame_NNNNNN.png (same as --set output.frames=true)");
+  run->add_flag("--video", a->video, "write DIR/video.mp4 through ffmpeg (H.264, yuv420p)");
+  run->add_flag("--follow", a->follow, "camera follows the leader instead of fitting the scenario");
+  run->add_flag("--rays", a->rays, "draw the sensor rays");
+  run->add_option("--fps", a->fps, "frames per second of video time (0 < fps <= 240)");
+  run->add_option("--speedup", a->speedup, "simulated seconds per video second (> 0)");
+  run->add_option("--size", a->size, "frame size WIDTHxHEIGHT in pixels, even numbers, e.g. 1280x720");
+  run->add_flag("--plots", a->plots, "make DIR/plots/*.png at the end (gnuplot), as formsim plot DIR");
+  run->add_option("--threads", a->threads, "threads for sensing, control and metrics (1..64; outputs do not depend on it)")
+      ->check(CLI::Range(1, 64));
+  return {run, [a] { return runCommand(*a); }};
+}
+
+}  // namespace formsim::cli

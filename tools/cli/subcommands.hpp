@@ -1,0 +1,39 @@
+#pragma once
+// What each subcommand file of tools/cli/ gives app.cpp: the subcommand added to the
+// application with its options, and the function that runs it once argv is parsed.
+// Internal to the CLI (not installed).
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "scenario/spec.hpp"
+
+namespace formsim::cli {
+
+struct Subcommand {
+  CLI::App* app = nullptr;        ///< the parsed subcommand (true when it was given)
+  std::function<int()> run;       ///< runs it; returns the exit code
+};
+
+Subcommand addRunCommand(CLI::App& app);
+Subcommand addPlotCommand(CLI::App& app);
+Subcommand addValidateCommand(CLI::App& app);
+Subcommand addReproduceCommand(CLI::App& app);
+Subcommand addSweepCommand(CLI::App& app);
+Subcommand addBenchCommand(CLI::App& app);
+
+/// The scenario arguments shared by run, validate and the sweep's checks.
+struct ScenarioArgs {
+  std::string path;
+  std::vector<std::string> overrides;
+  std::optional<long long> seed;
+};
+void addScenarioArgs(CLI::App& cmd, ScenarioArgs& args);
+ScenarioSpec load(const ScenarioArgs& args);
+void printWarnings(const ScenarioSpec& spec);
+
+}  // namespace formsim::cli

@@ -1,0 +1,108 @@
+#include "plot/csv_reader.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <system_error>
+
+#include "plot/error.hpp"
+
+namespace formsim {
+
+namespace {
+
+void split(std::string_view line, std::vector<std::string_view>& fields) {
+  fields.clear();
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = line.find(',', start);
+    if (comma == std::string_view::npos) {
+      fields.push_back(line.substr(start));
+      return;
+    }
+    fields.push_back(line.substr(start, comma - start));
+    start = comma + 1;
+  }
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ",") + n;
+  return s;
+}
+
+// Long rows are cut in messages: the point is to recognise the line, not to print a megabyte.
+std::string shown(std::string_view text) {
+  constexpr std::size_t kMax = 60;
+  if (text.size() <= kMax) return std::string(text);
+  return std::string(text.substr(0, kMax)) + "...";
+}
+
+bool readLine(std::ifstream& in, std::string& text) {
+  if (!std::getline(in, text)) return false;
+  if (!text.empty() && text.back() == '\r') text.pop_back();  // a file saved with CRLF line ends
+  return true;
+}
+
+}  // namespace
+
+PlotCsvReader::PlotCsvReader(std::string path, const std::vector<std::string>& header)
+    : path_(std::move(path)), header_(header) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path_, ec)) {
+    throw RunReadError(path_ + (std::filesystem::exists(path_, ec) ? ": not a regular file" : ": no such file"));
+  }
+  in_.open(path_, std::ios::binary);
+  if (!in_) throw RunReadError(path_ + ": cannot open the file (missing or unreadable)");
+  if (!readLine(in_, text_)) throw RunReadError(path_ + ":1: the file is empty (expected the header '" + joined(header_) + "')");
+  line_ = 1;
+  if (text_ != joined(header_)) fail("expected the header '" + joined(header_) + "', found '" + shown(text_) + "'");
+}
+
+bool PlotCsvReader::next() {
+  if (!readLine(in_, text_)) {
+    if (in_.bad()) fail("read error after this line");
+    return false;
+  }
+  ++line_;
+  split(text_, fields_);
+  if (fields_.size() != header_.size()) {
+    fail("expected " + std::to_string(header_.size()) + " fields, found " + std::to_string(fields_.size()));
+  }
+  return true;
+}
+
+std::optional<double> PlotCsvReader::optionalNumber(std::size_t i) const {
+  const std::string_view f = fields_.at(i);
+  if (f.empty()) return std::nullopt;
+  double value = 0;
+  const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), value);
+  if (ec != std::errc() || end != f.data() + f.size() || !std::isfinite(value)) {
+    fail("column '" + header_[i] + "' (field " + std::to_string(i + 1) + "): expected a finite number, found '" +
+         shown(f) + "'");
+  }
+  return value;
+}
+
+double PlotCsvReader::number(std::size_t i) const {
+  const std::optional<double> v = optionalNumber(i);
+  if (!v) fail("column '" + header_[i] + "' (field " + std::to_string(i + 1) + "): expected a number, found an empty field");
+  return *v;
+}
+
+long long PlotCsvReader::integer(std::size_t i) const {
+  const std::string_view f = fields_.at(i);
+  long long value = 0;
+  const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), value);
+  if (f.empty() || ec != std::errc() || end != f.data() + f.size()) {
+    fail("column '" + header_[i] + "' (field " + std::to_string(i + 1) + "): expected an integer, found '" + shown(f) +
+         "'");
+  }
+  return value;
+}
+
+void PlotCsvReader::fail(const std::string& what) const {
+  throw RunReadError(path_ + ":" + std::to_string(line_) + ": " + what);
+}
+
+}  // namespace formsim

@@ -1,0 +1,50 @@
+#pragma once
+// The readers of the scenario file's sections (internal to the loader). Each takes the
+// section's Value (a null node when the section is absent: all defaults apply) and returns
+// its validated part of the ScenarioSpec, or throws ScenarioError.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scenario/spec.hpp"
+#include "scenario/yaml.hpp"
+
+namespace formsim::scenario_yaml {
+
+SimSpec readSim(const Value& section);
+
+/// `robot:` (all keys optional).
+RobotBodyDef readRobot(const Value& section);
+
+/// Radius of the circle around the axle that holds the whole chassis [m]: the disk's radius,
+/// or half the box's diagonal. Start clearances are checked with this circle.
+double chassisBoundingRadius(const RobotBodyDef& robot);
+
+/// `controller:`; appends non-fatal findings to `warnings`.
+ControllerSpec readController(const Value& section, std::vector<std::string>& warnings);
+
+/// `formation:` for `count` robots; the edges (and the rigidity warning) only for the graph
+/// controller.
+FormationSpec readFormation(const Value& section, int count, ControllerType type,
+                            std::vector<std::string>& warnings);
+
+LeaderPath readLeader(const Value& section);
+
+std::vector<Obstacle> readObstacles(const Value& section);
+
+/// `robots.start`: explicit states, or random ones drawn with Rng(seed).
+StartSpec readStart(const Value& start, int count, const RobotBodyDef& robot,
+                    const std::vector<Obstacle>& obstacles, std::uint64_t seed);
+
+OutputSpec readOutput(const Value& section);
+
+std::vector<Expectation> readExpect(const Value& section);
+
+/// A Value standing for an absent section: a null node at `path`, positioned at `mark`.
+Value absent(const Source& source, const std::string& path, const YAML::Mark& mark);
+
+/// Name of obstacle `index` for messages: "obstacle 2" or "obstacle 2 'pillar'".
+std::string obstacleLabel(const std::vector<Obstacle>& obstacles, std::size_t index);
+
+}  // namespace formsim::scenario_yaml

@@ -1,0 +1,92 @@
+#include "sim/csv_writer.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+namespace formsim {
+
+namespace {
+constexpr std::size_t kBufferSize = 1 << 20;
+constexpr std::size_t kMaxField = 64;
+}  // namespace
+
+CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header)
+    : path_(path), buffer_(kBufferSize) {
+  file_ = std::fopen(path.c_str(), "wb");
+  if (!file_) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  for (const std::string& h : header) {
+    separator();
+    if (used_ + h.size() + 2 > buffer_.size()) spill();
+    std::memcpy(buffer_.data() + used_, h.data(), h.size());
+    used_ += h.size();
+  }
+  endRow();
+}
+
+CsvWriter::~CsvWriter() {
+  if (file_) {
+    try {
+      flush();
+    } catch (...) {  // a destructor must not throw; close() reports errors to callers that care
+    }
+    std::fclose(file_);
+  }
+}
+
+void CsvWriter::separator() {
+  if (used_ + kMaxField > buffer_.size()) spill();
+  if (!row_start_) buffer_[used_++] = ',';
+  row_start_ = false;
+}
+
+CsvWriter& CsvWriter::field(double value) {
+  separator();
+  auto [end, ec] = std::to_chars(buffer_.data() + used_, buffer_.data() + buffer_.size(), value);
+  if (ec != std::errc()) throw std::runtime_error("cannot format a number for " + path_);
+  used_ = static_cast<std::size_t>(end - buffer_.data());
+  return *this;
+}
+
+CsvWriter& CsvWriter::field(long long value) {
+  separator();
+  auto [end, ec] = std::to_chars(buffer_.data() + used_, buffer_.data() + buffer_.size(), value);
+  if (ec != std::errc()) throw std::runtime_error("cannot format a number for " + path_);
+  used_ = static_cast<std::size_t>(end - buffer_.data());
+  return *this;
+}
+
+CsvWriter& CsvWriter::empty() {
+  separator();
+  return *this;
+}
+
+void CsvWriter::endRow() {
+  if (used_ + 1 > buffer_.size()) spill();
+  buffer_[used_++] = '\n';
+  row_start_ = true;
+}
+
+void CsvWriter::spill() {
+  if (used_ == 0) return;
+  if (std::fwrite(buffer_.data(), 1, used_, file_) != used_) {
+    throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+  }
+  used_ = 0;
+}
+
+void CsvWriter::flush() {
+  if (!file_) return;
+  spill();
+  if (std::fflush(file_) != 0) throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+}
+
+void CsvWriter::close() {
+  if (!file_) return;
+  flush();
+  const int rc = std::fclose(file_);
+  file_ = nullptr;
+  if (rc != 0) throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+}
+
+}  // namespace formsim

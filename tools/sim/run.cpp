@@ -1,0 +1,242 @@
+#include "sim/run.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/atomic_file.hpp"
+#include "sim/csv_writer.hpp"
+#include "sim/frame_recorder.hpp"
+#include "sim/run_metrics.hpp"
+#include "sim/run_spec_json.hpp"
+#include "sim/simulation.hpp"
+#include "sim/trajectory_csv.hpp"
+
+namespace formsim {
+namespace {
+
+std::atomic<int> g_signal{0};
+extern "C" void onSignal(int sig) { g_signal.store(sig); }
+
+/// A speed no robot of this simulator reaches unless the physics has blown up [m/s].
+constexpr double kRunawaySpeed = 1000.0;
+
+/// Returns an empty string when robot i's snapshot is sane, else what is wrong.
+std::string checkRobot(const RobotSnapshot& r, int i, double t) {
+  auto bad = [&](const char* what, double value) {
+    std::ostringstream m;
+    m << "robot " << i << " at t = " << t << " s: " << what << " = " << value;
+    return m.str();
+  };
+  const UnicycleState& s = r.state;
+  if (!std::isfinite(s.p_WA.x()) || !std::isfinite(s.p_WA.y())) return bad("position", s.p_WA.x() + s.p_WA.y());
+  if (!std::isfinite(s.theta)) return bad("heading", s.theta);
+  if (!std::isfinite(s.v)) return bad("speed", s.v);
+  if (!std::isfinite(s.omega)) return bad("turn rate", s.omega);
+  if (!std::isfinite(r.input.force)) return bad("force", r.input.force);
+  if (!std::isfinite(r.input.torque)) return bad("torque", r.input.torque);
+  if (std::abs(s.v) > kRunawaySpeed) return bad("speed (physics diverged; past 1000 m/s)", s.v);
+  return {};
+}
+
+class Progress {
+ public:
+  Progress(bool quiet, std::int64_t total) : quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0), total_(total) {}
+  void update(std::int64_t step, double t, double elapsed) {
+    if (quiet_ || total_ == 0) return;
+    const int percent = static_cast<int>(100 * step / total_);
+    if (tty_) {
+      if (elapsed - last_ < 0.1 && step != total_) return;
+      last_ = elapsed;
+      const int width = 30;
+      const int filled = width * percent / 100;
+      std::fprintf(stderr, "\r[%.*s%*s] %3d%%  t = %8.2f s  %9.0f steps/s", filled,
+                   "##############################", width - filled, "", percent, t,
+                   elapsed > 0 ? static_cast<double>(step) / elapsed : 0.0);
+      if (step == total_) std::fputc('\n', stderr);
+    } else if (percent >= next_percent_) {
+      std::fprintf(stderr, "formsim: %3d%%  t = %.2f s  %.0f steps/s\n", percent, t,
+                   elapsed > 0 ? static_cast<double>(step) / elapsed : 0.0);
+      next_percent_ = percent + 10;
+    }
+    std::fflush(stderr);
+  }
+
+ private:
+  bool quiet_, tty_;
+  std::int64_t total_;
+  double last_ = -1;
+  int next_percent_ = 0;
+};
+
+const nlohmann::json* lookup(const nlohmann::json& doc, const std::string& dotted) {
+  const nlohmann::json* node = &doc;
+  std::size_t start = 0;
+  while (start <= dotted.size()) {
+    const std::size_t dot = dotted.find('.', start);
+    const std::string part = dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (node->is_object()) {
+      auto it = node->find(part);
+      if (it == node->end()) return nullptr;
+      node = &*it;
+    } else if (node->is_array() && !part.empty() && part.find_first_not_of("0123456789") == std::string::npos) {
+      const std::size_t index = std::stoul(part);
+      if (index >= node->size()) return nullptr;
+      node = &(*node)[index];
+    } else {
+      return nullptr;
+    }
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return node;
+}
+
+}  // namespace
+
+bool checkExpectations(const ScenarioSpec& spec, const std::string& metrics_json, std::string& report) {
+  const nlohmann::json doc = nlohmann::json::parse(metrics_json);
+  bool all = true;
+  std::ostringstream out;
+  for (const Expectation& e : spec.expect) {
+    const nlohmann::json* value = lookup(doc, e.metric);
+    std::ostringstream want;
+    if (e.equals) want << "= " << *e.equals;
+    if (e.min) want << (want.tellp() > 0 ? ", " : "") << ">= " << *e.min;
+    if (e.max) want << (want.tellp() > 0 ? ", " : "") << "<= " << *e.max;
+    bool ok = false;
+    std::string found = "missing";
+    if (value && value->is_number()) {
+      const double v = value->get<double>();
+      found = value->dump();
+      ok = (!e.equals || v == *e.equals) && (!e.min || v >= *e.min) && (!e.max || v <= *e.max);
+    } else if (value) {
+      found = value->dump();
+    }
+    out << (ok ? "  pass  " : "  FAIL  ") << e.metric << " " << want.str() << "  (measured " << found << ")";
+    if (!ok && !e.where.empty()) out << "  [" << e.where << "]";
+    out << "\n";
+    all = all && ok;
+  }
+  report = out.str();
+  return all;
+}
+
+int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
+  // Everything that can fail for reasons outside the physics fails here, before the run.
+  prepareOutputDirectory(options.out_dir);
+  const std::string dir = options.out_dir;
+  for (const char* stale : {"/metrics.json", "/trajectory.csv", "/leader.csv", "/series.csv", "/video.mp4"}) {
+    std::remove((dir + stale).c_str());
+  }
+  writeFileAtomically(dir + "/scenario.json", runSpecJson(spec).dump(2) + "\n");
+  std::unique_ptr<FrameRecorder> frames;
+  if (spec.output.frames || spec.output.video) frames = std::make_unique<FrameRecorder>(spec, dir);
+
+  CsvWriter trajectory(dir + "/trajectory.csv", trajectoryColumns());
+  CsvWriter leader(dir + "/leader.csv", {"t", "x", "y", "vx", "vy"});
+  CsvWriter series(dir + "/series.csv",
+                   {"t", "formation_error", "shape_error", "min_robot_distance", "min_obstacle_clearance"});
+
+  g_signal.store(0);
+  auto old_int = std::signal(SIGINT, onSignal);
+  auto old_term = std::signal(SIGTERM, onSignal);
+
+  Simulation sim(spec);
+  RunMetrics metrics(spec);
+  Progress progress(options.quiet, sim.totalSteps());
+  const auto wall_start = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
+
+  std::string status = "complete", message;
+  int code = kExitOk;
+  try {
+    for (;;) {
+      sim.senseAndControl();
+      const std::int64_t k = sim.stepIndex();
+      const double t = sim.time();
+      const MetricsSample sample = metrics.sample(sim);
+
+      const auto snap = sim.snapshot();
+      for (std::size_t i = 0; i < snap.size(); ++i) {
+        const std::string problem = checkRobot(snap[i], static_cast<int>(i), t);
+        if (!problem.empty()) throw std::runtime_error("the run diverged: " + problem);
+      }
+      if (k % spec.output.trajectory_every == 0 || sim.finished()) {
+        writeTrajectoryRows(trajectory, t, snap);
+        const LeaderSample& l = sim.leader();
+        leader.field(t).field(l.p_WVL.x()).field(l.p_WVL.y()).field(l.v_WVL.x()).field(l.v_WVL.y());
+        leader.endRow();
+        series.field(t).field(sample.formation_error).field(sample.shape_error);
+        sample.min_robot_distance ? series.field(*sample.min_robot_distance) : series.empty();
+        sample.min_obstacle_clearance ? series.field(*sample.min_obstacle_clearance) : series.empty();
+        series.endRow();
+      }
+      if (frames) frames->onStep(sim);
+      progress.update(k, t, elapsed());
+      if (sim.finished()) break;
+      if (int sig = g_signal.load()) {
+        status = "interrupted";
+        message = std::string("interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM") + " at t = " +
+                  std::to_string(t) + " s";
+        code = kExitRunFailed;
+        break;
+      }
+      sim.advance();
+      metrics.addContacts(sim);
+    }
+    trajectory.close();
+    leader.close();
+    series.close();
+    if (frames) frames->finish();
+  } catch (const std::exception& e) {
+    status = "failed";
+    message = e.what();
+    code = kExitRunFailed;
+    // Keep what was computed up to this moment.
+    for (CsvWriter* w : {&trajectory, &leader, &series}) {
+      try {
+        w->flush();
+      } catch (...) {
+      }
+    }
+  }
+  std::signal(SIGINT, old_int);
+  std::signal(SIGTERM, old_term);
+
+  const std::string doc = metrics.toJson(sim, elapsed(), status, message).dump(2) + "\n";
+  try {
+    writeFileAtomically(dir + "/metrics.json", doc);
+  } catch (const std::exception& e) {
+    // E.g. the disk filled up during the run: the run happened, its summary could not be kept.
+    std::fprintf(stderr, "formsim: run %s, but %s\n", status.c_str(), e.what());
+    return kExitRunFailed;
+  }
+
+  if (code != kExitOk) {
+    std::fprintf(stderr, "formsim: run %s: %s\n", status.c_str(), message.c_str());
+    return code;
+  }
+  if (!options.quiet) {
+    std::fprintf(stderr, "formsim: %lld steps, %.1f s simulated in %.2f s wall; outputs in %s\n",
+                 static_cast<long long>(sim.stepIndex()), sim.time(), elapsed(), dir.c_str());
+  }
+  if (!spec.expect.empty()) {
+    std::string report;
+    const bool ok = checkExpectations(spec, doc, report);
+    // --quiet keeps the output for what needs attention: failed checks only.
+    if (!options.quiet || !ok) std::fprintf(stderr, "formsim: expectations of %s:\n%s", spec.name.c_str(), report.c_str());
+    if (!ok) return kExitExpectationFailed;
+  }
+  return kExitOk;
+}
+
+}  // namespace formsim

@@ -1,0 +1,32 @@
+#pragma once
+// `formsim run`: one scenario from start to end, with its outputs in a directory:
+//   trajectory.csv  t, robot, x, y, theta, v, omega, hx, hy, F, T (every output.trajectory_every steps)
+//   leader.csv      t, x, y, vx, vy
+//   series.csv      t, formation_error, shape_error, min_robot_distance, min_obstacle_clearance
+//   metrics.json    the run's measures (tools/sim/run_metrics.hpp), written atomically at the end
+//   frames/, video.mp4 when asked for.
+
+#include <string>
+
+#include "scenario/spec.hpp"
+
+namespace formsim {
+
+enum ExitCode : int { kExitOk = 0, kExitRunFailed = 1, kExitBadInput = 2, kExitExpectationFailed = 3 };
+
+struct RunOptions {
+  std::string out_dir;   ///< created if missing; must be writable
+  bool quiet = false;    ///< no progress, no summary on stderr
+};
+
+/// Runs the scenario; returns an ExitCode. Errors in the run (diverging physics, a full
+/// disk) are reported on stderr and give kExitRunFailed with outputs flushed and
+/// metrics.json marked incomplete. Throws std::runtime_error for an unusable output directory
+/// or a missing ffmpeg (before anything runs).
+int runScenario(const ScenarioSpec& spec, const RunOptions& options);
+
+/// Evaluates the scenario's `expect:` checks on a metrics document; prints one line per
+/// check to `out`; returns true when all hold.
+bool checkExpectations(const ScenarioSpec& spec, const std::string& metrics_json, std::string& report);
+
+}  // namespace formsim

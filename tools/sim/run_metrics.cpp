@@ -1,0 +1,235 @@
+#include "sim/run_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <tuple>
+
+#include "core/geometry.hpp"
+#include "core/metrics.hpp"
+
+namespace formsim {
+
+using nlohmann::json;
+
+RunMetrics::RunMetrics(const ScenarioSpec& spec) : spec_(spec) {
+  // Two robots farther apart than a few chassis diameters are of no interest to a
+  // collision measure; the horizon keeps the search local (a grid) at any robot count.
+  horizon_ = std::max(3.0, 6.0 * spec.robot.params.radius);
+  // Every obstacle within the sensor range R of a point has its bounds grown by R over that
+  // point: the grid's cell of the point lists it (then the exact distance decides, as
+  // PhysicsWorld::obstaclesNear would). The slack covers rounding in the growth.
+  const double range = spec.robot.sensor.range;
+  grow_ = range * (1.0 + 1e-9) + 1e-9;
+  const std::size_t n = spec.obstacles.size();
+  box_lo_.resize(n);
+  box_hi_.resize(n);
+  std::vector<Vec2> lo(n), hi(n);  // the grown boxes, for the grid
+  for (std::size_t m = 0; m < n; ++m) {
+    std::tie(box_lo_[m], box_hi_[m]) = boundingBox(spec.obstacles[m]);
+    lo[m] = box_lo_[m] - Vec2::Constant(grow_);
+    hi[m] = box_hi_[m] + Vec2::Constant(grow_);
+  }
+  obstacle_grid_.buildBoxes(lo, hi, std::max(range, 1e-3));
+}
+
+MetricsSample RunMetrics::sample(const Simulation& sim) {
+  MetricsSample s;
+  s.t = sim.time();
+  const auto p_WH = sim.handlePositions();
+  const auto snap = sim.snapshot();
+  if (sim.hasGroups()) {
+    // Each robot against its own leader's place (place_W = q_VL,g + o_i).
+    double sum = 0;
+    relative_.resize(snap.size());
+    for (std::size_t i = 0; i < snap.size(); ++i) {
+      sum += (snap[i].handle.p_WH - snap[i].place_W).squaredNorm();
+      relative_[i] = snap[i].handle.p_WH - sim.leaderOf(sim.groupOf(static_cast<int>(i))).p_WVL;
+    }
+    s.formation_error = snap.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(snap.size()));
+    s.shape_error = shapeError(relative_, sim.offsetsW());
+  } else {
+    if (spec_.controller.type == ControllerType::Potential) {
+      s.formation_error = formationError(p_WH, sim.leader().p_WVL, sim.offsetsW());
+    } else {
+      s.formation_error = edgeDistanceError(p_WH, spec_.formation.edges);
+    }
+    s.shape_error = shapeError(p_WH, sim.offsetsW());
+  }
+
+  const bool potential = spec_.controller.type == ControllerType::Potential;
+  const double radius = spec_.robot.params.radius;
+  const double range = spec_.robot.sensor.range;
+  const CellGrid& grid = sim.axleGrid();
+  const auto axles = sim.axlePositions();
+  chunks_.resize(static_cast<std::size_t>(sim.threadCount()));
+  sim.forEachChunk([&](int c, int begin, int end) {
+    ChunkResult& r = chunks_[static_cast<std::size_t>(c)];
+    r.min_robot_distance.reset();
+    r.min_obstacle_clearance.reset();
+    r.max_robot_error = 0;
+    r.max_robot_error_robot = -1;
+    // The chunk's smallest squared robot distance and obstacle clearance so far. Each
+    // search only looks where it could still find a smaller one (the box shrinks to the
+    // best distance; an obstacle whose bounding box is farther than the best clearance is
+    // not measured), which gives the same minimum as measuring every pair.
+    double best_sq = std::numeric_limits<double>::infinity();
+    double best_clearance = std::numeric_limits<double>::infinity();
+    for (int i = begin; i < end; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (potential) {
+        const double e = (snap[k].handle.p_WH - snap[k].place_W).norm();
+        if (e > r.max_robot_error) {
+          r.max_robot_error = e;
+          r.max_robot_error_robot = i;
+        }
+      }
+      const Vec2& p_i = snap[k].state.p_WA;
+      // Pairs (i, j > i) from the snapshot's grid of axles.
+      const double reach = std::min(horizon_, std::sqrt(best_sq));
+      const Vec2 h(reach, reach);
+      grid.query(p_i - h, p_i + h, [&](int j) {
+        if (j <= i) return;  // each pair once
+        const double d_sq = (axles[static_cast<std::size_t>(j)] - p_i).squaredNorm();
+        if (d_sq < best_sq) best_sq = d_sq;
+      });
+      // Obstacles within the sensor range (signed distance <= R), each listed once in p's cell.
+      obstacle_grid_.query(p_i, p_i, [&](int m) {
+        const auto km = static_cast<std::size_t>(m);
+        // Outside the grown bounds the obstacle is farther than R: skip the exact distance.
+        if ((p_i.array() < box_lo_[km].array() - grow_).any() || (p_i.array() > box_hi_[km].array() + grow_).any()) return;
+        // Outside its own bounds, the distance to them is a lower bound of the signed
+        // distance (inside them the signed distance can be negative: always measure). The
+        // 1e-9 m margin keeps rounding in either distance from skipping a smaller one.
+        const Vec2 gap = (box_lo_[km] - p_i).cwiseMax(p_i - box_hi_[km]).cwiseMax(0.0);
+        if (gap.squaredNorm() > 0.0 && gap.norm() - radius >= best_clearance + 1e-9) return;
+        const double sd = signedDistance(spec_.obstacles[km], p_i);
+        if (sd > range) return;  // the test of PhysicsWorld::obstaclesNear
+        const double cl = sd - radius;
+        if (cl < best_clearance) best_clearance = cl;
+      });
+    }
+    // sqrt is monotonic: the square root of the smallest square is the smallest distance.
+    const double best = std::sqrt(best_sq);
+    if (best <= horizon_) r.min_robot_distance = best;
+    if (best_clearance < std::numeric_limits<double>::infinity()) r.min_obstacle_clearance = best_clearance;
+  });
+  // Combined in chunk order with the serial loop's strict comparisons: the first robot (by
+  // index) with the largest error wins, as it would in one pass.
+  for (const ChunkResult& r : chunks_) {
+    if (r.max_robot_error_robot >= 0 && r.max_robot_error > max_robot_error_) {
+      max_robot_error_ = r.max_robot_error;
+      max_robot_error_robot_ = r.max_robot_error_robot;
+      max_robot_error_time_ = s.t;
+    }
+    if (r.min_robot_distance && (!s.min_robot_distance || *r.min_robot_distance < *s.min_robot_distance))
+      s.min_robot_distance = r.min_robot_distance;
+    if (r.min_obstacle_clearance && (!s.min_obstacle_clearance || *r.min_obstacle_clearance < *s.min_obstacle_clearance))
+      s.min_obstacle_clearance = r.min_obstacle_clearance;
+  }
+
+  ++samples_;
+  sum_sq_error_ += s.formation_error * s.formation_error;
+  if (!any_sample_ || s.formation_error > max_error_) {
+    max_error_ = s.formation_error;
+    max_error_time_ = s.t;
+  }
+  max_shape_error_ = std::max(max_shape_error_, s.shape_error);
+  final_error_ = s.formation_error;
+  final_shape_error_ = s.shape_error;
+  if (s.formation_error >= spec_.output.convergence_tolerance) last_violation_time_ = s.t;
+  last_time_ = s.t;
+  any_sample_ = true;
+  if (s.min_robot_distance && (!min_robot_distance_ || *s.min_robot_distance < *min_robot_distance_)) {
+    min_robot_distance_ = s.min_robot_distance;
+    min_robot_distance_time_ = s.t;
+  }
+  if (s.min_obstacle_clearance && (!min_obstacle_clearance_ || *s.min_obstacle_clearance < *min_obstacle_clearance_)) {
+    min_obstacle_clearance_ = s.min_obstacle_clearance;
+    min_obstacle_clearance_time_ = s.t;
+  }
+  return s;
+}
+
+void RunMetrics::addContacts(const Simulation& sim) {
+  for (const ContactEvent& e : sim.newContacts()) {
+    events_.push_back(e);
+    events_.back().time = sim.time();  // k·dt exactly, the time of the snapshot after the step
+    if (e.kind == ContactKind::RobotRobot) {
+      ++robot_robot_;
+    } else {
+      ++robot_obstacle_;
+    }
+  }
+}
+
+namespace {
+json optionalNumber(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json vec(const Vec2& v) { return json::array({v.x(), v.y()}); }
+}  // namespace
+
+json RunMetrics::toJson(const Simulation& sim, double wall_seconds, const std::string& status,
+                        const std::string& message) const {
+  json j;
+  j["scenario"] = spec_.name;
+  j["seed"] = spec_.seed;
+  j["status"] = status;
+  j["complete"] = status == "complete";
+  if (!message.empty()) j["message"] = message;
+  j["controller"] = spec_.controller.type == ControllerType::Potential ? "potential" : "graph";
+  j["robots"] = spec_.count;
+
+  json events = json::array();
+  for (const ContactEvent& e : events_) {
+    const bool rr = e.kind == ContactKind::RobotRobot;
+    events.push_back({{"time", e.time}, {"kind", rr ? "robot_robot" : "robot_obstacle"},
+                      {rr ? "robots" : "robot_obstacle", json::array({e.a, e.b})}});
+  }
+  j["collisions"] = {{"robot_robot", robot_robot_}, {"robot_obstacle", robot_obstacle_}, {"events", events}};
+
+  j["min_robot_distance"] = optionalNumber(min_robot_distance_);
+  j["min_robot_distance_time"] = min_robot_distance_ ? json(min_robot_distance_time_) : json(nullptr);
+  j["robot_distance_horizon"] = horizon_;
+  j["min_obstacle_clearance"] = optionalNumber(min_obstacle_clearance_);
+  j["min_obstacle_clearance_time"] = min_obstacle_clearance_ ? json(min_obstacle_clearance_time_) : json(nullptr);
+
+  const double rms = samples_ > 0 ? std::sqrt(sum_sq_error_ / static_cast<double>(samples_)) : 0.0;
+  j["formation_error"] = {{"final", final_error_}, {"max", max_error_}, {"max_time", max_error_time_}, {"rms", rms},
+                          {"definition", spec_.controller.type == ControllerType::Potential
+                                             ? "RMS over robots of |h_i - (q_VL + o_i)| [m]"
+                                             : "RMS over edges of (|h_i - h_j| - d_ij) [m]"}};
+  if (spec_.controller.type == ControllerType::Potential) {
+    j["max_robot_error"] = {{"value", max_robot_error_}, {"robot", max_robot_error_robot_}, {"time", max_robot_error_time_}};
+  }
+  j["leader_pacing"] = spec_.pacing.enabled;
+  j["shape_error"] = {{"final", final_shape_error_}, {"max", max_shape_error_}};
+  j["convergence_tolerance"] = spec_.output.convergence_tolerance;
+  if (!any_sample_ || final_error_ >= spec_.output.convergence_tolerance) {
+    j["converged_time"] = nullptr;
+  } else {
+    // First sample after the last violation; 0 if it never violated.
+    j["converged_time"] = last_violation_time_ ? std::min(*last_violation_time_ + spec_.sim.dt, last_time_) : 0.0;
+  }
+
+  const auto snap = sim.snapshot();
+  const Vec2 p_WVL = sim.leader().p_WVL;
+  json offsets = json::array();
+  for (std::size_t i = 0; i < snap.size(); ++i)  // from each robot's own leader
+    offsets.push_back(vec(snap[i].handle.p_WH - sim.leaderOf(sim.groupOf(static_cast<int>(i))).p_WVL));
+  j["final_offsets"] = offsets;
+  j["final_leader"] = vec(p_WVL);
+
+  if (spec_.controller.type == ControllerType::Graph) {
+    const PlacementFit fit = fitPlacement(sim.handlePositions(), spec_.formation.formation.offsets);
+    j["placement"] = {{"centroid", vec(fit.centroid)}, {"orientation", fit.orientation}};
+    j["max_relative_edge_error"] = maxRelativeEdgeError(sim.handlePositions(), spec_.formation.edges);
+  }
+  j["max_lateral_speed"] = sim.world().maxLateralSpeed();
+  j["steps"] = sim.stepIndex();
+  j["sim_seconds"] = sim.time();
+  j["wall_seconds"] = wall_seconds;
+  if (!spec_.warnings.empty()) j["warnings"] = spec_.warnings;
+  return j;
+}
+
+}  // namespace formsim

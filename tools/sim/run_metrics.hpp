@@ -1,0 +1,85 @@
+#pragma once
+// The run's measures, accumulated step by step and written as metrics.json at the end.
+// Definitions (docs/outputs.md repeats them for users):
+//  - formation error: potential controller: RMS over robots of ‖h_i − (q_VL + o_i)‖ [m];
+//    graph controller: RMS over edges of (‖h_i − h_j‖ − d_ij) [m];
+//  - shape error: the potential formation error after removing the common translation [m];
+//  - converged_time: the first sample time after which the formation error stays below
+//    output.convergence_tolerance until the end, or null if it is above it at the end;
+//  - min_robot_distance: smallest axle-to-axle distance of two robots [m], searched among
+//    pairs within `robot_distance_horizon` (null if no two robots ever came that close);
+//  - min_obstacle_clearance: smallest distance from a robot's chassis (a disk of its radius)
+//    to an obstacle surface [m], among obstacles within the sensor range (null if none ever was);
+//    negative when a chassis overlaps an obstacle;
+//  - max_robot_error: the largest distance of any one robot from its place q_VL + o_i [m]
+//    (potential controller): the robot that fell behind the most, and when.
+// With groups (several leaders) the formation error is the RMS over robots of ‖h_i − place_i‖
+// (the same definition, each robot against its own leader) and the shape error is taken on
+// h_i − q_VL,g(i), the handle points relative to their own leaders.
+// sample() runs its per-robot searches on the simulation's threads (Simulation::forEachChunk):
+// each chunk keeps its own minima, combined in chunk order, so results do not depend on the
+// thread count.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/simulation.hpp"
+
+namespace formsim {
+
+struct MetricsSample {
+  double t = 0;
+  double formation_error = 0;
+  double shape_error = 0;
+  std::optional<double> min_robot_distance;
+  std::optional<double> min_obstacle_clearance;
+};
+
+class RunMetrics {
+ public:
+  explicit RunMetrics(const ScenarioSpec& spec);
+  /// Measure the snapshot of the current step (after Simulation::senseAndControl).
+  MetricsSample sample(const Simulation& sim);
+  /// Collect the contacts that began in the last advance().
+  void addContacts(const Simulation& sim);
+  /// The finished document. `status` is "complete", "failed" or "interrupted".
+  nlohmann::json toJson(const Simulation& sim, double wall_seconds, const std::string& status,
+                        const std::string& message) const;
+
+  std::int64_t robotRobotCollisions() const { return robot_robot_; }
+  std::int64_t robotObstacleCollisions() const { return robot_obstacle_; }
+  double robotDistanceHorizon() const { return horizon_; }
+
+ private:
+  const ScenarioSpec& spec_;
+  double horizon_;
+  struct alignas(64) ChunkResult {  ///< per chunk of robots: its minima and maxima (own cache line)
+    std::optional<double> min_robot_distance, min_obstacle_clearance;
+    double max_robot_error = 0;
+    int max_robot_error_robot = -1;
+  };
+  std::vector<ChunkResult> chunks_;
+  std::vector<Vec2> relative_;  ///< groups: h_i − q_VL,g(i)
+  CellGrid obstacle_grid_;      ///< obstacles' boxes grown by the sensor range (static)
+  std::vector<Vec2> box_lo_, box_hi_;  ///< the obstacles' bounding boxes [m]
+  double grow_ = 0.0;                  ///< the growth of the grid's boxes: the sensor range and a slack [m]
+  std::vector<ContactEvent> events_;
+  std::int64_t robot_robot_ = 0, robot_obstacle_ = 0;
+  std::int64_t samples_ = 0;
+  double sum_sq_error_ = 0, max_error_ = 0, final_error_ = 0, final_shape_error_ = 0, max_shape_error_ = 0;
+  double max_error_time_ = 0;
+  double max_robot_error_ = 0;  ///< max over robots and time of ‖h_i − (q_VL + o_i)‖ [m]
+  int max_robot_error_robot_ = 0;
+  double max_robot_error_time_ = 0;
+  std::optional<double> last_violation_time_;
+  double last_time_ = 0;
+  bool any_sample_ = false;
+  std::optional<double> min_robot_distance_, min_obstacle_clearance_;
+  double min_robot_distance_time_ = 0, min_obstacle_clearance_time_ = 0;
+};
+
+}  // namespace formsim

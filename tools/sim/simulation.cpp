@@ -1,0 +1,273 @@
+#include "sim/simulation.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "core/leader_pacing.hpp"
+#include "core/metrics.hpp"
+#include "core/robot_model.hpp"
+
+namespace formsim {
+namespace {
+
+PhysicsConfig physicsConfig(const ScenarioSpec& spec) {
+  PhysicsConfig config;
+  config.velocity_iterations = spec.sim.velocity_iterations;
+  config.position_iterations = spec.sim.position_iterations;
+  config.seed = spec.seed;
+  return config;
+}
+
+std::vector<RobotBodyDef> robotDefs(const ScenarioSpec& spec) {
+  std::vector<RobotBodyDef> defs(static_cast<std::size_t>(spec.count), spec.robot);
+  for (std::size_t i = 0; i < defs.size(); ++i) defs[i].initial = spec.start.states[i];
+  return defs;
+}
+
+void checkGroups(const ScenarioSpec& spec) {
+  if (spec.robot_group.empty()) {
+    if (!spec.group_leaders.empty()) throw std::invalid_argument("Simulation: group_leaders given without robot_group");
+    return;
+  }
+  if (spec.robot_group.size() != static_cast<std::size_t>(spec.count))
+    throw std::invalid_argument("Simulation: robot_group needs one entry per robot");
+  if (spec.controller.type != ControllerType::Potential)
+    throw std::invalid_argument("Simulation: groups need the potential controller");
+  if (spec.pacing.enabled) throw std::invalid_argument("Simulation: groups do not support leader pacing");
+  const auto groups = static_cast<int>(spec.group_leaders.size());
+  for (std::size_t i = 0; i < spec.robot_group.size(); ++i) {
+    const int g = spec.robot_group[i];
+    if (g < 0 || g >= groups)
+      throw std::invalid_argument("Simulation: robot " + std::to_string(i) + " has group " + std::to_string(g) +
+                                  " but there are " + std::to_string(groups) + " group leaders");
+  }
+}
+
+double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+}  // namespace
+
+Simulation::Simulation(const ScenarioSpec& spec)
+    : spec_(spec), world_(physicsConfig(spec), spec.obstacles, robotDefs(spec)) {
+  const auto n = static_cast<std::size_t>(spec.count);
+  assert(spec.start.states.size() == n);
+  checkGroups(spec);
+  pool_ = std::make_unique<WorkerPool>(spec.sim.threads);
+  scratch_.resize(static_cast<std::size_t>(pool_->size()));
+  leaders_.resize(spec.robot_group.empty() ? 1 : spec.group_leaders.size());
+  group_ = spec.robot_group.empty() ? std::vector<int>(n, 0) : spec.robot_group;
+  total_steps_ = static_cast<std::int64_t>(std::llround(spec.sim.duration / spec.sim.dt));
+  params_.reserve(n);
+  for (int i = 0; i < spec.count; ++i) params_.push_back(world_.effectiveParams(i));
+
+  // Flatten the neighbour sets once: J_i for the potential controller, the edges i -> j for
+  // the graph controller (both one-way and fixed for the whole run, THESIS-NOTES §2–3).
+  nbr_begin_.assign(n + 1, 0);
+  if (spec.controller.type == ControllerType::Potential) {
+    const auto& neighbors = spec.formation.formation.neighbors;
+    for (std::size_t i = 0; i < n; ++i) {
+      nbr_begin_[i] = static_cast<int>(nbr_.size());
+      for (int j : neighbors[i]) nbr_.push_back(j);
+    }
+  } else {
+    std::vector<std::vector<std::pair<int, double>>> by_robot(n);
+    for (const Edge& e : spec.formation.edges) by_robot[static_cast<std::size_t>(e.i)].push_back({e.j, e.distance});
+    for (std::size_t i = 0; i < n; ++i) {
+      nbr_begin_[i] = static_cast<int>(nbr_.size());
+      for (const auto& [j, d] : by_robot[i]) {
+        nbr_.push_back(j);
+        nbr_distance_.push_back(d);
+      }
+    }
+  }
+  nbr_begin_[n] = static_cast<int>(nbr_.size());
+
+  snapshot_.resize(n);
+  p_WA_.resize(n);
+  p_WH_.resize(n);
+  v_WH_.resize(n);
+  offset_W_.resize(n);
+  sensed_.resize(n);
+  potential_terms_.resize(n);
+  inputs_.resize(n);
+  const double avoid_radius = spec.controller.type == ControllerType::Potential
+                                  ? spec.controller.potential.robot_avoid_radius
+                                  : spec.controller.graph.robot_avoid_radius;
+  grid_cell_ = std::max(1.0, avoid_radius + spec.robot.params.handle_length);
+}
+
+void Simulation::forEachChunk(const std::function<void(int, int, int)>& f) const {
+  const int n = spec_.count;
+  // Waking a thread costs tens of microseconds: below kMinChunk robots per thread fewer
+  // chunks are used (results do not depend on the partition, only on the robots).
+  constexpr int kMinChunk = 128;
+  const int chunks = std::clamp(n / kMinChunk, 1, pool_->size());
+  if (chunks == 1) {
+    f(0, 0, n);
+    return;
+  }
+  pool_->run([&](int c) {
+    if (c < chunks) f(c, WorkerPool::chunkBegin(n, chunks, c), WorkerPool::chunkBegin(n, chunks, c + 1));
+  });
+}
+
+void Simulation::senseAndControl() {
+  if (sensed_step_ == step_) return;
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = timing_ ? Clock::now() : Clock::time_point{};
+  const double t = time();
+  if (spec_.pacing.enabled) {
+    // A paced leader integrates its own arc length (advance() moves it by v f(e) dt); its
+    // velocity here is the one it moves with during this step.
+    leaders_[0] = t < spec_.leader.start_time ? sampleAtArcLength(spec_.leader, 0.0, 0.0)
+                                              : sampleAtArcLength(spec_.leader, leader_s_, spec_.leader.speed);
+  } else if (spec_.robot_group.empty()) {
+    leaders_[0] = sampleLeader(spec_.leader, t);
+  } else {
+    for (std::size_t g = 0; g < leaders_.size(); ++g) leaders_[g] = sampleLeader(spec_.group_leaders[g], t);
+  }
+
+  // Phase 1: sense. Every robot is read before any command exists.
+  forEachChunk([this](int, int begin, int end) {
+    for (int i = begin; i < end; ++i) senseRobot(i);
+  });
+
+  // The robots' neighbour grid of this snapshot (control's avoidance, metrics' distances).
+  axle_grid_.buildPoints(p_WA_, grid_cell_);
+
+  // Leader pacing reads the same snapshot: the group's lag now sets the leader's pace for
+  // this step, and the leader velocity the controllers see is the paced one.
+  if (spec_.pacing.enabled) {
+    places_.resize(p_WH_.size());
+    for (std::size_t k = 0; k < places_.size(); ++k) places_[k] = snapshot_[k].place_W;
+    pacing_factor_ = formsim::pacingFactor(spec_.pacing, groupLag(p_WH_, places_));
+    leaders_[0].v_WVL *= pacing_factor_;
+  }
+  const Clock::time_point t1 = timing_ ? Clock::now() : Clock::time_point{};
+
+  // Phase 2: control, a const function of the snapshot for each robot.
+  forEachChunk([this](int c, int begin, int end) {
+    Scratch& scratch = scratch_[static_cast<std::size_t>(c)];
+    for (int i = begin; i < end; ++i) controlRobot(i, scratch);
+  });
+
+  sensed_step_ = step_;
+  if (timing_) {
+    const Clock::time_point t2 = Clock::now();
+    timing_->sense += seconds(t0, t1);
+    timing_->control += seconds(t1, t2);
+  }
+}
+
+void Simulation::senseRobot(int i) {
+  const auto k = static_cast<std::size_t>(i);
+  const LeaderSample& leader = leaders_[static_cast<std::size_t>(group_[k])];
+  const double frame_angle = spec_.formation.frame == OffsetFrame::Leader ? leader.heading : 0.0;
+  const Vec2& offset = spec_.formation.formation.offsets[k];
+  RobotSnapshot& snap = snapshot_[k];
+  snap.state = world_.robotState(i);
+  snap.handle = handleState(snap.state, params_[k].handle_length);
+  p_WA_[k] = snap.state.p_WA;
+  p_WH_[k] = snap.handle.p_WH;
+  v_WH_[k] = snap.handle.v_WH;
+  offset_W_[k] = frame_angle == 0.0 ? offset : rotate(offset, frame_angle);
+  snap.place_W = leader.p_WVL + offset_W_[k];
+  world_.sense(i, static_cast<std::uint64_t>(step_), sensed_[k]);
+  snap.sensed = static_cast<int>(sensed_[k].size());
+}
+
+void Simulation::controlRobot(int i, Scratch& scratch) {
+  std::vector<Vec2>& points = scratch.points;
+  std::vector<Vec2>& nearby = scratch.nearby;
+  std::vector<int>& ids = scratch.ids;
+  const auto k = static_cast<std::size_t>(i);
+  const LeaderSample& leader = leaders_[static_cast<std::size_t>(group_[k])];
+  RobotSnapshot& snap = snapshot_[k];
+  const auto begin = static_cast<std::size_t>(nbr_begin_[k]);
+  const auto end = static_cast<std::size_t>(nbr_begin_[k + 1]);
+
+  // Neighbours' handle points (and offsets) gathered in J_i order.
+  points.clear();
+  for (std::size_t e = begin; e < end; ++e) points.push_back(p_WH_[static_cast<std::size_t>(nbr_[e])]);
+
+  // Dynamic neighbourhood (beyond the thesis): handle points of any robot within the radius.
+  const double avoid_radius = spec_.controller.type == ControllerType::Potential
+                                  ? spec_.controller.potential.robot_avoid_radius
+                                  : spec_.controller.graph.robot_avoid_radius;
+  nearby.clear();
+  if (avoid_radius > 0.0) {
+    // The robots whose axle is within R + L of h (any robot whose handle is within R), as
+    // PhysicsWorld::robotsNear would give them (same positions, same test, ascending), from
+    // the grid instead of a broadphase walk.
+    const double reach = avoid_radius + params_[k].handle_length;
+    const Vec2& h = snap.handle.p_WH;
+    ids.clear();
+    axle_grid_.query(h - Vec2(reach, reach), h + Vec2(reach, reach), [&](int j) {
+      if (!((p_WA_[static_cast<std::size_t>(j)] - h).norm() > reach)) ids.push_back(j);
+    });
+    std::sort(ids.begin(), ids.end());
+    for (int j : ids) {
+      if (j == i) continue;
+      const Vec2& h_j = p_WH_[static_cast<std::size_t>(j)];
+      if ((h_j - snap.handle.p_WH).norm() < avoid_radius) nearby.push_back(h_j);
+    }
+  }
+
+  if (spec_.controller.type == ControllerType::Potential) {
+    // The neighbours' offsets follow their handle points in the same scratch vector.
+    const std::size_t m = points.size();
+    for (std::size_t e = begin; e < end; ++e) points.push_back(offset_W_[static_cast<std::size_t>(nbr_[e])]);
+    const std::size_t obstacle_begin = points.size();
+    for (const SensedObstacle& s : sensed_[k]) points.push_back(s.p_W);
+
+    PotentialObservation obs;
+    obs.p_WH = snap.handle.p_WH;
+    obs.v_WH = snap.handle.v_WH;
+    obs.p_WVL = leader.p_WVL;
+    obs.v_WVL = leader.v_WVL;
+    obs.a_WVL = leader.a_WVL;
+    obs.offset_W = offset_W_[k];
+    obs.neighbor_p_WH = std::span<const Vec2>(points.data(), m);
+    obs.neighbor_offset_W = std::span<const Vec2>(points.data() + m, m);
+    obs.obstacle_points_W = std::span<const Vec2>(points.data() + obstacle_begin, points.size() - obstacle_begin);
+    obs.nearby_robot_p_WH = nearby;
+    potential_terms_[k] = potentialControl(obs, spec_.controller.potential);
+    snap.u = potential_terms_[k].u;
+  } else {
+    GraphObservation obs;
+    obs.p_WH = snap.handle.p_WH;
+    obs.v_WH = snap.handle.v_WH;
+    obs.neighbor_p_WH = points;
+    obs.desired_distance = std::span<const double>(nbr_distance_.data() + begin, end - begin);
+    obs.nearby_robot_p_WH = nearby;
+    snap.u = graphControl(obs, spec_.controller.graph).u;
+  }
+  // Eq. 2.5: the wheel input that makes the handle point a double integrator with ḧ = u.
+  snap.input = feedbackLinearize(snap.state, params_[k], snap.u);
+  inputs_[k] = snap.input;
+}
+
+void Simulation::advance() {
+  assert(!finished());
+  senseAndControl();
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = timing_ ? Clock::now() : Clock::time_point{};
+  world_.applyInputs(inputs_);     // phase 3 (motor limits are the robot's: physics clamps)
+  world_.step(spec_.sim.dt);       // phases 4–5
+  if (timing_) {
+    timing_->physics += seconds(t0, Clock::now());
+    ++timing_->steps;
+  }
+  if (spec_.pacing.enabled && time() >= spec_.leader.start_time) {
+    leader_s_ += spec_.leader.speed * pacing_factor_ * spec_.sim.dt;
+  }
+  ++step_;
+}
+
+}  // namespace formsim

@@ -1,0 +1,147 @@
+#pragma once
+// One run's mutable state and its world step.
+//
+// The step reads top to bottom (like Box2D v3's world step or ARGoS's tick):
+//   1. sense    every robot's state, handle point and range sensor are read from the same
+//               snapshot of the world (nothing is applied yet);
+//   2. control  every robot's command is computed from that snapshot by a const controller
+//               function (so results never depend on robot order: RVO2's two-phase step);
+//   3. apply    the commands become wheel inputs (feedback linearization, eq. 2.5);
+//   4. step     Box2D steps, then the wheels' lateral constraint is enforced (physics/);
+//   5. drain    contacts that began in the step are collected; callbacks only recorded them.
+// The snapshot of step k (time t_k = k·dt) stays readable after the step for recording.
+//
+// Phases 1 and 2 (and RunMetrics' sampling, through forEachChunk) run on spec.sim.threads
+// threads, each over a fixed contiguous block of robots and writing only those robots'
+// outputs; everything order-dependent (leader pacing, Box2D) stays on the calling thread.
+// So the results are byte-identical for any thread count (tests/perf).
+//
+// Groups (ScenarioSpec::robot_group): several formations, each with its own virtual leader;
+// a robot's offset and place are from its group's leader. Without groups there is one.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "core/leader_path.hpp"
+#include "core/potential_controller.hpp"
+#include "core/graph_controller.hpp"
+#include "physics/physics_world.hpp"
+#include "sim/cell_grid.hpp"
+#include "scenario/spec.hpp"
+#include "sim/worker_pool.hpp"
+
+namespace formsim {
+
+/// What every robot saw and commanded at one step (the two-phase snapshot).
+struct RobotSnapshot {
+  UnicycleState state;            ///< axle state read from the physics world
+  HandleState handle;             ///< handle point h and ḣ (THESIS-NOTES §1)
+  Vec2 place_W = Vec2::Zero();    ///< q_VL + o_i in the world (potential controller)
+  Vec2 u = Vec2::Zero();          ///< commanded handle acceleration [m/s²]
+  WheelInput input;               ///< (F, T) from feedback linearization, before motor limits
+  int sensed = 0;                 ///< number of obstacles sensed
+};
+
+/// Wall time spent in each phase, accumulated over the steps since it was attached [s].
+/// Filled only when attached with Simulation::setTiming (no clock is read otherwise).
+struct StepTiming {
+  double sense = 0;    ///< phase 1 (and the leader update, pacing)
+  double control = 0;  ///< phase 2
+  double physics = 0;  ///< phases 3–5: applyInputs, Box2D step, wheel constraint, contacts
+  std::int64_t steps = 0;  ///< advance() calls timed
+};
+
+class Simulation {
+ public:
+  /// Throws std::invalid_argument for inconsistent groups (sizes, indices, pacing or the
+  /// graph controller with groups) or threads outside 1..64.
+  explicit Simulation(const ScenarioSpec& spec);
+
+  /// Phases 1–2 (sense, control) for the current time: fills snapshot(). Idempotent for a
+  /// given step; advance() calls it if it was not called.
+  void senseAndControl();
+  /// Phases 3–5: apply the snapshot's commands, step the world, drain contacts; time advances by dt.
+  void advance();
+
+  const ScenarioSpec& spec() const { return spec_; }
+  const PhysicsWorld& world() const { return world_; }
+  std::int64_t stepIndex() const { return step_; }
+  std::int64_t totalSteps() const { return total_steps_; }
+  double time() const { return static_cast<double>(step_) * spec_.sim.dt; }
+  bool finished() const { return step_ >= total_steps_; }
+
+  std::span<const RobotSnapshot> snapshot() const { return snapshot_; }
+  /// The virtual leader (of group 0 when there are groups).
+  const LeaderSample& leader() const { return leaders_[0]; }
+  int groupCount() const { return static_cast<int>(leaders_.size()); }
+  /// Robot i's group (0 without groups) and its group's leader at the current step.
+  int groupOf(int i) const { return group_[static_cast<std::size_t>(i)]; }
+  const LeaderSample& leaderOf(int group) const { return leaders_[static_cast<std::size_t>(group)]; }
+  bool hasGroups() const { return !spec_.robot_group.empty(); }
+
+  /// Axle positions p_WA of the current step's snapshot, and a grid of them (item i = robot
+  /// i) for neighbour searches of the same snapshot (RunMetrics uses it).
+  std::span<const Vec2> axlePositions() const { return p_WA_; }
+  const CellGrid& axleGrid() const { return axle_grid_; }
+
+  /// Attach (or detach with nullptr) a phase timer; the caller owns it.
+  void setTiming(StepTiming* timing) { timing_ = timing; }
+  int threadCount() const { return pool_->size(); }
+  /// f(chunk, begin, end) over contiguous blocks of the robots [0, count) on the simulation's
+  /// threads, chunk in [0, threadCount()) (fewer, larger blocks for small counts; some chunks
+  /// may be empty or not called): for per-robot work such as metrics that writes only
+  /// per-robot results or per-chunk partials combined in chunk order. Not re-entrant.
+  void forEachChunk(const std::function<void(int chunk, int begin, int end)>& f) const;
+  /// The pacing factor f(e) in [0, 1] the leader moves with from this step (1 without pacing).
+  double pacingFactor() const { return pacing_factor_; }
+  /// World-frame offsets o_i at the current step (rotated with the leader for OffsetFrame::Leader).
+  std::span<const Vec2> offsetsW() const { return offset_W_; }
+  std::span<const Vec2> handlePositions() const { return p_WH_; }
+  /// Contacts that began during the last advance().
+  std::span<const ContactEvent> newContacts() const { return world_.newContacts(); }
+  /// The obstacle points robot i sensed at the current step (for drawing).
+  std::span<const SensedObstacle> sensedBy(int i) const { return sensed_[static_cast<std::size_t>(i)]; }
+  /// Potential-field terms of robot i at the current step (potential controller only).
+  const PotentialTerms& potentialTerms(int i) const { return potential_terms_[static_cast<std::size_t>(i)]; }
+
+ private:
+  /// Per chunk, so the hot path does not allocate once warmed up; a cache line of its own
+  /// (push_back writes the vectors' end pointers: two chunks must not share a line).
+  struct alignas(64) Scratch {
+    std::vector<Vec2> points, nearby;
+    std::vector<int> ids;
+  };
+  void senseRobot(int i);
+  void controlRobot(int i, Scratch& scratch);
+
+  const ScenarioSpec& spec_;
+  PhysicsWorld world_;
+  std::vector<RobotParams> params_;  ///< effective (body) parameters used by feedback linearization
+  std::int64_t step_ = 0;
+  std::int64_t total_steps_ = 0;
+  std::int64_t sensed_step_ = -1;
+
+  // Neighbour structure, flattened (CSR): robot i's neighbours are nbr_[nbr_begin_[i] .. nbr_begin_[i+1]).
+  std::vector<int> nbr_begin_, nbr_;
+  std::vector<double> nbr_distance_;  ///< graph controller: d_ij per entry
+
+  std::vector<LeaderSample> leaders_;  ///< one per group (one without groups)
+  std::vector<int> group_;             ///< robot -> group
+  std::unique_ptr<WorkerPool> pool_;
+  std::vector<Scratch> scratch_;       ///< one per chunk
+  StepTiming* timing_ = nullptr;
+  double leader_s_ = 0.0;       ///< arc length travelled by a paced leader [m]
+  double pacing_factor_ = 1.0;  ///< f(e) of core/leader_pacing.hpp at the current step
+  std::vector<RobotSnapshot> snapshot_;
+  std::vector<Vec2> p_WA_, p_WH_, v_WH_, offset_W_, places_;
+  CellGrid axle_grid_;
+  double grid_cell_ = 1.0;  ///< [m]: the robot-avoidance search radius (>= 1 m)
+  std::vector<std::vector<SensedObstacle>> sensed_;
+  std::vector<PotentialTerms> potential_terms_;
+  std::vector<WheelInput> inputs_;
+};
+
+}  // namespace formsim
