@@ -64,7 +64,7 @@ TEST(PlotScripts, MarkersAndLinks) {
   ASSERT_EQ(starts.size(), 1u);
   ASSERT_EQ(starts[0].size(), 3u);
   EXPECT_DOUBLE_EQ(starts[0][2][0], run.starts[2].x());
-  EXPECT_DOUBLE_EQ(starts[0][2][2], 3.0);  // robot numbers are 1-based
+  EXPECT_DOUBLE_EQ(starts[0][2][2], 2.0);  // robot numbers are 0-based, as in trajectory.csv
   const auto final_ = datBlocks(files.at("final.dat"));
   EXPECT_DOUBLE_EQ(final_[0][0][0], run.handle(0, run.steps - 1).x());
   // Three links, each a segment between two final positions.
@@ -134,8 +134,8 @@ TEST(PlotScripts, LegendAndLabelsDependOnRobotCount) {
   PlotOptions few;
   few.legend_max_robots = 3;
   auto files = filesOf(synthetic(dir, run), few);
-  EXPECT_NE(files.at("offsets.gp").find("title sprintf(\"robot %d\", i+1)"), std::string::npos);
-  EXPECT_NE(files.at("offsets.gp").find("title \"robot (1-based)\""), std::string::npos);
+  EXPECT_NE(files.at("offsets.gp").find("title sprintf(\"robot %d\", i)"), std::string::npos);
+  EXPECT_NE(files.at("offsets.gp").find("title \"robot (as in trajectory.csv)\""), std::string::npos);
   EXPECT_NE(files.at("trajectory.gp").find("with labels"), std::string::npos);
   PlotOptions none;
   none.legend_max_robots = 2;

@@ -340,7 +340,7 @@ Subcommand addBenchCommand(CLI::App& app) {
               std::fprintf(stderr, "formsim: %s\n", e.what());
               return kExitBadInput;
             }
-          }};
+          }, "formsim bench --robots 100,1000 --threads 1,2 --no-render"};
 }
 
 }  // namespace formsim::cli

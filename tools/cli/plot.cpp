@@ -16,7 +16,7 @@ Subcommand addPlotCommand(CLI::App& app) {
   plot->add_option("dir", a->dir, "a run's output directory")->required();
   plot->add_option("--width", a->options.width, "plot width in pixels")->capture_default_str();
   plot->add_option("--height", a->options.height, "plot height in pixels")->capture_default_str();
-  return {plot, [a] { return plotRun(a->dir, a->options); }};
+  return {plot, [a] { return plotRun(a->dir, a->options); }, "formsim plot out/diamond"};
 }
 
 }  // namespace formsim::cli

@@ -18,6 +18,7 @@
 #include "sim/atomic_file.hpp"
 #include "sim/run.hpp"
 #include "scenario/loader.hpp"
+#include "cli/data_dir.hpp"
 #include "cli/subcommands.hpp"
 #include "plot/gnuplot.hpp"
 #include "plot/plots.hpp"
@@ -329,15 +330,25 @@ namespace formsim::cli {
 
 Subcommand addReproduceCommand(CLI::App& app) {
   auto repro = std::make_shared<ReproduceOptions>();
-  repro->scenario_dir = FORMSIM_SCENARIO_DIR;
   CLI::App* cmd = app.add_subcommand("reproduce", "run every thesis scenario, check each claim, write DIR/REPORT.md");
   cmd->add_option("--out", repro->out_dir, "output directory (created if missing)")->required();
-  cmd->add_option("--scenarios", repro->scenario_dir, "folder of the fig*.yaml scenario files")->capture_default_str();
+  cmd->add_option("--scenarios", repro->scenario_dir,
+                  "folder of the fig*.yaml and beyond/ scenario files (default: the installed share/formsim/scenarios "
+                  "beside this program, or the source tree's scenarios/ in the build tree)");
   cmd->add_option("--jobs", repro->jobs, "runs at once (1..64)")->check(CLI::Range(1, 64))->capture_default_str();
   cmd->add_flag("--quiet", repro->quiet, "no progress on stderr");
   cmd->add_option("--corner-starts", repro->corner_starts, "random starts of the Fig. 5.5 corner, with and without rotation (1..10000)")
       ->check(CLI::Range(1, 10000))->capture_default_str();
   return {cmd, [repro] {
+            if (repro->scenario_dir.empty()) {
+              std::string looked_in;
+              repro->scenario_dir = findScenarioDir(looked_in);
+              if (repro->scenario_dir.empty()) {
+                std::fprintf(stderr, "formsim: reproduce: cannot find the thesis scenarios (looked in %s); give --scenarios DIR\n",
+                             looked_in.c_str());
+                return static_cast<int>(kExitBadInput);
+              }
+            }
             // Each thesis run's plots beside its outputs, when gnuplot is there (else the report says so).
             if (!findGnuplot(PlotOptions{}.gnuplot).empty()) {
               repro->plot = [](const std::string& run_dir) {
@@ -356,7 +367,8 @@ Subcommand addReproduceCommand(CLI::App& app) {
               std::fprintf(stderr, "formsim: %s\n", e.what());
               return static_cast<int>(kExitBadInput);
             }
-          }};
+          },
+          "formsim reproduce --out out/reproduce --jobs 2"};
 }
 
 }  // namespace formsim::cli

@@ -87,7 +87,7 @@ Subcommand addRunCommand(CLI::App& app) {
   run->add_flag("--plots", a->plots, "make DIR/plots/*.png at the end (gnuplot), as formsim plot DIR");
   run->add_option("--threads", a->threads, "threads for sensing, control and metrics (1..64; outputs do not depend on it)")
       ->check(CLI::Range(1, 64));
-  return {run, [a] { return runCommand(*a); }};
+  return {run, [a] { return runCommand(*a); }, "formsim run scenarios/fig5_1_diamond.yaml --out out/diamond --plots"};
 }
 
 }  // namespace formsim::cli

@@ -17,6 +17,9 @@ namespace formsim::cli {
 struct Subcommand {
   CLI::App* app = nullptr;        ///< the parsed subcommand (true when it was given)
   std::function<int()> run;       ///< runs it; returns the exit code
+  /// One command line that shows what it does, printed at the end of its --help (with the
+  /// exit codes) and in `formsim --help`; paths relative to the source tree or share/formsim.
+  std::string example;
 };
 
 Subcommand addRunCommand(CLI::App& app);

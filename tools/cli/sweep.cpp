@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/atomic_file.hpp"
+#include "sim/csv_writer.hpp"
 #include "cli/subcommands.hpp"
 #include "scenario/error.hpp"
 #include "sim/run.hpp"
@@ -38,11 +39,8 @@ std::string readText(const fs::path& p) {
   return s.str();
 }
 
-std::string num(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", x);
-  return buf;
-}
+// The summaries' numbers in the format of every CSV of formsim (sim/csv_writer.hpp).
+std::string num(double x) { return csvNumber(x); }
 
 // A CSV field: quoted when it holds a comma, quote or newline.
 std::string csvField(const std::string& s) {
@@ -418,7 +416,8 @@ Subcommand addSweepCommand(CLI::App& app) {
   CLI::App* sweep = app.add_subcommand("sweep", "run a scenario over seeds and parameter values; write DIR/summary.csv");
   sweep->add_option("scenario", o.scenario, "scenario file (not with --collect)");
   sweep->add_option("--seeds", o.seeds, "seeds 1..N for every combination")->check(CLI::Range(1, 1000000))->capture_default_str();
-  sweep->add_option("--vary", a->vary, "KEY=A:B:STEPS (STEPS numbers from A to B) or KEY=V1,V2,...; repeatable")->type_name("KEY=VALUES");
+  sweep->add_option("--vary", a->vary, "KEY=A:B:STEPS (STEPS numbers from A to B) or KEY=V1,V2,... (the items of a YAML list: any YAML value, "
+                  "e.g. false,true or [1, 2],[3, 4]); repeatable")->type_name("KEY=VALUES");
   sweep->add_option("--jobs", o.jobs, "worker processes at once (1..256)")->check(CLI::Range(1, 256))->capture_default_str();
   sweep->add_option("--out", o.out_dir, "output directory: DIR/runs/*, DIR/summary.csv");
   sweep->add_option("--emit-jobs", o.emit_jobs, "write one formsim run command line per run to FILE; run nothing");
@@ -455,7 +454,9 @@ Subcommand addSweepCommand(CLI::App& app) {
               }
             };
             return runSweep(opts);
-          }};
+          },
+          "formsim sweep scenarios/beyond/corner_random.yaml --seeds 10 --vary controller.rotate_obstacle_force=false,true "
+          "--jobs 2 --out out/corner"};
 }
 
 }  // namespace formsim::cli

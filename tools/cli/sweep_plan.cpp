@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <set>
 
+#include <yaml-cpp/yaml.h>
+
 namespace formsim {
 
 namespace {
@@ -30,6 +32,36 @@ std::string numberText(double x) {
   return buf;
 }
 
+// A YAML value in flow style, as --set parses it: plain scalars as written, quoted ones
+// double-quoted (so "1" stays a string), lists as [a, b], maps as {k: v}.
+std::string flowText(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Sequence: {
+      std::string s = "[";
+      for (std::size_t i = 0; i < node.size(); ++i) s += (i ? ", " : "") + flowText(node[i]);
+      return s + "]";
+    }
+    case YAML::NodeType::Map: {
+      std::string s = "{";
+      bool first = true;
+      for (const auto& kv : node) {
+        s += (first ? "" : ", ") + flowText(kv.first) + ": " + flowText(kv.second);
+        first = false;
+      }
+      return s + "}";
+    }
+    case YAML::NodeType::Scalar:
+      if (node.Tag() == "!") {  // quoted in the text
+        YAML::Emitter out;
+        out << YAML::DoubleQuoted << node.Scalar();
+        return out.c_str();
+      }
+      return node.Scalar();
+    default:
+      return "null";
+  }
+}
+
 // Folder names: keep the value readable but only of characters safe in any file system.
 std::string folderPart(const std::string& s) {
   std::string out;
@@ -40,7 +72,7 @@ std::string folderPart(const std::string& s) {
 }  // namespace
 
 SweepAxis parseVary(const std::string& text) {
-  const std::string usage = "--vary '" + text + "': expected KEY=A:B:STEPS (numbers A, B; STEPS an integer 1..10000) or KEY=V1,V2,...";
+  const std::string usage = "--vary '" + text + "': expected KEY=A:B:STEPS (numbers A, B; STEPS an integer 1..10000) or KEY=V1,V2,... (the items of a YAML list, e.g. false,true or [1, 2],[3, 4])";
   const auto eq = text.find('=');
   if (eq == std::string::npos) throw SweepSyntaxError(usage + " (no '=')");
   SweepAxis axis;
@@ -49,7 +81,8 @@ SweepAxis parseVary(const std::string& text) {
   if (!validKey(axis.key))
     throw SweepSyntaxError(usage + " (the key must be a dotted path of letters, digits and _, e.g. controller.k_ob)");
   if (rhs.empty()) throw SweepSyntaxError(usage + " (no values)");
-  if (rhs.find(':') != std::string::npos) {
+  // A range has no YAML flow indicators or quotes (a map {a: 1} or "x:y" is a list value).
+  if (rhs.find(':') != std::string::npos && rhs.find_first_of("[]{}\"',") == std::string::npos) {
     const auto c1 = rhs.find(':'), c2 = rhs.find(':', c1 + 1);
     if (c2 == std::string::npos || rhs.find(':', c2 + 1) != std::string::npos)
       throw SweepSyntaxError(usage + " (a range has exactly three parts A:B:STEPS)");
@@ -65,14 +98,19 @@ SweepAxis parseVary(const std::string& text) {
       axis.values.push_back(numberText(steps == 1 ? a : a + (b - a) * k / (steps - 1)));
     return axis;
   }
-  std::size_t from = 0;
-  while (true) {
-    const auto comma = rhs.find(',', from);
-    const std::string v = rhs.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
-    if (v.empty()) throw SweepSyntaxError(usage + " (an empty value in the list)");
-    axis.values.push_back(v);
-    if (comma == std::string::npos) break;
-    from = comma + 1;
+  // A list: the text between the brackets of a YAML flow sequence, so that any YAML value is a
+  // value, lists and maps included: `false,true` is two values, `[1, 2],[3, 4]` two lists,
+  // `[1, 2]` one list, `"a,b",c` two strings.
+  YAML::Node list;
+  try {
+    list = YAML::Load("[" + rhs + "]");
+  } catch (const YAML::Exception& e) {
+    throw SweepSyntaxError(usage + " (the values are not a YAML list: " + e.msg + ")");
+  }
+  if (!list.IsSequence() || list.size() == 0) throw SweepSyntaxError(usage + " (no values)");
+  for (const YAML::Node& v : list) {
+    if (v.IsNull() && v.Tag() != "!" && v.Scalar().empty()) throw SweepSyntaxError(usage + " (an empty value in the list)");
+    axis.values.push_back(flowText(v));
   }
   return axis;
 }

@@ -20,7 +20,7 @@ struct SweepAxis {
   std::vector<std::string> values;
 };
 
-/// A --vary argument that is not KEY=A:B:STEPS or KEY=V1,V2,...; the message says why.
+/// A --vary argument that is not KEY=A:B:STEPS or KEY=V1,V2,... (a YAML list); the message says why.
 struct SweepSyntaxError : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
@@ -28,7 +28,9 @@ struct SweepSyntaxError : std::invalid_argument {
 /// Parses one --vary argument:
 ///   KEY=A:B:STEPS   STEPS (integer 1..10000) numbers evenly from A to B inclusive (A, B finite;
 ///                   STEPS = 1 gives A alone); printed with up to 12 significant digits
-///   KEY=V1,V2,...   the listed YAML values as written (e.g. false,true), none empty
+///   KEY=V1,V2,...   the values of a YAML flow sequence without its brackets: any YAML value,
+///                   lists and maps included (false,true; [1, 2],[3, 4]; "a,b",c), none empty;
+///                   each kept as flow-style YAML text for --set KEY=VALUE
 /// KEY: letters, digits, '_' and dots, no empty part. Throws SweepSyntaxError.
 SweepAxis parseVary(const std::string& text);
 

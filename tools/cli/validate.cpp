@@ -1,23 +1,96 @@
-// `formsim validate SCENARIO`: load and check a scenario file, print what it is (exit 0) or
-// what is wrong (exit 2, from app.cpp).
+// `formsim validate SCENARIO...`: load and check scenario files, print what each is or what is
+// wrong with it. Every file is checked (a bad one does not hide the next); `-` reads the
+// scenario from standard input. Exit 0 when all are valid, 2 when any is not.
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "cli/subcommands.hpp"
+#include "scenario/loader.hpp"
+#include "sim/run.hpp"
 
 namespace formsim::cli {
 
+namespace {
+
+/// Standard input is read up to this many bytes; a scenario is a few kB.
+constexpr std::size_t kStdinLimit = 16u << 20;  // 16 MiB
+
+struct ValidateArgs {
+  std::vector<std::string> paths;
+  std::vector<std::string> overrides;
+  std::optional<long long> seed;
+};
+
+/// Reads all of standard input into `text`; false (with `error` set) when it is larger than
+/// kStdinLimit or cannot be read.
+bool readStdin(std::string& text, std::string& error) {
+  char buf[65536];
+  for (;;) {
+    const std::size_t n = std::fread(buf, 1, sizeof buf, stdin);
+    if (text.size() + n > kStdinLimit) {
+      error = "standard input: larger than 16 MiB; not a scenario file";
+      return false;
+    }
+    text.append(buf, n);
+    if (n < sizeof buf) break;
+  }
+  if (std::ferror(stdin)) {
+    error = "standard input: cannot be read";
+    return false;
+  }
+  return true;
+}
+
+int validate(const ValidateArgs& a) {
+  LoadOptions options;
+  options.overrides = a.overrides;
+  if (a.seed) options.seed = static_cast<std::uint64_t>(*a.seed);
+  bool all_valid = true, stdin_used = false;
+  for (const std::string& path : a.paths) {
+    try {
+      ScenarioSpec spec;
+      if (path == "-") {
+        if (stdin_used) {
+          std::fprintf(stderr, "formsim: validate: '-' (standard input) can be given once\n");
+          all_valid = false;
+          continue;
+        }
+        stdin_used = true;
+        std::string text, error;
+        if (!readStdin(text, error)) {
+          std::fprintf(stderr, "formsim: %s\n", error.c_str());
+          all_valid = false;
+          continue;
+        }
+        spec = loadScenarioString(text, "<stdin>", options);
+      } else {
+        spec = loadScenarioFile(path, options);
+      }
+      printWarnings(spec);
+      std::printf("%s: valid (%d robots, %s controller, %.6g s)\n", spec.source.c_str(), spec.count,
+                  spec.controller.type == ControllerType::Potential ? "potential" : "graph", spec.sim.duration);
+    } catch (const ScenarioError& e) {
+      std::fprintf(stderr, "formsim: %s\n", e.what());
+      all_valid = false;
+    }
+  }
+  std::fflush(stdout);
+  return all_valid ? kExitOk : kExitBadInput;
+}
+
+}  // namespace
+
 Subcommand addValidateCommand(CLI::App& app) {
-  auto a = std::make_shared<ScenarioArgs>();
-  CLI::App* validate = app.add_subcommand("validate", "check a scenario file; print what is wrong");
-  addScenarioArgs(*validate, *a);
-  return {validate, [a] {
-            const ScenarioSpec spec = load(*a);
-            printWarnings(spec);
-            std::printf("%s: valid (%d robots, %s controller, %.6g s)\n", spec.source.c_str(), spec.count,
-                        spec.controller.type == ControllerType::Potential ? "potential" : "graph", spec.sim.duration);
-            return 0;
-          }};
+  auto a = std::make_shared<ValidateArgs>();
+  CLI::App* validate_cmd = app.add_subcommand("validate", "check scenario files; print what each is, or what is wrong");
+  validate_cmd->add_option("scenarios", a->paths, "scenario files (YAML, see docs/scenario-format.md); - reads standard input")
+      ->required();
+  validate_cmd->add_option("--set", a->overrides, "override a scenario key in every file: KEY=VALUE (dotted path, YAML value); repeatable")
+      ->type_name("KEY=VALUE");
+  validate_cmd->add_option("--seed", a->seed, "replace the scenarios' seed (integer >= 0)")->check(CLI::NonNegativeNumber);
+  return {validate_cmd, [a] { return validate(*a); }, "formsim validate my_scenario.yaml scenarios/fig5_6_passage.yaml"};
 }
 
 }  // namespace formsim::cli

@@ -13,7 +13,7 @@ namespace formsim {
 
 namespace {
 
-// Robot colours: robot k (1-based) uses gnuplot line type ((k − 1) mod 12) + 1. Twelve
+// Robot colours: robot i (0-based, as in trajectory.csv) uses gnuplot line type (i mod 12) + 1. Twelve
 // colours that stay apart on white (after S. Trubetskoy's list of distinct colours), with no
 // dark blue among them: blue is the leader's, as in the thesis's figures.
 constexpr const char* kRobotColors[] = {"#e6194b", "#3cb44b", "#f58231", "#911eb4", "#42d4f4", "#f032e6",
@@ -91,7 +91,7 @@ std::string header(const std::string& what, const std::string& stem, const RunDa
     << "set terminal pngcairo size " << o.width << "," << o.height << " enhanced font \"sans,11\"\n"
     << "set output outfile\n"
     << "set encoding utf8\n"
-    << "# Robot k (1-based) is drawn with line type ((k-1) % " << kColorCount << ") + 1.\n";
+    << "# Robot i (0-based: row robot = i of trajectory.csv) is drawn with line type (i % " << kColorCount << ") + 1.\n";
   for (int k = 0; k < kColorCount; ++k) s << "set linetype " << k + 1 << " lc rgb \"" << kRobotColors[k] << "\" lw 1.5\n";
   s << "set linetype cycle " << kColorCount << "\n";
   return s.str();
@@ -111,10 +111,10 @@ std::string robotBlocks(const RunData& data, bool offsets) {
   const int n = data.info.count;
   s += offsets ? "# Offset of each robot's handle point to the virtual leader, per recorded time step (decimated).\n"
                : "# Path of each robot's handle point, per recorded time step (decimated).\n";
-  s += "# One block per robot (gnuplot index i = robot i+1, row robot = i of trajectory.csv), blocks separated by two blank lines.\n";
+  s += "# One block per robot (gnuplot index i = robot i = row robot i of trajectory.csv), blocks separated by two blank lines.\n";
   for (int i = 0; i < n; ++i) {
     if (i > 0) s += "\n\n";
-    s += "# robot " + std::to_string(i + 1) + "\n";
+    s += "# robot " + std::to_string(i) + "\n";
     s += offsets ? "# t [s]  hx-x_VL [m]  hy-y_VL [m]\n" : "# t [s]  hx [m]  hy [m]\n";
     for (const TrajectorySample& ts : data.trajectory) {
       Vec2 p = ts.p_WH[static_cast<std::size_t>(i)];
@@ -126,9 +126,9 @@ std::string robotBlocks(const RunData& data, bool offsets) {
 }
 
 std::string robotPoints(const TrajectorySample& ts, const char* what) {
-  std::string s = std::string("# ") + what + "\n# x [m]  y [m]  robot (1-based)\n";
+  std::string s = std::string("# ") + what + "\n# x [m]  y [m]  robot (0-based, as in trajectory.csv)\n";
   for (std::size_t i = 0; i < ts.p_WH.size(); ++i) {
-    s += num(ts.p_WH[i].x()) + " " + num(ts.p_WH[i].y()) + " " + std::to_string(i + 1) + "\n";
+    s += num(ts.p_WH[i].x()) + " " + num(ts.p_WH[i].y()) + " " + std::to_string(i) + "\n";
   }
   return s;
 }
@@ -142,7 +142,7 @@ std::string linksDat(const RunData& data) {
   for (const auto& [a, b] : data.info.links) {
     const Vec2& pa = last.p_WH[static_cast<std::size_t>(a)];
     const Vec2& pb = last.p_WH[static_cast<std::size_t>(b)];
-    s += "# robots " + std::to_string(a + 1) + " - " + std::to_string(b + 1) + "\n";
+    s += "# robots " + std::to_string(a) + " - " + std::to_string(b) + "\n";
     s += num(pa.x()) + " " + num(pa.y()) + "\n" + num(pb.x()) + " " + num(pb.y()) + "\n\n";
   }
   return s;
@@ -238,7 +238,7 @@ std::string trajectoryGp(const RunData& data, const PlotOptions& o) {
 
   Text s;
   s << header("paths of the robots' handle points", "trajectory", data, o);
-  s << "# Data: paths.dat (block i = robot i+1: t, hx, hy), starts.dat, final.dat, links.dat, leader_path.dat,\n"
+  s << "# Data: paths.dat (block i = robot i: t, hx, hy), starts.dat, final.dat, links.dat, leader_path.dat,\n"
     << "# leader_final.dat, obstacles.dat, walls.dat (see the comments at the top of each).\n";
   std::string title = info.name + ": paths of the robots' handle points";
   if (!statusNote(info).empty()) title += " (" + statusNote(info) + ")";
@@ -261,7 +261,7 @@ std::string trajectoryGp(const RunData& data, const PlotOptions& o) {
       "t = " + human(data.trajectory.front().t) + " .. " + human(data.trajectory.back().t) + " s",
       std::to_string(data.trajectory.size()) + " of " + std::to_string(data.trajectory_steps) + " recorded steps plotted"};
   if (!statusNote(info).empty()) lines.push_back(statusNote(info));
-  if (n <= o.legend_max_robots) lines.push_back("numbers: robots (1-based)");
+  if (n <= o.legend_max_robots) lines.push_back("numbers: robot indices (as in trajectory.csv)");
   s << "set label 100 ";
   for (std::size_t k = 0; k < lines.size(); ++k) s << (k > 0 ? ".\"\\n\"." : "") << quoted(lines[k]);
   s << " at screen " << kTrajRight + 0.015 << ", screen 0.40 left noenhanced font \",10\"\n";
@@ -285,9 +285,9 @@ std::string trajectoryGp(const RunData& data, const PlotOptions& o) {
     items.push_back(std::string("'links.dat' with lines lw 1.2 lc rgb \"#303030\" title \"") +
                     (info.controller == "potential" ? "neighbour links" : "graph edges") + "\"");
   }
-  items.push_back("'starts.dat' using 1:2:3 with points pt 6 ps 1.6 lw 1.5 lc variable notitle");
+  items.push_back("'starts.dat' using 1:2:($3+1) with points pt 6 ps 1.6 lw 1.5 lc variable notitle");
   items.push_back("keyentry with points pt 6 ps 1.6 lw 1.5 lc rgb \"black\" title \"start\"");
-  items.push_back("'final.dat' using 1:2:3 with points pt 7 ps 1.6 lc variable notitle");
+  items.push_back("'final.dat' using 1:2:($3+1) with points pt 7 ps 1.6 lc variable notitle");
   items.push_back("keyentry with points pt 7 ps 1.6 lc rgb \"black\" title \"final formation\"");
   if (n <= o.legend_max_robots) {
     items.push_back("'final.dat' using 1:2:(sprintf(\"%d\", int($3))) with labels offset char 1.1,0.9 font \",10\" notitle");
@@ -348,8 +348,8 @@ std::string offsetsGp(const RunData& data, const PlotOptions& o) {
   const bool legend = n <= o.legend_max_robots;
   Text s;
   s << header("offsets of the handle points to the virtual leader", "offsets", data, o);
-  s << "# Data: offsets.dat (block i = robot i+1: t [s], hx - x_VL [m], hy - y_VL [m]), as in the thesis's\n"
-    << "# Figs. 5.2 and 5.3. Robots are numbered from 1: robot k is row robot = k-1 of trajectory.csv.\n";
+  s << "# Data: offsets.dat (block i = robot i: t [s], hx - x_VL [m], hy - y_VL [m]), as in the thesis's\n"
+    << "# Figs. 5.2 and 5.3. Robots are numbered from 0, as in trajectory.csv: robot i is row robot = i.\n";
   std::string title = info.name + ": distance of each robot's handle point to the virtual leader";
   if (!statusNote(info).empty()) title += " (" + statusNote(info) + ")";
   s << multiplotStart(title, data.trajectory.front().t, data.trajectory.back().t)
@@ -357,7 +357,7 @@ std::string offsetsGp(const RunData& data, const PlotOptions& o) {
   // The key, or the note saying why there is none, in the column right of the graphs.
   const double right = 0.84;
   if (legend) {
-    s << keyRightOf(stacked(0, 2, right), " title \"robot (1-based)\"");
+    s << keyRightOf(stacked(0, 2, right), " title \"robot (as in trajectory.csv)\"");
   } else {
     s << "unset key\n"
       << "set label 101 \"" << n << " robots:\\nlegend left out\\n(more than " << o.legend_max_robots
@@ -372,7 +372,7 @@ std::string offsetsGp(const RunData& data, const PlotOptions& o) {
       << "set ylabel \"" << panels[p][1] << "\"\n";
     if (p == 1) s << "unset label 100\nunset label 101\n" << (legend ? "unset key\n" : "") << "set xlabel \"t [s]\"\n";
     s << "plot for [i=0:" << n - 1 << "] 'offsets.dat' index i using 1:" << panels[p][2]
-      << " with lines lt (i+1) title sprintf(\"robot %d\", i+1)\n";
+      << " with lines lt (i+1) title sprintf(\"robot %d\", i)\n";
   }
   s << "unset multiplot\nunset output\n";
   return s.str();

@@ -11,6 +11,13 @@ constexpr std::size_t kBufferSize = 1 << 20;
 constexpr std::size_t kMaxField = 64;
 }  // namespace
 
+std::string csvNumber(double value) {
+  char buf[kMaxField];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, value);
+  if (ec != std::errc()) return {};  // unreachable: 64 characters hold any double
+  return std::string(buf, end);
+}
+
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header)
     : path_(path), buffer_(kBufferSize) {
   file_ = std::fopen(path.c_str(), "wb");

@@ -10,6 +10,10 @@
 
 namespace formsim {
 
+/// A number as every CSV file of formsim writes it (CsvWriter::field, the sweep's summaries):
+/// the shortest text that reads back to the same double (std::to_chars), no locale.
+std::string csvNumber(double value);
+
 class CsvWriter {
  public:
   /// Opens `path` for writing (truncates). Throws std::runtime_error naming the path.

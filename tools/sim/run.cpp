@@ -25,6 +25,7 @@ namespace {
 
 std::atomic<int> g_signal{0};
 extern "C" void onSignal(int sig) { g_signal.store(sig); }
+std::atomic<int> g_interrupted_by{0};  // interruptingSignal()
 
 /// A speed no robot of this simulator reaches unless the physics has blown up [m/s].
 constexpr double kRunawaySpeed = 1000.0;
@@ -101,6 +102,8 @@ const nlohmann::json* lookup(const nlohmann::json& doc, const std::string& dotte
 }
 
 }  // namespace
+
+int interruptingSignal() { return g_interrupted_by.load(); }
 
 bool checkExpectations(const ScenarioSpec& spec, const std::string& metrics_json, std::string& report) {
   const nlohmann::json doc = nlohmann::json::parse(metrics_json);
@@ -185,6 +188,7 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
       if (sim.finished()) break;
       if (int sig = g_signal.load()) {
         status = "interrupted";
+        g_interrupted_by.store(sig);
         message = std::string("interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM") + " at t = " +
                   std::to_string(t) + " s";
         code = kExitRunFailed;

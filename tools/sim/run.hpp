@@ -25,6 +25,11 @@ struct RunOptions {
 /// or a missing ffmpeg (before anything runs).
 int runScenario(const ScenarioSpec& spec, const RunOptions& options);
 
+/// The signal (SIGINT or SIGTERM) that stopped the last run of this process that ended
+/// "interrupted"; 0 if none did. runScenario handles the signal to write its outputs and
+/// metrics.json; the caller then ends the process by it (tools/cli/app.cpp re-raises it).
+int interruptingSignal();
+
 /// Evaluates the scenario's `expect:` checks on a metrics document; prints one line per
 /// check to `out`; returns true when all hold.
 bool checkExpectations(const ScenarioSpec& spec, const std::string& metrics_json, std::string& report);

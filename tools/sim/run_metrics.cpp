@@ -171,6 +171,9 @@ json vec(const Vec2& v) { return json::array({v.x(), v.y()}); }
 json RunMetrics::toJson(const Simulation& sim, double wall_seconds, const std::string& status,
                         const std::string& message) const {
   json j;
+  // The document's format and its version: a reader checks it before trusting any key
+  // (docs/outputs.md lists every key of formsim-metrics-1).
+  j["format"] = "formsim-metrics-1";
   j["scenario"] = spec_.name;
   j["seed"] = spec_.seed;
   j["status"] = status;
