@@ -28,6 +28,9 @@ foreach(module IN LISTS FORMSIM_MODULES)
   add_subdirectory(${module})
 endforeach()
 include(cmake/formsim_install.cmake)
+if(TARGET formsim)
+  include(cmake/formsim_package.cmake)  # share/formsim, man page, completion, cpack -G DEB
+endif()
 
 if(FORMSIM_BUILD_TESTS)
   enable_testing()

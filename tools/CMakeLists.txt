@@ -35,7 +35,7 @@ install(TARGETS formsim_scenario formsim_sim formsim_plot formsim_cli EXPORT for
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION include/formsim)
-install(TARGETS formsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS formsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 # The public headers. yaml.hpp, sections.hpp and overrides.hpp are the loader's internals
 # (they include yaml-cpp) and stay private; of cli/ only app.hpp (runCli) is public.
 file(GLOB formsim_scenario_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenario/*.hpp)
