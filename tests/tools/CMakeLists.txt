@@ -10,6 +10,12 @@ gtest_discover_tests(test_scenario_loader)
 add_executable(test_runner test_runner.cpp)
 target_link_libraries(test_runner PRIVATE formsim_sim formsim_scenario GTest::gtest_main formsim_warnings)
 gtest_discover_tests(test_runner)
+# metrics.json's keys and docs/outputs.md name the same set (owner: package, issue 17).
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(test_metrics_keys test_metrics_keys.cpp)
+target_link_libraries(test_metrics_keys PRIVATE formsim_sim formsim_scenario nlohmann_json::nlohmann_json GTest::gtest_main formsim_warnings)
+target_compile_definitions(test_metrics_keys PRIVATE FORMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_metrics_keys)
 add_executable(test_csv_writer test_csv_writer.cpp)
 target_link_libraries(test_csv_writer PRIVATE formsim_sim GTest::gtest_main formsim_warnings)
 gtest_discover_tests(test_csv_writer)
@@ -22,6 +28,9 @@ target_compile_definitions(test_cli PRIVATE FORMSIM_BIN="$<TARGET_FILE:formsim>"
                                             FORMSIM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests")
 add_dependencies(test_cli formsim)
 gtest_discover_tests(test_cli)
+# help, unknown commands, message prefixes, exit codes in --help, validate of several files and
+# stdin, SIGTERM re-raised (owner: package, issue 17).
+add_test(NAME tools.cli_conventions COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_conventions.sh $<TARGET_FILE:formsim> ${PROJECT_SOURCE_DIR}/tests)
 # ---- end of command-line tests -----------------------------------------------------------
 
 # ---- the thesis's claims (owner: reproduce) ----------------------------------------------

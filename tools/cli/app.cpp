@@ -125,7 +125,9 @@ int runCli(int argc, char** argv) {
   const std::vector<std::string>& names = application->names;
 
   if (argc < 2) {
-    std::fprintf(stderr, "%s", app.help().c_str());
+    std::string all;
+    for (const std::string& k : names) all += (all.empty() ? "" : ", ") + k;
+    std::fprintf(stderr, "formsim: no command given; the commands are %s ('formsim help' for more)\n", all.c_str());
     return kExitBadInput;
   }
   // The first argument is a command unless it is an option (--version, --help).

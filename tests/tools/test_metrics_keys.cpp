@@ -1,0 +1,116 @@
+// metrics.json and docs/outputs.md name the same keys (issue 17): runs that between them write
+// every key (potential and graph controllers, contacts of both kinds, loader warnings, a failed
+// run's message), and the keys of docs/outputs.md's metrics.json table. Objects are followed
+// to every depth ("a.b"; an object stands for its keys), lists of objects as "a[].b".
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "scenario/loader.hpp"
+#include "sim/run.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace formsim {
+namespace {
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void collectKeys(const json& j, const std::string& prefix, std::set<std::string>& keys) {
+  if (j.is_object()) {
+    for (const auto& [k, v] : j.items()) {
+      const std::string key = prefix.empty() ? k : prefix + "." + k;
+      if (!v.is_object()) keys.insert(key);  // an object is documented through its keys
+      collectKeys(v, key, keys);
+    }
+  } else if (j.is_array()) {
+    for (const json& e : j)
+      if (e.is_object()) collectKeys(e, prefix + "[]", keys);
+  }
+}
+
+/// Runs the scenario into a fresh folder; returns its metrics.json.
+json runMetrics(const std::string& name, const ScenarioSpec& spec, int expected_code) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("formsim_metrics_keys_" + name);
+  fs::remove_all(dir);
+  RunOptions o;
+  o.out_dir = dir.string();
+  o.quiet = true;
+  EXPECT_EQ(runScenario(spec, o), expected_code) << name;
+  return json::parse(readText(dir / "metrics.json"));
+}
+
+/// The keys in the first column of the table under "## metrics.json".
+std::set<std::string> documentedKeys() {
+  const std::string doc = readText(fs::path(FORMSIM_SOURCE_DIR) / "docs" / "outputs.md");
+  const auto start = doc.find("\n## metrics.json\n");
+  EXPECT_NE(start, std::string::npos) << "docs/outputs.md has no '## metrics.json' section";
+  const auto end = doc.find("\n## ", start + 1);
+  std::istringstream section(doc.substr(start, end - start));
+  std::set<std::string> keys;
+  static const std::regex kKey("`([a-z_\\[\\].]+)`");
+  for (std::string line; std::getline(section, line);) {
+    if (line.rfind("| `", 0) != 0) continue;
+    const std::string cell = line.substr(1, line.find(" |", 1) - 1);
+    for (std::sregex_iterator it(cell.begin(), cell.end(), kKey), e; it != e; ++it) keys.insert((*it)[1].str());
+  }
+  return keys;
+}
+
+// A leader that runs away faster than any robot can follow: the run fails (metrics.json has a
+// message). See tests/hardening for why it diverges.
+const char* kRunaway = R"(
+name: runaway
+sim: {dt: 0.001, duration: 1}
+robots:
+  count: 2
+  start: [[-1, 0, 0], [-1, 3, 0]]
+formation: {shape: line, spacing: 3.0}
+controller: {type: potential, k_vl: 1e308, k_iv: 0, k_f: 0}
+robot: {max_force: 1e12, max_torque: 1e12}
+leader: {path: [[0, 0], [1e5, 0]], speed: 1e5, start_time: 0.5}
+)";
+
+TEST(MetricsKeys, EveryKeyIsDocumentedAndEveryDocumentedKeyIsWritten) {
+  const std::string scenarios = std::string(FORMSIM_SOURCE_DIR) + "/scenarios/";
+  const std::string tests = std::string(FORMSIM_SOURCE_DIR) + "/tests/";
+  std::set<std::string> written;
+  // Potential controller, robot-obstacle contacts (the rear robot hits the wall).
+  collectKeys(runMetrics("corner", loadScenarioFile(scenarios + "fig5_5a_corner_no_rotation.yaml"), kExitOk), "", written);
+  // Robot-robot contacts while the diamond forms from random starts (REPORT.md of reproduce).
+  LoadOptions corner;
+  corner.overrides = {"controller.rotate_obstacle_force=false", "sim.duration=60"};
+  corner.seed = 1;
+  collectKeys(runMetrics("corner_random", loadScenarioFile(scenarios + "beyond/corner_random.yaml", corner), kExitOk), "",
+              written);
+  // Graph controller, with the loader's warning of a non-rigid graph.
+  const ScenarioSpec graph = loadScenarioFile(tests + "scenarios_good/graph_v.yaml");
+  ASSERT_FALSE(graph.warnings.empty());
+  collectKeys(runMetrics("graph", graph, kExitOk), "", written);
+  // A failed run's message.
+  collectKeys(runMetrics("failed", loadScenarioString(kRunaway, "runaway.yaml"), kExitRunFailed), "", written);
+
+  for (const char* k : {"collisions.events[].robots", "collisions.events[].robot_obstacle", "message", "warnings",
+                        "placement.centroid", "max_robot_error.value"})
+    ASSERT_TRUE(written.count(k)) << "the runs of this test no longer write " << k << ": choose runs that do";
+
+  const std::set<std::string> documented = documentedKeys();
+  for (const std::string& k : written) EXPECT_TRUE(documented.count(k)) << "metrics.json key '" << k << "' is not in docs/outputs.md";
+  for (const std::string& k : documented) EXPECT_TRUE(written.count(k)) << "docs/outputs.md lists '" << k << "', which no run wrote";
+}
+
+}  // namespace
+}  // namespace formsim
