@@ -100,3 +100,11 @@ if(FORMSIM_BUILD_TESTS AND TARGET formsim)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/package/check_citation.cmake)
   set_tests_properties(package.citation_version PROPERTIES LABELS package)
 endif()
+
+# ---- test: every command of docs/tutorial.md ---------------------------------------------
+if(FORMSIM_BUILD_TESTS AND TARGET formsim)
+  add_test(NAME docs.tutorial
+    COMMAND ${FORMSIM_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/tests/package/tutorial_test.sh
+            $<TARGET_FILE:formsim> ${CMAKE_CURRENT_SOURCE_DIR}/docs/tutorial.md)
+  set_tests_properties(docs.tutorial PROPERTIES LABELS docs TIMEOUT 300)
+endif()

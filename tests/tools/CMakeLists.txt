@@ -22,6 +22,10 @@ gtest_discover_tests(test_csv_writer)
 # ---- end of run loop tests ---------------------------------------------------------------
 
 # ---- command-line tests (owner: runner) ---------------------------------------------------
+# --vary's YAML value lists (owner: package, issue 17).
+add_executable(test_sweep_plan test_sweep_plan.cpp)
+target_link_libraries(test_sweep_plan PRIVATE formsim_cli GTest::gtest_main formsim_warnings)
+gtest_discover_tests(test_sweep_plan)
 add_executable(test_cli test_cli.cpp)
 target_link_libraries(test_cli PRIVATE GTest::gtest_main formsim_warnings)
 target_compile_definitions(test_cli PRIVATE FORMSIM_BIN="$<TARGET_FILE:formsim>"

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# docs.tutorial: every ```sh block of docs/tutorial.md, in order, in one bash with `set -e`,
+# in a fresh folder outside the source tree, with the built formsim first on PATH.
+#   tutorial_test.sh FORMSIM TUTORIAL_MD
+# A command that fails fails the test; so does a tutorial with no blocks, and the files the
+# tutorial says it makes are checked at the end.
+set -euo pipefail
+formsim=$1 tutorial=$2
+work=$(mktemp -d "${TMPDIR:-/tmp}/formsim-tutorial.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+mkdir "$work/bin"
+ln -s "$formsim" "$work/bin/formsim"
+# The blocks: lines between "```sh" and the next "```".
+awk '/^```sh$/ {inside = 1; n++; print "# ---- block " n; next} /^```/ {inside = 0; next} inside' "$tutorial" > "$work/tutorial.sh"
+blocks=$(grep -c '^# ---- block ' "$work/tutorial.sh" || true)
+[[ $blocks -ge 10 ]] || { echo "docs.tutorial: only $blocks sh blocks found in $tutorial" >&2; exit 1; }
+cd "$work"
+mkdir run && cd run
+PATH="$work/bin:$PATH" bash -euo pipefail -x "$work/tutorial.sh" > "$work/out.log" 2>&1 ||
+  { tail -40 "$work/out.log" >&2; echo "docs.tutorial: a command of the tutorial failed (above)" >&2; exit 1; }
+for f in my_corner.yaml out/corner/metrics.json out/corner/plots/trajectory.png out/no_rotation/plots/series.png \
+         out/sweep/summary.csv out/sweep/summary_by_value.csv out/sweep/summary.png; do
+  [[ -s $f ]] || { echo "docs.tutorial: the tutorial did not make $f" >&2; exit 1; }
+done
+[[ $(tail -n +2 out/sweep/summary.csv | wc -l) -eq 4 ]] || { echo "docs.tutorial: the sweep has not 4 runs" >&2; exit 1; }
+grep -q '"status": "complete"' out/corner/metrics.json
+# What the tutorial says of the runs: the corner with rotation touches nothing; without, the wall.
+grep -q '"robot_obstacle": 0,' out/corner/metrics.json || { echo "docs.tutorial: the corner run touched the wall" >&2; exit 1; }
+if grep -q '"robot_obstacle": 0,' out/no_rotation/metrics.json; then
+  echo "docs.tutorial: without rotation no robot touched the wall, as the tutorial says one does" >&2; exit 1
+fi
+echo "docs.tutorial: $blocks blocks ran"
