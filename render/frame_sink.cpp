@@ -25,7 +25,7 @@ FrameSink::FrameSink(std::string frames_dir, std::size_t queue_capacity, int thr
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec || !fs::is_directory(dir_)) {
-    throw std::runtime_error("FrameSink: cannot create the frames folder " + dir_ + ": " +
+    throw std::runtime_error("frames: cannot create the frames folder " + dir_ + ": " +
                              (ec ? ec.message() : std::string("not a directory")));
   }
   // Probe writability now, so a bad folder fails before the simulation starts.
@@ -33,7 +33,7 @@ FrameSink::FrameSink(std::string frames_dir, std::size_t queue_capacity, int thr
   {
     std::ofstream f(probe, std::ios::binary);
     if (!(f << "probe") || !f.flush()) {
-      throw std::runtime_error("FrameSink: the frames folder " + dir_ + " is not writable");
+      throw std::runtime_error("frames: the frames folder " + dir_ + " is not writable");
     }
   }
   fs::remove(probe, ec);

@@ -187,7 +187,7 @@ Renderer::Renderer(const RenderOptions& options) {
   m.image.rgba.assign(static_cast<std::size_t>(options.width) * options.height * 4, 0);
   // No depth, stencil or accumulation buffers: layers are composited in draw order.
   m.ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
-  if (m.ctx == nullptr) throw std::runtime_error("Renderer: OSMesa could not create a context");
+  if (m.ctx == nullptr) throw std::runtime_error("render: OSMesa could not create a context");
   auto fail = [&](const std::string& what) {
     if (m.fbo != 0) glDeleteFramebuffers(1, &m.fbo);
     if (m.rbo != 0) glDeleteRenderbuffers(1, &m.rbo);
@@ -195,7 +195,7 @@ Renderer::Renderer(const RenderOptions& options) {
     OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(m.ctx);
     m.ctx = nullptr;
-    throw std::runtime_error("Renderer: " + what);
+    throw std::runtime_error("render: " + what);
   };
   if (!m.makeCurrent()) fail("OSMesa could not make its context current");
   glGenRenderbuffers(1, &m.rbo);

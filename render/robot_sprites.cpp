@@ -95,7 +95,7 @@ GLuint compile(GLenum type, const std::string& src) {
     char log[2048] = {0};
     glGetShaderInfoLog(sh, sizeof log, nullptr, log);
     glDeleteShader(sh);
-    throw std::runtime_error(std::string("RobotSprites: shader does not compile: ") + log);
+    throw std::runtime_error(std::string("render: the robot shader does not compile: ") + log);
   }
   return sh;
 }
@@ -130,7 +130,7 @@ RobotSprites::RobotSprites() {
     char log[2048] = {0};
     glGetProgramInfoLog(program_, sizeof log, nullptr, log);
     glDeleteProgram(program_);
-    throw std::runtime_error(std::string("RobotSprites: shader program does not link: ") + log);
+    throw std::runtime_error(std::string("render: the robot shader program does not link: ") + log);
   }
   u_wheel_ = glGetUniformLocation(program_, "u_wheel");
   u_dot_ = glGetUniformLocation(program_, "u_dot");

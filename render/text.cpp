@@ -76,7 +76,7 @@ std::string locateFont() {
   for (const char* c : kCandidates)
     if (readable(c)) return c;
   throw std::runtime_error(
-      "formsim render: no font found (looked for DejaVu Sans in "
+      "formsim: render: no font found (looked for DejaVu Sans in "
       "/usr/share/fonts/truetype/dejavu/ and other system font folders); install the "
       "Debian package fonts-dejavu-core or set FORMSIM_FONT to a .ttf file");
 }

@@ -106,7 +106,7 @@ VideoEncoder::VideoEncoder(std::string mp4_path, int width, int height, double f
   }
   const std::string ffmpeg = findOnPath("ffmpeg");
   if (ffmpeg.empty()) {
-    throw std::runtime_error("VideoEncoder: cannot write " + path_ +
+    throw std::runtime_error("video: cannot write " + path_ +
                              ": the ffmpeg program is not on PATH (install ffmpeg, or turn "
                              "video output off)");
   }
@@ -114,7 +114,7 @@ VideoEncoder::VideoEncoder(std::string mp4_path, int width, int height, double f
   const fs::path parent = fs::absolute(fs::path(path_)).parent_path();
   std::error_code ec;
   if (!fs::is_directory(parent, ec)) {
-    throw std::runtime_error("VideoEncoder: cannot write " + path_ + ": folder " +
+    throw std::runtime_error("video: cannot write " + path_ + ": folder " +
                              parent.string() + " does not exist");
   }
 
@@ -194,7 +194,7 @@ void VideoEncoder::push(const Image& frame) {
     finished_ = true;
     std::string why = stop();
     if (why.empty()) why = std::strerror(err);
-    throw std::runtime_error("VideoEncoder: ffmpeg stopped while writing " + path_ +
+    throw std::runtime_error("video: ffmpeg stopped while writing " + path_ +
                              " (frame " + std::to_string(frames_) + "): " + why);
   }
   ++frames_;
@@ -204,7 +204,7 @@ void VideoEncoder::finish() {
   if (finished_) return;
   finished_ = true;
   const std::string why = stop();
-  if (!why.empty()) throw std::runtime_error("VideoEncoder: ffmpeg failed writing " + path_ + ": " + why);
+  if (!why.empty()) throw std::runtime_error("video: ffmpeg failed writing " + path_ + ": " + why);
 }
 
 std::string VideoEncoder::stop() {

@@ -240,7 +240,7 @@ int runBench(const BenchOptions& options) {
   doc["seed"] = options.seed;
   doc["results"] = nlohmann::json::array();
 
-  std::printf("formsim bench: %s, %u hardware threads; %d timed steps (+%d warm-up) x %d repeats, medians\n",
+  std::printf("formsim: bench: %s, %u hardware threads; %d timed steps (+%d warm-up) x %d repeats, medians\n",
               cpuModel().c_str(), std::thread::hardware_concurrency(), options.steps, options.warmup, options.repeats);
   std::printf("%7s %3s | %8s %7s %7s %7s %7s | %8s %6s | %6s %8s %9s\n", "robots", "thr", "ms/step", "sense",
               "control", "physics", "record", "floor ms", "ratio", "RTF", "us/robot", "KiB/robot");
@@ -302,7 +302,7 @@ int runBench(const BenchOptions& options) {
     std::ofstream out(options.json_path);
     out << doc.dump(2) << "\n";
     if (!out) {
-      std::fprintf(stderr, "formsim bench: cannot write %s\n", options.json_path.c_str());
+      std::fprintf(stderr, "formsim: bench: cannot write %s\n", options.json_path.c_str());
       return 1;
     }
   }

@@ -269,7 +269,7 @@ int reproduce(const ReproduceOptions& options) {
       if (options.plot && i < thesis_runs) r.plotted = options.plot(ro.out_dir);
       if (!options.quiet && i < thesis_runs) {
         std::lock_guard<std::mutex> lock(print);
-        std::fprintf(stderr, "formsim reproduce: %-34s %s\n", r.file.c_str(),
+        std::fprintf(stderr, "formsim: reproduce: %-34s %s\n", r.file.c_str(),
                      r.code == kExitOk ? "expectations hold" : "EXPECTATIONS FAIL");
       }
     }
@@ -318,7 +318,7 @@ int reproduce(const ReproduceOptions& options) {
   md << beyondSection(runs, thesis_runs, options.corner_starts);
   md << "\nRe-run with `formsim reproduce --out DIR`; each run alone with `formsim run scenarios/FILE --out DIR`.\n";
   writeFileAtomically(options.out_dir + "/REPORT.md", md.str());
-  if (!options.quiet) std::fprintf(stderr, "formsim reproduce: %s; report in %s/REPORT.md\n", all ? "every claim holds" : "SOME CLAIMS DO NOT HOLD", options.out_dir.c_str());
+  if (!options.quiet) std::fprintf(stderr, "formsim: reproduce: %s; report in %s/REPORT.md\n", all ? "every claim holds" : "SOME CLAIMS DO NOT HOLD", options.out_dir.c_str());
   if (failed_run) return kExitRunFailed;
   return all ? kExitOk : kExitExpectationFailed;
 }
@@ -357,7 +357,7 @@ Subcommand addReproduceCommand(CLI::App& app) {
                 return plotRun(run_dir, po) == 0;
               };
             } else if (!repro->quiet) {
-              std::fprintf(stderr, "formsim reproduce: gnuplot (Debian package gnuplot-nox) not found: no plots\n");
+              std::fprintf(stderr, "formsim: reproduce: gnuplot (Debian package gnuplot-nox) not found: no plots\n");
             }
             try {
               return formsim::reproduce(*repro);

@@ -168,7 +168,7 @@ std::optional<Plan> readPlan(const fs::path& dir) {
 void writePlot(const fs::path& dir, const Plan& plan) {
   const std::string gnuplot = findOnPath("gnuplot");
   if (gnuplot.empty()) {
-    std::fprintf(stderr, "formsim sweep: warning: gnuplot not found on PATH, no summary.png (Debian package gnuplot-nox)\n");
+    std::fprintf(stderr, "formsim: sweep: warning: gnuplot not found on PATH, no summary.png (Debian package gnuplot-nox)\n");
     return;
   }
   // One point per combination of the varied values (a row of summary_by_value.csv): x = its
@@ -207,7 +207,7 @@ void writePlot(const fs::path& dir, const Plan& plan) {
   }
   int status = 0;
   if (pid < 0 || ::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    std::fprintf(stderr, "formsim sweep: warning: gnuplot failed, no summary.png (script: %s)\n",
+    std::fprintf(stderr, "formsim: sweep: warning: gnuplot failed, no summary.png (script: %s)\n",
                  (dir / "summary.gp").c_str());
 }
 
@@ -293,14 +293,14 @@ pid_t spawn(const std::string& program, const std::vector<std::string>& args, co
 
 int runSweep(const SweepOptions& o) {
   if (o.jobs < 1 || o.jobs > 256) {
-    std::fprintf(stderr, "formsim sweep: --jobs must be in 1..256\n");
+    std::fprintf(stderr, "formsim: sweep: --jobs must be in 1..256\n");
     return 2;
   }
   std::vector<SweepRun> runs;
   try {
     runs = planSweep(o.axes, o.seeds);
   } catch (const SweepSyntaxError& e) {
-    std::fprintf(stderr, "formsim sweep: %s\n", e.what());
+    std::fprintf(stderr, "formsim: sweep: %s\n", e.what());
     return 2;
   }
   // Every combination must load before anything runs (the seed only changes random starts).
@@ -311,7 +311,7 @@ int runSweep(const SweepOptions& o) {
       last = r.overrides;
       const std::string message = o.validate(r.overrides);
       if (!message.empty()) {
-        std::fprintf(stderr, "formsim sweep: run %s: %s\n", r.name.c_str(), message.c_str());
+        std::fprintf(stderr, "formsim: sweep: run %s: %s\n", r.name.c_str(), message.c_str());
         return 2;
       }
     }
@@ -320,7 +320,7 @@ int runSweep(const SweepOptions& o) {
   try {
     prepareOutputDirectory(dir.string());
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "formsim sweep: %s\n", e.what());
+    std::fprintf(stderr, "formsim: sweep: %s\n", e.what());
     return 2;
   }
   const std::string scenario = absolute(o.scenario);
@@ -340,7 +340,7 @@ int runSweep(const SweepOptions& o) {
       lines << '\n';
     }
     writeFileAtomically(absolute(o.emit_jobs), lines.str());
-    if (!o.quiet) std::fprintf(stderr, "formsim sweep: %zu command lines in %s\n", runs.size(), o.emit_jobs.c_str());
+    if (!o.quiet) std::fprintf(stderr, "formsim: sweep: %zu command lines in %s\n", runs.size(), o.emit_jobs.c_str());
     return 0;
   }
 
@@ -353,7 +353,7 @@ int runSweep(const SweepOptions& o) {
       const fs::path run_dir = dir / "runs" / r.name;
       const pid_t pid = spawn(o.program, runArguments(scenario, r, run_dir.string()), run_dir);
       if (pid < 0) {
-        std::fprintf(stderr, "formsim sweep: cannot start run %s: %s\n", r.name.c_str(), std::strerror(errno));
+        std::fprintf(stderr, "formsim: sweep: cannot start run %s: %s\n", r.name.c_str(), std::strerror(errno));
         writeFileAtomically((run_dir / "exit_code").string(), "127\n");
         all_ok = false;
         ++done;
@@ -367,7 +367,7 @@ int runSweep(const SweepOptions& o) {
     const pid_t pid = ::waitpid(-1, &status, 0);
     if (pid < 0) {
       if (errno == EINTR) continue;
-      std::fprintf(stderr, "formsim sweep: waitpid: %s\n", std::strerror(errno));
+      std::fprintf(stderr, "formsim: sweep: waitpid: %s\n", std::strerror(errno));
       return 1;
     }
     auto it = running.find(pid);
@@ -380,7 +380,7 @@ int runSweep(const SweepOptions& o) {
     writeFileAtomically((dir / "runs" / r.name / "exit_code").string(), std::to_string(code) + "\n");
     if (code != 0 && code != 3) all_ok = false;
     if (!o.quiet)
-      std::fprintf(stderr, "formsim sweep: [%zu/%zu] %s exit %d\n", done, runs.size(), r.name.c_str(), code);
+      std::fprintf(stderr, "formsim: sweep: [%zu/%zu] %s exit %d\n", done, runs.size(), r.name.c_str(), code);
   }
   Plan plan{scenario, {}, runs};
   for (const SweepAxis& a : o.axes) plan.keys.push_back(a.key);
@@ -392,7 +392,7 @@ int collectSweep(const std::string& dir_text, bool quiet) {
   const fs::path dir = absolute(dir_text);
   const auto plan = readPlan(dir);
   if (!plan) {
-    std::fprintf(stderr, "formsim sweep --collect: %s has no readable sweep.json (made by formsim sweep)\n",
+    std::fprintf(stderr, "formsim: sweep --collect: %s has no readable sweep.json (made by formsim sweep)\n",
                  dir.c_str());
     return 2;
   }
@@ -428,20 +428,20 @@ Subcommand addSweepCommand(CLI::App& app) {
             SweepOptions& opts = a->opts;
             if (!a->collect.empty()) {
               if (!opts.scenario.empty() || !opts.out_dir.empty() || !opts.emit_jobs.empty()) {
-                std::fprintf(stderr, "formsim sweep: --collect DIR takes no scenario, --out or --emit-jobs\n");
+                std::fprintf(stderr, "formsim: sweep: --collect DIR takes no scenario, --out or --emit-jobs\n");
                 return kExitBadInput;
               }
               return collectSweep(a->collect, opts.quiet);
             }
             if (opts.scenario.empty() || opts.out_dir.empty()) {
-              std::fprintf(stderr, "formsim sweep: SCENARIO and --out DIR are required (or --collect DIR)\n");
+              std::fprintf(stderr, "formsim: sweep: SCENARIO and --out DIR are required (or --collect DIR)\n");
               return kExitBadInput;
             }
             for (const std::string& v : a->vary) {
               try {
                 opts.axes.push_back(parseVary(v));
               } catch (const SweepSyntaxError& e) {
-                std::fprintf(stderr, "formsim sweep: %s\n", e.what());
+                std::fprintf(stderr, "formsim: sweep: %s\n", e.what());
                 return kExitBadInput;
               }
             }
