@@ -94,7 +94,9 @@ if(FORMSIM_BUILD_TESTS AND TARGET formsim)
   add_test(NAME package.deb
     COMMAND ${FORMSIM_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/tests/package/deb_test.sh
             ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_VERSION})
-  set_tests_properties(package.deb PROPERTIES LABELS package TIMEOUT 600)
+  # Measured 58 s in Release on the team machine (most of it the reproduce run and its plots); the
+  # bound is for a sanitizer build.
+  set_tests_properties(package.deb PROPERTIES LABELS package TIMEOUT 1500)
   add_test(NAME package.citation_version
     COMMAND ${CMAKE_COMMAND} -DCITATION=${CMAKE_CURRENT_SOURCE_DIR}/CITATION.cff -DVERSION=${PROJECT_VERSION}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/package/check_citation.cmake)

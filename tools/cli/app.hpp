@@ -8,7 +8,9 @@
 
 namespace formsim {
 
-/// Parses argv, runs the subcommand and returns the process exit code.
+/// Parses argv, runs the subcommand and returns the process exit code. When a run was stopped
+/// by SIGINT or SIGTERM, runCli does not return: once the run's files are written it ends the
+/// process by that signal (default action restored, raised), as formsim itself does.
 int runCli(int argc, char** argv);
 
 }  // namespace formsim
