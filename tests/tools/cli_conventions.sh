@@ -22,11 +22,12 @@ run() {
 # Every stderr line starts with "formsim:".
 prefixed() { ! grep -qv '^formsim:' err.txt || fail "$1: stderr lines without 'formsim:': $(grep -v '^formsim:' err.txt | head -3)"; }
 
-commands="run plot validate reproduce sweep bench"
-
 # help
 run 0 help
 cp out.txt main_help.txt
+# Every command that `formsim help` lists (a new one is checked too), but `help` itself.
+commands=$(sed -n '/^Subcommands:$/,/^$/p' main_help.txt | sed -n 's/^  \([a-z][a-z-]*\) .*/\1/p' | grep -vx help)
+[[ $(wc -w <<< "$commands") -ge 6 ]] || fail "formsim help lists the commands: $commands"
 grep -q '^Usage: formsim' out.txt || fail "formsim help: no usage"
 grep -q '^Exit codes: 0 success, 1 failure while running, 2 bad input' out.txt || fail "formsim help: no exit codes"
 for c in $commands; do
