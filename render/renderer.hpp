@@ -1,13 +1,29 @@
 #pragma once
-// Off-screen frames of a Scene with OSMesa (software OpenGL, no display needed).
+// Off-screen frames of a Scene with software OpenGL (Mesa's llvmpipe; no display needed),
+// through OSMesa or EGL. The GL code and libraries live in a module (gl_module.hpp) that is
+// loaded when the first Renderer is made: a program that never renders never loads GL.
 
 #include <array>
 #include <memory>
+#include <optional>
+#include <string_view>
 
 #include "render/image.hpp"
 #include "render/scene.hpp"
 
 namespace formsim::render {
+
+/// How the OpenGL context is made. Both draw with llvmpipe; their frames agree within the
+/// tolerance stated in docs/performance.md (tests/render/check_gl_backends.cmake).
+enum class GlBackend {
+  OSMesa,  ///< OSMesa (Debian's libosmesa6); the default
+  Egl,     ///< EGL on Mesa's software device, no surface (libegl1, libegl-mesa0, libgl1-mesa-dri)
+};
+
+/// "osmesa" or "egl".
+const char* glBackendName(GlBackend b);
+/// The back end named name ("osmesa" or "egl"), or nothing.
+std::optional<GlBackend> parseGlBackend(std::string_view name);
 
 struct RenderOptions {
   int width = 1280;  ///< output width [pixels], even (H.264/yuv420p needs it), 16..8192
@@ -18,15 +34,19 @@ struct RenderOptions {
   int supersample = 2;
   bool show_rays = false;      ///< draw Scene::rays (sensed points are drawn whenever given)
   bool show_scale_bar = true;  ///< a labelled scale bar of a round number of metres, bottom-left
+  GlBackend gl = GlBackend::OSMesa;  ///< how the GL context is made
 };
 
 /// Throws std::invalid_argument naming the first bad field of `o` (see RenderOptions).
 void validate(const RenderOptions& o);
 
-/// Draws scenes into an RGBA Image. Owns an OSMesa context and a FreeType face: use one
-/// Renderer per thread (one at a time may use it; it makes its context current on each
-/// call). The construction throws std::invalid_argument on bad options and
-/// std::runtime_error if OSMesa or the font (see locateFont) cannot be set up.
+class FrameRenderer;  // frame_renderer.hpp
+
+/// Draws scenes into an RGBA Image. Owns a GL context (of options.gl) and a FreeType face:
+/// use one Renderer per thread (one at a time may use it; it makes its context current on
+/// each call). The construction throws std::invalid_argument on bad options,
+/// GlModuleError if the back end's module cannot be loaded (gl_module.hpp), and
+/// std::runtime_error if the GL context or the font (see locateFont) cannot be set up.
 ///
 /// Layers, bottom to top: background colour and metre grid (see paintBackground), leader
 /// path, obstacles (fill, outline), walls, trails, sensor rays, sensed points, formation
@@ -67,8 +87,8 @@ class Renderer {
   std::array<int, 2> worldToPixel(const CameraView& view, Point p) const;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  RenderOptions options_;
+  std::unique_ptr<FrameRenderer> impl_;  // made by the GL module
 };
 
 }  // namespace formsim::render

@@ -12,5 +12,9 @@ add_executable(formsim_render_tests
   test_frame_sink.cpp
   test_video_encoder.cpp
 )
-target_link_libraries(formsim_render_tests PRIVATE formsim::render PNG::PNG GTest::gtest_main formsim_warnings)
-gtest_discover_tests(formsim_render_tests DISCOVERY_TIMEOUT 30)
+# formsim_render_gl: the font tests use FontFace directly; the Renderer tests load the
+# modules from the build tree.
+target_link_libraries(formsim_render_tests PRIVATE formsim::render formsim_render_gl PNG::PNG GTest::gtest_main formsim_warnings)
+add_dependencies(formsim_render_tests formsim_gl_osmesa formsim_gl_egl)
+gtest_discover_tests(formsim_render_tests DISCOVERY_TIMEOUT 30
+  PROPERTIES ENVIRONMENT "FORMSIM_GL_MODULE_DIR=${FORMSIM_GL_MODULE_BUILD_DIR}")

@@ -9,7 +9,9 @@ gtest_discover_tests(test_scenario_loader)
 # ---- run loop tests (owner: runner) -------------------------------------------------------
 add_executable(test_runner test_runner.cpp)
 target_link_libraries(test_runner PRIVATE formsim_sim formsim_scenario GTest::gtest_main formsim_warnings)
-gtest_discover_tests(test_runner)
+# Its frames test loads the GL module from the build tree (render/gl_module.hpp).
+add_dependencies(test_runner formsim_gl_osmesa)
+gtest_discover_tests(test_runner PROPERTIES ENVIRONMENT "FORMSIM_GL_MODULE_DIR=${FORMSIM_GL_MODULE_BUILD_DIR}")
 add_executable(test_csv_writer test_csv_writer.cpp)
 target_link_libraries(test_csv_writer PRIVATE formsim_sim GTest::gtest_main formsim_warnings)
 gtest_discover_tests(test_csv_writer)

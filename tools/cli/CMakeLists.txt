@@ -12,5 +12,7 @@ set_source_files_properties(reproduce.cpp PROPERTIES COMPILE_DEFINITIONS FORMSIM
 
 add_executable(formsim main.cpp)
 target_link_libraries(formsim PRIVATE formsim_cli formsim_warnings)
+# The GL modules are loaded at run time, only for frames (render/gl_module.hpp).
+add_dependencies(formsim formsim_gl_osmesa formsim_gl_egl)
 # The program stays at build/tools/formsim, where the README and tools/quickstart.sh look.
 set_target_properties(formsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
