@@ -20,6 +20,7 @@
 #include "cli/subcommands.hpp"
 #include "sim/run.hpp"
 #include "sim/csv_writer.hpp"
+#include "render/gl_module.hpp"
 #include "sim/frame_recorder.hpp"
 #include "sim/run_metrics.hpp"
 #include "sim/simulation.hpp"
@@ -174,6 +175,7 @@ nlohmann::json renderBench(const BenchOptions& options) {
   ScenarioSpec spec = benchScenario(def);
   constexpr int kFramesPerStep = 30;
   spec.output.frames = true;
+  spec.output.gl = options.gl;
   spec.output.width = 1280;
   spec.output.height = 720;
   spec.output.fps = 60.0;
@@ -201,7 +203,7 @@ nlohmann::json renderBench(const BenchOptions& options) {
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator(out + "/frames", ec))
     if (e.path().extension() == ".png") png_bytes += e.file_size(ec);
-  return {{"robots", def.robots}, {"width", 1280}, {"height", 720}, {"frames", frames}, {"seconds", seconds},
+  return {{"robots", def.robots}, {"gl", options.gl}, {"width", 1280}, {"height", 720}, {"frames", frames}, {"seconds", seconds},
           {"frames_per_second", static_cast<double>(frames) / seconds}, {"png_threads", 2},
           {"png_bytes_per_frame", frames > 0 ? static_cast<double>(png_bytes) / frames : 0.0}};
 }
@@ -225,6 +227,10 @@ void validate(const BenchOptions& o) {
     if (t < 1 || t > 64) throw std::invalid_argument("bench: --threads values must be in 1..64");
   if (o.steps < 1 || o.warmup < 0 || o.repeats < 1 || o.render_frames < 1)
     throw std::invalid_argument("bench: --steps, --repeats, --render-frames must be >= 1 and --warmup >= 0");
+  const auto gl = render::parseGlBackend(o.gl);
+  if (!gl) throw std::invalid_argument("bench: --gl must be osmesa or egl");
+  // A missing GL module is an error before anything is timed, not after (throws GlModuleError).
+  if (o.render) render::loadGlModule(*gl);
 }
 
 }  // namespace
@@ -294,8 +300,8 @@ int runBench(const BenchOptions& options) {
   }
   if (options.render) {
     const nlohmann::json r = renderBench(options);
-    std::printf("render: %lld frames of 1,000 robots at 1280x720 rendered + PNG-encoded in %.3f s: %.1f frames/s\n",
-                r["frames"].get<long long>(), r["seconds"].get<double>(), r["frames_per_second"].get<double>());
+    std::printf("render (%s): %lld frames of 1,000 robots at 1280x720 rendered + PNG-encoded in %.3f s: %.1f frames/s\n",
+                options.gl.c_str(), r["frames"].get<long long>(), r["seconds"].get<double>(), r["frames_per_second"].get<double>());
     doc["render"] = r;
   }
   if (!options.json_path.empty()) {
@@ -328,6 +334,8 @@ Subcommand addBenchCommand(CLI::App& app) {
   bench->add_option("--warmup", o.warmup, "untimed steps before timing")->check(CLI::NonNegativeNumber)->capture_default_str();
   bench->add_option("--repeats", o.repeats, "repeats per configuration (median reported)")->check(CLI::PositiveNumber)->capture_default_str();
   bench->add_option("--render-frames", o.render_frames, "frames of the render benchmark")->check(CLI::PositiveNumber)->capture_default_str();
+  bench->add_option("--gl", o.gl, "OpenGL back end of the render benchmark: osmesa or egl")
+      ->check(CLI::IsMember({"osmesa", "egl"}))->capture_default_str();
   bench->add_option("--json", o.json_path, "also write the results to FILE as JSON");
   bench->add_flag("--no-render", a->no_render, "skip the render benchmark");
   bench->add_flag("--no-memory", a->no_memory, "skip the peak-memory child processes");
@@ -337,6 +345,9 @@ Subcommand addBenchCommand(CLI::App& app) {
             try {
               return runBench(a->opts);
             } catch (const std::invalid_argument& e) {
+              std::fprintf(stderr, "formsim: %s\n", e.what());
+              return kExitBadInput;
+            } catch (const render::GlModuleError& e) {
               std::fprintf(stderr, "formsim: %s\n", e.what());
               return kExitBadInput;
             }

@@ -20,6 +20,7 @@ struct BenchOptions {
   int repeats = 3;        ///< repeats per configuration; the median is reported [-], >= 1
   bool memory = true;     ///< peak-RSS growth per robot, measured in a child process per N
   bool render = true;     ///< the render benchmark (1,000 robots, 1280×720, PNG, 2 encoder threads)
+  std::string gl = "osmesa";  ///< GL back end of the render benchmark: "osmesa" or "egl"
   int render_frames = 120;///< frames rendered by it [-], >= 1
   std::string json_path;  ///< write the results here as JSON when not empty
   std::uint64_t seed = 6; ///< workload seed

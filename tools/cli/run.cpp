@@ -20,6 +20,7 @@ struct RunArgs {
   std::optional<double> fps, speedup;
   std::string size;
   std::optional<int> threads;
+  std::string gl;
 };
 
 int runCommand(const RunArgs& a) {
@@ -31,6 +32,7 @@ int runCommand(const RunArgs& a) {
   if (a.follow) args.overrides.push_back("output.follow=true");
   if (a.rays) args.overrides.push_back("output.rays=true");
   if (a.plots) args.overrides.push_back("output.plots=true");
+  if (!a.gl.empty()) args.overrides.push_back("output.gl=" + a.gl);
   if (a.threads) args.overrides.push_back("sim.threads=" + std::to_string(*a.threads));
   if (a.fps) args.overrides.push_back("output.fps=" + std::to_string(*a.fps));
   if (a.speedup) args.overrides.push_back("output.speedup=" + std::to_string(*a.speedup));
@@ -85,6 +87,8 @@ Subcommand addRunCommand(CLI::App& app) {
   run->add_option("--speedup", a->speedup, "simulated seconds per video second (> 0)");
   run->add_option("--size", a->size, "frame size WIDTHxHEIGHT in pixels, even numbers, e.g. 1280x720");
   run->add_flag("--plots", a->plots, "make DIR/plots/*.png at the end (gnuplot), as formsim plot DIR");
+  run->add_option("--gl", a->gl, "OpenGL back end of frames and video: osmesa (default) or egl (same as --set output.gl=...)")
+      ->check(CLI::IsMember({"osmesa", "egl"}));
   run->add_option("--threads", a->threads, "threads for sensing, control and metrics (1..64; outputs do not depend on it)")
       ->check(CLI::Range(1, 64));
   return {run, [a] { return runCommand(*a); }};

@@ -74,6 +74,7 @@ struct OutputSpec {
   bool rays = false;                 ///< draw sensor rays
   double trail_seconds = 5.0;        ///< trail length drawn [s], >= 0
   bool plots = false;                ///< make the plots at the end of the run
+  std::string gl = "osmesa";         ///< GL back end of frames and video: "osmesa" or "egl"
 };
 
 /// One check on the run's metrics (`expect:` section): the metric at a dotted path of

@@ -83,6 +83,8 @@ FrameRecorder::FrameRecorder(const ScenarioSpec& spec, const std::string& out_di
         o.width = spec.output.width;
         o.height = spec.output.height;
         o.show_rays = spec.output.rays;
+        // The loader accepts only the names parseGlBackend knows.
+        o.gl = render::parseGlBackend(spec.output.gl).value_or(render::GlBackend::OSMesa);
         return o;
       }()) {
   if (spec.output.video) {
