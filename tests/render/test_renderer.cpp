@@ -421,3 +421,66 @@ TEST(RendererOptions, MissingFontIsAClearError) {
 
 }  // namespace
 }  // namespace formsim::render
+
+namespace formsim::render {
+namespace {
+
+TEST(GlBackends, NamesRoundTrip) {
+  for (GlBackend b : {GlBackend::OSMesa, GlBackend::Egl}) EXPECT_EQ(parseGlBackend(glBackendName(b)), b);
+  EXPECT_EQ(glBackendName(GlBackend::Egl), std::string("egl"));
+  EXPECT_FALSE(parseGlBackend("OSMesa"));
+  EXPECT_FALSE(parseGlBackend(""));
+  EXPECT_EQ(RenderOptions{}.gl, GlBackend::OSMesa);  // the default stays OSMesa
+}
+
+// Both modules in one process (each keeps its own GL library: RTLD_LOCAL), the same scene,
+// alternating frames: the same pixels within the tolerance of docs/performance.md (on
+// Debian 12 they are equal). EGL must be available: this fails, never skips, without it.
+TEST(GlBackends, EglAndOsmesaDrawTheSameFramesInOneProcess) {
+  RenderOptions o;
+  o.width = 320;
+  o.height = 240;
+  o.show_rays = true;
+  Renderer osmesa(o);
+  o.gl = GlBackend::Egl;
+  Renderer egl(o);
+  EXPECT_EQ(egl.options().gl, GlBackend::Egl);
+  Scene s;
+  s.title = "backends";
+  s.polygons.push_back({{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}, true});
+  s.circles.push_back({{2.5, 1.5}, 0.6});
+  s.leader_path = {{-3, -2}, {3, 2}};
+  s.has_leader = true;
+  for (int frame = 0; frame < 3; ++frame) {
+    s.time = frame * 0.5;
+    s.robots.clear();
+    for (int k = 0; k < 5; ++k) {
+      SceneRobot r;
+      r.p_WA = {-3.0 + 1.4 * k + 0.2 * frame, -2.0 + 0.3 * k};
+      r.theta = 0.7 * k + 0.1 * frame;
+      r.radius = 0.35;
+      r.p_WH = {r.p_WA.x + 0.1, r.p_WA.y};
+      r.group = k;
+      s.robots.push_back(r);
+    }
+    s.rays = {{{-3, -2}, {0, 0}}};
+    s.leader = {0.5 * frame, 0.2};
+    const CameraView view{{0, 0}, 0.025};
+    const Image a = osmesa.render(s, view);  // a copy: the next render reuses the buffer
+    const Image& b = egl.render(s, view);
+    ASSERT_EQ(a.rgba.size(), b.rgba.size());
+    int worst = 0;
+    std::size_t differing = 0;
+    for (std::size_t p = 0; p < a.rgba.size(); p += 4) {
+      int d = 0;
+      for (int c = 0; c < 4; ++c) d = std::max(d, std::abs(int(a.rgba[p + c]) - int(b.rgba[p + c])));
+      worst = std::max(worst, d);
+      differing += d > 0;
+    }
+    EXPECT_LE(worst, 2) << "frame " << frame;
+    EXPECT_LE(static_cast<double>(differing) / (a.rgba.size() / 4), 0.001) << "frame " << frame;
+  }
+}
+
+}  // namespace
+}  // namespace formsim::render
