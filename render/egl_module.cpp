@@ -88,15 +88,22 @@ class EglContext final : public GlContext {
     if (context_ == EGL_NO_CONTEXT) fail("could not create a context");
   }
   ~EglContext() override {
-    if (eglGetCurrentContext() == context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    doneCurrent();
     eglDestroyContext(display_, context_);
   }
   EglContext(const EglContext&) = delete;
   EglContext& operator=(const EglContext&) = delete;
 
   bool makeCurrent() override {
-    return eglGetCurrentContext() == context_ ||
+    // The current context is kept per thread and client API; this thread may never have
+    // bound desktop GL (EGL's default is OpenGL ES).
+    if (!eglBindAPI(EGL_OPENGL_API)) return false;
+    return eglGetCurrentContext() == context_ ||  // (doneCurrent was not called after the last use)
            eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) == EGL_TRUE;
+  }
+  void doneCurrent() override {
+    if (eglBindAPI(EGL_OPENGL_API) && eglGetCurrentContext() == context_)
+      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   }
   const char* name() const override { return "egl"; }
 

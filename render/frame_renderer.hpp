@@ -41,4 +41,5 @@ struct GlModuleEntry {
 
 /// The one symbol a GL module exports, looked up by name with dlsym.
 #define FORMSIM_GL_MODULE_ENTRY formsim_gl_module_entry_v1
+#define FORMSIM_GL_MODULE_ENTRY_NAME "formsim_gl_module_entry_v1"
 extern "C" const formsim::render::GlModuleEntry* FORMSIM_GL_MODULE_ENTRY();

@@ -10,6 +10,10 @@ class GlContext {
   virtual ~GlContext() = default;  ///< releases and destroys the context
   /// Makes the context current on the calling thread; false if the GL library refuses.
   virtual bool makeCurrent() = 0;
+  /// Called when a frame (or the set-up) is done on this thread, so that the next call may
+  /// come from another thread: EGL refuses a context that is current elsewhere, OSMesa
+  /// does not mind (no-op).
+  virtual void doneCurrent() {}
   /// "osmesa" or "egl", for messages.
   virtual const char* name() const = 0;
 };

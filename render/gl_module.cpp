@@ -52,7 +52,7 @@ const GlModuleEntry& load(GlBackend backend) {
       continue;
     }
     using EntryFn = const GlModuleEntry* (*)();
-    auto entry_fn = reinterpret_cast<EntryFn>(::dlsym(handle, "formsim_gl_module_entry_v1"));
+    auto entry_fn = reinterpret_cast<EntryFn>(::dlsym(handle, FORMSIM_GL_MODULE_ENTRY_NAME));
     const GlModuleEntry* entry = entry_fn != nullptr ? entry_fn() : nullptr;
     if (entry == nullptr || entry->abi != kGlModuleAbi || entry->options_size != sizeof(RenderOptions) ||
         entry->scene_size != sizeof(Scene) || entry->image_size != sizeof(Image) || entry->create == nullptr) {

@@ -183,12 +183,16 @@ GlRenderer::GlRenderer(const RenderOptions& options, std::unique_ptr<GlContext> 
   } catch (const std::exception& e) {
     fail(e.what());
   }
+  m.ctx->doneCurrent();
 }
 
 GlRenderer::~GlRenderer() {
   // GL objects are deleted in their own context, which may not be current here; the
   // context itself goes with impl_.
-  if (impl_ && impl_->ctx && impl_->ctx->makeCurrent()) impl_->releaseGlObjects();
+  if (impl_ && impl_->ctx && impl_->ctx->makeCurrent()) {
+    impl_->releaseGlObjects();
+    impl_->ctx->doneCurrent();
+  }
 }
 
 void GlRenderer::Impl::releaseGlObjects() {
@@ -589,6 +593,11 @@ const Image& GlRenderer::render(const Scene& scene, const CameraView& view) {
   if (!m.ctx->makeCurrent())
     throw std::runtime_error("rendering a frame: OpenGL (" + std::string(m.ctx->name()) +
                              ") could not make its context current");
+  // Released on every way out, so that the next frame may be drawn on another thread.
+  struct Done {
+    GlContext& c;
+    ~Done() { c.doneCurrent(); }
+  } done{*m.ctx};
 
   if (!m.bakedMatches(scene, view)) m.bakeStatic(scene, view);
 

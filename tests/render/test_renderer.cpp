@@ -484,3 +484,30 @@ TEST(GlBackends, EglAndOsmesaDrawTheSameFramesInOneProcess) {
 
 }  // namespace
 }  // namespace formsim::render
+
+namespace formsim::render {
+namespace {
+
+// A Renderer may move between threads (one at a time): EGL, which refuses a context current
+// on another thread, releases it after each frame.
+TEST(GlBackends, EglRendererMovesBetweenThreads) {
+  RenderOptions o;
+  o.width = 160;
+  o.height = 120;
+  o.gl = GlBackend::Egl;
+  Scene s;
+  s.title = "threads";
+  s.robots.push_back({{0.5, 0.2}, 0.3, 0.4, {0.6, 0.2}, 1, false});
+  const CameraView view{{0, 0}, 0.05};
+  Renderer r(o);  // made here, drawn there, then here again
+  Image there;
+  std::thread t([&] { there = r.render(s, view); });
+  t.join();
+  const Image here = r.render(s, view);
+  Renderer fresh(o);
+  EXPECT_EQ(there.rgba, fresh.render(s, view).rgba);
+  EXPECT_EQ(here.rgba, there.rgba);
+}
+
+}  // namespace
+}  // namespace formsim::render

@@ -27,7 +27,7 @@ constexpr int kEncoderThreads = 2;
 /// recording thread itself (LP_NUM_THREADS=0) gave 15 % more frames/s with 11 % less CPU
 /// time (1,000 robots at 1280×720, 600 frames, medians of 4). So llvmpipe gets the cores
 /// the encoders leave: cores − 2, at least 0. llvmpipe reads the variable once, when the
-/// process makes its first OSMesa context, so this runs before the first Renderer; a value
+/// process makes its first GL context (OSMesa or EGL), so this runs before the first Renderer; a value
 /// the user set is kept.
 void leaveCoresToTheEncoders() {
   static std::once_flag once;
