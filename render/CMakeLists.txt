@@ -87,7 +87,11 @@ foreach(backend IN ITEMS osmesa egl)
   set(target formsim_gl_${backend})
   add_library(${target} MODULE ${backend}_module.cpp)
   target_link_libraries(${target} PRIVATE formsim_render_gl $<BUILD_INTERFACE:formsim_warnings>)
-  target_link_options(${target} PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+  target_link_options(${target} PRIVATE -Wl,--exclude-libs,ALL)
+  # Sanitizer runtimes are linked into the program only with clang: no check there.
+  if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    target_link_options(${target} PRIVATE -Wl,--no-undefined)
+  endif()
   set_target_properties(${target} PROPERTIES
     PREFIX "lib" OUTPUT_NAME formsim-gl-${backend}
     LIBRARY_OUTPUT_DIRECTORY ${FORMSIM_GL_MODULE_BUILD_DIR}
