@@ -21,7 +21,6 @@ set(FORMSIM_RENDER_HEADERS
   renderer.hpp
   png_writer.hpp
   frame_sink.hpp
-  video_encoder.hpp
 )
 
 add_library(formsim_render STATIC
@@ -37,7 +36,6 @@ add_library(formsim_render STATIC
   png_writer.cpp
   fast_png.cpp  # internal (not installed): opaque frames compressed with libdeflate
   frame_sink.cpp
-  video_encoder.cpp
 )
 add_library(formsim::render ALIAS formsim_render)
 target_compile_features(formsim_render PUBLIC cxx_std_20)

@@ -1,6 +1,11 @@
 #include "render/frame_sink.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -15,28 +20,40 @@ std::string FrameSink::frameName(std::size_t index) {
   return buf;
 }
 
-FrameSink::FrameSink(std::string frames_dir, std::size_t queue_capacity, int threads)
-    : dir_(std::move(frames_dir)), capacity_(queue_capacity) {
-  if (queue_capacity < 1) throw std::invalid_argument("FrameSink: queue_capacity must be >= 1");
-  if (threads < 1 || threads > 64)
-    throw std::invalid_argument("FrameSink: threads must be in [1, 64] (got " +
-                                std::to_string(threads) + ")");
+namespace {
+
+int openFolder(const std::string& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  fs::create_directories(dir_, ec);
-  if (ec || !fs::is_directory(dir_)) {
-    throw std::runtime_error("FrameSink: cannot create the frames folder " + dir_ + ": " +
-                             (ec ? ec.message() : std::string("not a directory")));
+  fs::create_directories(dir, ec);
+  const int fd = ec ? -1 : ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) {
+    throw std::runtime_error("frames: cannot create the frames folder " + dir + ": " +
+                             (ec ? ec.message() : std::string(std::strerror(errno))));
   }
-  // Probe writability now, so a bad folder fails before the simulation starts.
-  const fs::path probe = fs::path(dir_) / ".formsim_write_probe";
-  {
-    std::ofstream f(probe, std::ios::binary);
-    if (!(f << "probe") || !f.flush()) {
-      throw std::runtime_error("FrameSink: the frames folder " + dir_ + " is not writable");
-    }
+  return fd;
+}
+
+}  // namespace
+
+FrameSink::FrameSink(std::string frames_dir, std::size_t queue_capacity, int threads)
+    : FrameSink(openFolder(frames_dir), frames_dir, queue_capacity, threads, /*adopt=*/true) {}
+
+FrameSink::FrameSink(int dir_fd, std::string display_path, std::size_t queue_capacity, int threads)
+    : FrameSink(dir_fd, std::move(display_path), queue_capacity, threads, /*adopt=*/false) {}
+
+FrameSink::FrameSink(int dir_fd, std::string display_path, std::size_t queue_capacity, int threads, bool adopt)
+    : dir_(std::move(display_path)), capacity_(queue_capacity) {
+  // Own a copy of the folder's descriptor: the caller's may close before the last frame.
+  dir_fd_ = adopt ? dir_fd : ::fcntl(dir_fd, F_DUPFD_CLOEXEC, 3);
+  if (dir_fd_ < 0) throw std::runtime_error("frames: cannot use the frames folder " + dir_ + ": " + std::strerror(errno));
+  if (queue_capacity < 1) throw std::invalid_argument("frames: queue_capacity must be >= 1");
+  if (threads < 1 || threads > 64)
+    throw std::invalid_argument("frames: threads must be in [1, 64] (got " + std::to_string(threads) + ")");
+  // Check writability now, so a bad folder fails before the simulation starts.
+  if (::faccessat(dir_fd_, ".", W_OK | X_OK, 0) != 0) {
+    throw std::runtime_error("frames: the frames folder " + dir_ + " is not writable: " + std::strerror(errno));
   }
-  fs::remove(probe, ec);
   spare_limit_ = capacity_ + static_cast<std::size_t>(threads);
   workers_.reserve(static_cast<std::size_t>(threads));
   for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
@@ -48,6 +65,7 @@ FrameSink::~FrameSink() {
   } catch (...) {
     // Reported by finish() to callers who ask; a destructor must not throw.
   }
+  if (dir_fd_ >= 0) ::close(dir_fd_);
 }
 
 void FrameSink::push(const Image& frame) {
@@ -67,7 +85,7 @@ void FrameSink::push(const Image& frame) {
 
 void FrameSink::push(Image&& frame) {
   std::unique_lock lock(mutex_);
-  if (closing_) throw std::logic_error("FrameSink::push after finish()");
+  if (closing_) throw std::logic_error("frames: frame pushed after the end");
   if (error_ && !error_reported_) {
     error_reported_ = true;
     std::rethrow_exception(error_);
@@ -115,9 +133,8 @@ void FrameSink::work() {
       queue_.pop_front();
     }
     not_full_.notify_one();
-    const std::string path = (std::filesystem::path(dir_) / frameName(job.index)).string();
     try {
-      writePng(path, job.frame);
+      writePngAt(dir_fd_, frameName(job.index), job.frame);
       std::lock_guard lock(mutex_);
       ++written_;
       if (spare_.size() < spare_limit_) spare_.push_back(std::move(job.frame));

@@ -26,6 +26,10 @@ class FrameSink {
   /// queue_capacity: frames waiting for an encoder, >= 1.
   /// threads: encoder threads, 1..64 (std::invalid_argument otherwise).
   FrameSink(std::string frames_dir, std::size_t queue_capacity = 8, int threads = 1);
+  /// The same into an open folder (formsim's output folder opened once, see tools/os/dir.hpp):
+  /// every frame is created relative to dir_fd (a copy is kept), never through a symbolic
+  /// link; display_path names the folder in messages.
+  FrameSink(int dir_fd, std::string display_path, std::size_t queue_capacity = 8, int threads = 1);
   /// Writes what is queued and joins the threads; never throws (call finish() to learn
   /// about write errors).
   ~FrameSink();
@@ -55,9 +59,11 @@ class FrameSink {
     std::size_t index = 0;
     Image frame;
   };
+  FrameSink(int dir_fd, std::string display_path, std::size_t queue_capacity, int threads, bool adopt);
   void work();
 
-  std::string dir_;
+  std::string dir_;  // for messages
+  int dir_fd_ = -1;
   std::size_t capacity_;
   mutable std::mutex mutex_;
   std::condition_variable not_full_, not_empty_;

@@ -2,13 +2,16 @@
 
 #include "render/fast_png.hpp"
 
+#include <fcntl.h>
 #include <png.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -79,7 +82,10 @@ std::string encode(std::FILE* f, const Image& img, int level, const png_bytep* r
 
 }  // namespace
 
-void writePng(const std::string& path, const Image& img, const PngOptions& options) {
+namespace {
+
+// `path`: how messages name the file.
+void writeIn(int dir_fd, const std::string& name, const std::string& path, const Image& img, const PngOptions& options) {
   if (img.width <= 0 || img.height <= 0 ||
       img.rgba.size() != static_cast<std::size_t>(img.width) * img.height * 4) {
     throw std::invalid_argument("writePng " + path + ": image is empty or its rgba size does "
@@ -89,11 +95,29 @@ void writePng(const std::string& path, const Image& img, const PngOptions& optio
   if (options.compression_level < 0 || options.compression_level > 9) {
     throw std::invalid_argument("writePng: compression_level must be in [0, 9]");
   }
-  const std::string tmp = path + ".tmp";
+  if (name.empty() || name.find('/') != std::string::npos) {
+    throw std::invalid_argument("writePng: not a file name: '" + name + "'");
+  }
+  // A fresh temporary file with an unpredictable name (O_EXCL | O_NOFOLLOW: nothing planted
+  // in the folder is followed or reused), renamed over `name` when whole.
+  std::string tmp;
+  int fd = -1;
+  {
+    static thread_local std::random_device device;
+    for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
+      tmp = "." + name + "." + std::to_string(device()) + ".tmp";
+      fd = ::openat(dir_fd, tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+      if (fd < 0 && errno != EEXIST) break;
+    }
+  }
+  if (fd < 0) throw std::runtime_error("writePng: cannot create " + path + ": " + std::strerror(errno));
   std::vector<char> buffer;  // the stream's buffer: declared first, so it outlives the FILE
-  std::unique_ptr<std::FILE, FileCloser> f(std::fopen(tmp.c_str(), "wb"));
+  std::unique_ptr<std::FILE, FileCloser> f(::fdopen(fd, "wb"));
   if (!f) {
-    throw std::runtime_error("writePng: cannot create " + path + ": " + std::strerror(errno));
+    const int e = errno;
+    ::close(fd);
+    ::unlinkat(dir_fd, tmp.c_str(), 0);
+    throw std::runtime_error("writePng: cannot create " + path + ": " + std::strerror(e));
   }
   std::string reason;
   // The whole file in memory (reused per thread: no allocation per frame), one write.
@@ -113,15 +137,30 @@ void writePng(const std::string& path, const Image& img, const PngOptions& optio
   if (reason.empty() && std::ferror(f.get())) reason = "write error";
   const int close_rc = std::fclose(f.release());
   if (reason.empty() && close_rc != 0) reason = std::strerror(errno);
-  std::error_code ec;
-  if (reason.empty()) {
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) reason = "cannot rename " + tmp + ": " + ec.message();
-  }
+  if (reason.empty() && ::renameat(dir_fd, tmp.c_str(), dir_fd, name.c_str()) != 0)
+    reason = std::string("cannot rename ") + tmp + ": " + std::strerror(errno);
   if (!reason.empty()) {
-    std::filesystem::remove(tmp, ec);
+    ::unlinkat(dir_fd, tmp.c_str(), 0);
     throw std::runtime_error("writePng: cannot write " + path + ": " + reason);
   }
+}
+
+}  // namespace
+
+void writePngAt(int dir_fd, const std::string& name, const Image& img, const PngOptions& options) {
+  writeIn(dir_fd, name, name, img, options);
+}
+
+void writePng(const std::string& path, const Image& img, const PngOptions& options) {
+  const std::filesystem::path p(path);
+  const std::string folder = p.has_parent_path() ? p.parent_path().string() : std::string(".");
+  const int dir_fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir_fd < 0) throw std::runtime_error("writePng: cannot create " + path + ": " + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{dir_fd};
+  writeIn(dir_fd, p.filename().string(), path, img, options);
 }
 
 Image readPng(const std::string& path) {

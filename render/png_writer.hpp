@@ -31,6 +31,11 @@ struct PngOptions {
 /// when the file cannot be written.
 void writePng(const std::string& path, const Image& img, const PngOptions& options = {});
 
+/// The same, as the file `name` (no '/') in the open folder `dir_fd`: written under an
+/// unpredictable temporary name created with O_EXCL | O_NOFOLLOW, then renamed (renameat) over
+/// `name`, so a symbolic link planted in the folder is replaced, never followed.
+void writePngAt(int dir_fd, const std::string& name, const Image& img, const PngOptions& options = {});
+
 /// Reads any PNG (any bit depth, palette, grey or colour, with or without alpha) as 8-bit
 /// RGBA, row 0 at the top; opaque images get alpha 255. Throws std::runtime_error with
 /// the path and the reason.

@@ -3,9 +3,10 @@
 # (the include root is tools/; installed under include/formsim/<room>/). Dependencies go one
 # way, as the README's layout table shows:
 #
+#   os/        spawning programs, files in an output folder, signals   POSIX and std only
 #   scenario/  YAML scenario files -> validated, immutable ScenarioSpec    core, physics
-#   sim/       Simulation (the step loop), metrics, outputs, frames        core, physics, render, scenario/spec.hpp
-#   plot/      gnuplot plots of a finished run folder                      core
+#   sim/       Simulation (the step loop), metrics, outputs, frames        core, physics, render, os, scenario/spec.hpp
+#   plot/      gnuplot plots of a finished run folder                      core, os
 #   cli/       the formsim command: main and one file per subcommand       all of the above
 #
 # tests/tools/test_layering checks the include directions.
@@ -18,26 +19,30 @@ find_package(Threads REQUIRED)
 set(FORMSIM_TOOLS_INCLUDES $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:include/formsim>)
 
+add_subdirectory(os)
 add_subdirectory(scenario)
 add_subdirectory(sim)
 add_subdirectory(plot)
 add_subdirectory(cli)
 
 # ---- install (owner: package, cmake/formsim_install.cmake) --------------------------------
-# Imported as formsim::scenario, formsim::sim, formsim::plot and formsim::cli. (formsim_warnings is wrapped
+# Imported as formsim::os, formsim::scenario, formsim::sim, formsim::plot and formsim::cli. (formsim_warnings is wrapped
 # in BUILD_INTERFACE, as in core/physics/render: a static library's private link libraries are
 # exported as link-only dependencies, and the warnings target is not part of the package.)
+set_target_properties(formsim_os PROPERTIES EXPORT_NAME os)
 set_target_properties(formsim_scenario PROPERTIES EXPORT_NAME scenario)
 set_target_properties(formsim_sim PROPERTIES EXPORT_NAME sim)
 set_target_properties(formsim_plot PROPERTIES EXPORT_NAME plot)
 set_target_properties(formsim_cli PROPERTIES EXPORT_NAME cli)
-install(TARGETS formsim_scenario formsim_sim formsim_plot formsim_cli EXPORT formsimTargets
+install(TARGETS formsim_os formsim_scenario formsim_sim formsim_plot formsim_cli EXPORT formsimTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION include/formsim)
 install(TARGETS formsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The public headers. yaml.hpp, sections.hpp and overrides.hpp are the loader's internals
 # (they include yaml-cpp) and stay private; of cli/ only app.hpp (runCli) is public.
+file(GLOB formsim_os_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/os/*.hpp)
+install(FILES ${formsim_os_headers} DESTINATION include/formsim/os)
 file(GLOB formsim_scenario_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenario/*.hpp)
 list(FILTER formsim_scenario_headers EXCLUDE REGEX "/(yaml|sections|overrides)\\.hpp$")
 install(FILES ${formsim_scenario_headers} DESTINATION include/formsim/scenario)

@@ -9,6 +9,7 @@
 #include "render/png_writer.hpp"
 #include "test_plot_helpers.hpp"
 #include "plot/plots.hpp"
+#include "os/dir.hpp"
 #include "plot/gnuplot.hpp"
 #include "plot/scripts.hpp"
 
@@ -39,7 +40,8 @@ std::vector<std::string> pngsAndTmps(const fs::path& plots) {
   if (!fs::exists(plots)) return found;
   for (const auto& e : fs::directory_iterator(plots)) {
     const std::string name = e.path().filename().string();
-    if (name.ends_with(".png") || name.ends_with(".tmp")) found.push_back(name);
+    // Temporary files are ".NAME.XXXXXXXX" (os::Dir::createTemp).
+    if (name.ends_with(".png") || name.ends_with(".tmp") || name.starts_with(".")) found.push_back(name);
   }
   return found;
 }
@@ -74,7 +76,7 @@ TEST(PlotCommand, WritesThreeReadablePngs) {
   const render::Image off = render::readPng((plots / "offsets.png").string());
   for (const std::uint32_t c : {0xe6194bu, 0x3cb44bu, 0xf58231u}) EXPECT_GT(pixelsOf(off, c), 100u) << std::hex << c;
   // Nothing temporary left, and the scripts and data beside the pictures.
-  for (const std::string& f : pngsAndTmps(plots)) EXPECT_FALSE(f.ends_with(".tmp")) << f;
+  for (const std::string& f : pngsAndTmps(plots)) EXPECT_FALSE(f.ends_with(".tmp") || f.starts_with(".")) << f;
   for (const PlotFile& f : plotFiles(readRun(dir.string(), 2000), o)) EXPECT_TRUE(fs::exists(plots / f.name)) << f.name;
 }
 
@@ -215,7 +217,8 @@ TEST(PlotCommand, ScriptsRerunByHandInThePlotsFolder) {
   // What a user does after editing a script: gnuplot NAME.gp in DIR/plots.
   const fs::path plots = dir / "plots";
   fs::remove(plots / "series.png");
-  runGnuplot(findGnuplot("gnuplot"), plots.string(), "series.gp", "series.png");
+  const os::Dir folder = os::Dir::open(plots.string(), false);
+  runGnuplot(findGnuplot("gnuplot"), folder.fd(), folder.path(), "series.gp", "series.png");
   EXPECT_EQ(render::readPng((plots / "series.png").string()).width, 1200);
 }
 

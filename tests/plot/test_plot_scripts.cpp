@@ -152,7 +152,9 @@ TEST(PlotScripts, NamesFromTheUserAreQuotedAndNotEnhanced) {
   s.replace(s.find("\"synthetic_3\""), 13, "\"a\\\"b\\\\c_d\"");  // JSON text "a\"b\\c_d" = a"b\c_d
   writeFiles(dir, f);
   const std::string gp = filesOf(readRun(dir.string(), 2000)).at("trajectory.gp");
-  EXPECT_NE(gp.find("set title \"a\\\"b\\\\c_d: paths"), std::string::npos) << gp.substr(0, 2000);
+  // A single-quoted gnuplot string (plot/gnuplot.hpp gnuplotString): no escapes inside.
+  EXPECT_NE(gp.find("set title 'a\"b\\c_d: paths of the robots'.\"'\".' handle points'"), std::string::npos)
+      << gp.substr(0, 2000);
   EXPECT_NE(gp.find("noenhanced font \",14\""), std::string::npos);
 }
 

@@ -10,7 +10,6 @@ add_executable(formsim_render_tests
   test_renderer.cpp
   test_png.cpp
   test_frame_sink.cpp
-  test_video_encoder.cpp
 )
 target_link_libraries(formsim_render_tests PRIVATE formsim::render PNG::PNG GTest::gtest_main formsim_warnings)
 gtest_discover_tests(formsim_render_tests DISCOVERY_TIMEOUT 30)

@@ -13,6 +13,10 @@ gtest_discover_tests(test_runner)
 add_executable(test_csv_writer test_csv_writer.cpp)
 target_link_libraries(test_csv_writer PRIVATE formsim_sim GTest::gtest_main formsim_warnings)
 gtest_discover_tests(test_csv_writer)
+# The ffmpeg pipe (tools/sim/video_encoder; it was render's before render stopped starting processes).
+add_executable(test_video_encoder test_video_encoder.cpp)
+target_link_libraries(test_video_encoder PRIVATE formsim_sim GTest::gtest_main formsim_warnings)
+gtest_discover_tests(test_video_encoder DISCOVERY_TIMEOUT 30)
 # ---- end of run loop tests ---------------------------------------------------------------
 
 # ---- command-line tests (owner: runner) ---------------------------------------------------
@@ -41,6 +45,7 @@ add_test(NAME thesis.reproduce_report
 # ---- hardening tests (owner: hardening) ----
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/hardening ${CMAKE_BINARY_DIR}/tests/hardening)
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fuzz ${CMAKE_BINARY_DIR}/tests/fuzz)
+add_subdirectory(${PROJECT_SOURCE_DIR}/tests/security ${CMAKE_BINARY_DIR}/tests/security)
 # ---- end of hardening tests ----
 
 # ---- thread-count determinism (owner: performance, issue 6) ----

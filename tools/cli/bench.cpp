@@ -1,6 +1,5 @@
 #include "cli/bench.hpp"
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/bench_workload.hpp"
+#include "os/process.hpp"
 #include "cli/subcommands.hpp"
 #include "sim/run.hpp"
 #include "sim/csv_writer.hpp"
@@ -125,39 +125,58 @@ double runFloor(const ScenarioSpec& spec, int warmup, int steps) {
   return total / steps;
 }
 
-/// Peak resident memory growth per robot [KiB] of one pipeline run, in a child process
-/// (so the sizes of earlier runs do not count); -1 when it cannot be measured.
-double memoryPerRobot(const BenchWorkloadDef& def, int warmup, int steps) {
-  int fds[2];
-  if (pipe(fds) != 0) return -1;
-  std::fflush(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0) return -1;
-  if (pid == 0) {
-    close(fds[0]);
-    double result = -1;
-    try {
-      { std::ofstream("/proc/self/clear_refs") << "5"; }  // reset VmHWM to the current RSS
-      const long before = statusKiB("VmRSS");
-      {
-        const ScenarioSpec spec = benchScenario(def);
-        TempDir dir;
-        runPipeline(spec, warmup, steps, dir.path);
-      }
-      const long peak = statusKiB("VmHWM");
-      if (before >= 0 && peak >= 0) result = static_cast<double>(peak - before) / def.robots;
-    } catch (...) {
+/// The measuring part of memoryPerRobot, run in the child: peak resident memory growth per
+/// robot [KiB] of one pipeline run in this (fresh) process, -1 when it cannot be measured.
+double measureMemoryHere(const BenchWorkloadDef& def, int warmup, int steps) {
+  try {
+    { std::ofstream("/proc/self/clear_refs") << "5"; }  // reset VmHWM to the current RSS
+    const long before = statusKiB("VmRSS");
+    {
+      const ScenarioSpec spec = benchScenario(def);
+      TempDir dir;
+      runPipeline(spec, warmup, steps, dir.path);
     }
-    const ssize_t w = write(fds[1], &result, sizeof result);
-    _exit(w == static_cast<ssize_t>(sizeof result) ? 0 : 1);
+    const long peak = statusKiB("VmHWM");
+    if (before >= 0 && peak >= 0) return static_cast<double>(peak - before) / def.robots;
+  } catch (...) {
   }
-  close(fds[1]);
-  double result = -1;
-  if (read(fds[0], &result, sizeof result) != static_cast<ssize_t>(sizeof result)) result = -1;
-  close(fds[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return result;
+  return -1;
+}
+
+/// Peak resident memory growth per robot [KiB] of one pipeline run, in a child process
+/// (so the sizes of earlier runs do not count): this program started again (os::spawn of
+/// /proc/self/exe, no fork) as `formsim bench --memory-child R,S,T,D,W,N`, which prints the
+/// figure on its stdout. -1 when it cannot be measured.
+double memoryPerRobot(const BenchWorkloadDef& def, int warmup, int steps) {
+  char spec[256];
+  std::snprintf(spec, sizeof spec, "%d,%llu,%d,%.17g,%d,%d", def.robots, static_cast<unsigned long long>(def.seed),
+                def.threads, def.duration, warmup, steps);
+  try {
+    os::SpawnOptions o;
+    o.out = os::Stream::pipe();
+    o.err = os::Stream::null();
+    os::Child child = os::spawn("/proc/self/exe", {"formsim", "bench", "--memory-child", spec}, o);
+    const std::string text = os::readTail(child.stdoutFd(), 256);
+    if (os::exitCode(child.wait()) != 0) return -1;
+    return std::stod(text);
+  } catch (const std::exception&) {
+    return -1;
+  }
+}
+
+/// `--memory-child R,S,T,D,W,N`: robots, seed, threads, duration [s], warmup and timed steps.
+int memoryChild(const std::string& spec) {
+  BenchWorkloadDef def;
+  unsigned long long seed = 0;
+  int warmup = 0, steps = 0;
+  if (std::sscanf(spec.c_str(), "%d,%llu,%d,%lf,%d,%d", &def.robots, &seed, &def.threads, &def.duration, &warmup,
+                  &steps) != 6) {
+    std::fprintf(stderr, "formsim: bench --memory-child: expected R,S,T,D,W,N\n");
+    return kExitBadInput;
+  }
+  def.seed = seed;
+  std::printf("%.17g\n", measureMemoryHere(def, warmup, steps));
+  return std::fflush(stdout) == 0 ? kExitOk : kExitRunFailed;
 }
 
 /// Frames per second of rendering + PNG encoding a 1,000-robot bench scene at 1280×720
@@ -183,7 +202,8 @@ nlohmann::json renderBench(const BenchOptions& options) {
   const char* keep = std::getenv("FORMSIM_BENCH_FRAMES_DIR");
   const std::string out = keep != nullptr && *keep != '\0' ? std::string(keep) : dir.path;
   Simulation sim(spec);
-  FrameRecorder recorder(spec, out);
+  const os::Dir out_dir = os::Dir::open(out, /*create=*/true);
+  FrameRecorder recorder(spec, out_dir);
   double seconds = 0;
   for (;;) {
     sim.senseAndControl();
@@ -318,6 +338,7 @@ Subcommand addBenchCommand(CLI::App& app) {
   struct Args {
     BenchOptions opts;
     bool no_render = false, no_memory = false;
+    std::string memory_child;
   };
   auto a = std::make_shared<Args>();
   BenchOptions& o = a->opts;
@@ -331,7 +352,10 @@ Subcommand addBenchCommand(CLI::App& app) {
   bench->add_option("--json", o.json_path, "also write the results to FILE as JSON");
   bench->add_flag("--no-render", a->no_render, "skip the render benchmark");
   bench->add_flag("--no-memory", a->no_memory, "skip the peak-memory child processes");
+  // Internal: the peak-memory child (memoryPerRobot); not in --help.
+  bench->add_option("--memory-child", a->memory_child)->group("");
   return {bench, [a]() -> int {
+            if (!a->memory_child.empty()) return memoryChild(a->memory_child);
             a->opts.render = !a->no_render;
             a->opts.memory = !a->no_memory;
             try {

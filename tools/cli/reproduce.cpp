@@ -203,7 +203,8 @@ std::string beyondSection(const std::vector<RunEntry>& runs, std::size_t first, 
 }  // namespace
 
 int reproduce(const ReproduceOptions& options) {
-  prepareOutputDirectory(options.out_dir);
+  // Opened once and locked for the whole reproduction (a second one into it fails at once).
+  const os::Dir out = openOutputFolder(options.out_dir, "formsim reproduce");
   const std::vector<Claim> claims = thesisClaims();
 
   // Every run once, in a fixed order; the results do not depend on which worker ran what.
@@ -316,7 +317,7 @@ int reproduce(const ReproduceOptions& options) {
   }
   md << beyondSection(runs, thesis_runs, options.corner_starts);
   md << "\nRe-run with `formsim reproduce --out DIR`; each run alone with `formsim run scenarios/FILE --out DIR`.\n";
-  writeFileAtomically(options.out_dir + "/REPORT.md", md.str());
+  out.writeAtomically("REPORT.md", md.str());
   if (!options.quiet) std::fprintf(stderr, "formsim reproduce: %s; report in %s/REPORT.md\n", all ? "every claim holds" : "SOME CLAIMS DO NOT HOLD", options.out_dir.c_str());
   if (failed_run) return kExitRunFailed;
   return all ? kExitOk : kExitExpectationFailed;

@@ -17,6 +17,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "os/dir.hpp"
+#include "os/process.hpp"
+#include "plot/gnuplot.hpp"
 #include "sim/atomic_file.hpp"
 #include "cli/subcommands.hpp"
 #include "scenario/error.hpp"
@@ -56,23 +59,6 @@ std::string absolute(const std::string& p) {
   std::error_code ec;
   fs::path a = fs::absolute(p, ec);
   return ec ? p : a.lexically_normal().string();
-}
-
-std::string findOnPath(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  std::string all = path ? path : "";
-  std::size_t from = 0;
-  while (from <= all.size()) {
-    const auto colon = all.find(':', from);
-    const std::string dir = all.substr(from, colon == std::string::npos ? std::string::npos : colon - from);
-    std::string cand = dir.empty() ? std::string(1, '.') : dir;  // an empty entry is the current folder
-    cand += '/';
-    cand += program;
-    if (::access(cand.c_str(), X_OK) == 0) return cand;
-    if (colon == std::string::npos) break;
-    from = colon + 1;
-  }
-  return {};
 }
 
 // One row of the summary, from a run folder.
@@ -168,49 +154,54 @@ std::optional<Plan> readPlan(const fs::path& dir) {
 }
 
 void writePlot(const fs::path& dir, const Plan& plan) {
-  const std::string gnuplot = findOnPath("gnuplot");
+  const std::string gnuplot = findGnuplot("gnuplot");
   if (gnuplot.empty()) {
     std::fprintf(stderr, "formsim sweep: warning: gnuplot not found on PATH, no summary.png (Debian package gnuplot-nox)\n");
     return;
   }
   // One point per combination of the varied values (a row of summary_by_value.csv): x = its
   // position, labelled with the values, so any number of keys and non-numeric values plot.
+  // The scenario's file name and the keys are user text: they reach the script only through
+  // gnuplotString (plot/gnuplot.hpp); the data is read from the CSV, named relative to the
+  // sweep folder, gnuplot's working folder.
+  std::string keys;
+  for (const auto& k : plan.keys) keys += (keys.empty() ? "" : ", ") + k;
+  if (keys.empty()) keys = "(no varied key)";
   const std::string script =
+      "set datafile columnheaders\n"
       "set terminal pngcairo size 1000,600 noenhanced\n"
-      "set output 'summary.png'\n"
+      "set output outfile\n"
       "set datafile separator ','\n"
-      "set multiplot layout 1,2 title 'formsim sweep: " + fs::path(plan.scenario).filename().string() + "'\n"
-      "set xlabel '" + (plan.keys.empty() ? std::string("(no varied key)") : [&] {
-        std::string s;
-        for (const auto& k : plan.keys) s += (s.empty() ? "" : ", ") + k;
-        return s;
-      }()) + "'\n"
+      "set multiplot layout 1,2 title " + gnuplotString("formsim sweep: " + fs::path(plan.scenario).filename().string()) + "\n"
+      "set xlabel " + gnuplotString(keys) + "\n"
       "set key off\nset grid\nset xtics rotate by -30\nset yrange [0:1.05]\nset ylabel 'success rate'\n"
       "plot 'summary_by_value.csv' using 0:(column('success_rate')):xticlabels(1) with linespoints pt 7\n"
       "set yrange [0:*]\nset ylabel 'formation_error.max: mean over seeds [m]'\n"
       "plot 'summary_by_value.csv' using 0:(column('formation_error_max_mean')):xticlabels(1) with linespoints pt 7\n"
       "unset multiplot\n";
   // The csv has a header line; column('name') needs it as column heads.
-  writeFileAtomically((dir / "summary.gp").string(),
-                      "set datafile columnheaders\n" + script);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (::chdir(dir.c_str()) != 0) ::_exit(127);
+  try {
+    const os::Dir folder = os::Dir::open(dir.string(), false);
+    folder.writeAtomically("summary.gp", script);
     // gnuplot's chatter (e.g. crowded tic labels) goes to summary.gp.log, not the terminal.
-    const int null = ::open("/dev/null", O_RDWR);
-    const int log = ::open("summary.gp.log", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (null >= 0) {
-      ::dup2(null, 0);
-      ::dup2(null, 1);
+    const int log = folder.createFile("summary.gp.log");
+    struct Closer {
+      int fd;
+      ~Closer() { ::close(fd); }
+    } closer{log};
+    std::string temp;
+    ::close(folder.createTemp("summary.png", temp));
+    try {
+      runGnuplot(gnuplot, folder.fd(), folder.path(), "summary.gp", temp, log);
+      folder.commit(temp, "summary.png");
+    } catch (...) {
+      folder.remove(temp);
+      throw;
     }
-    if (log >= 0) ::dup2(log, 2);
-    ::execl(gnuplot.c_str(), gnuplot.c_str(), "summary.gp", static_cast<char*>(nullptr));
-    ::_exit(127);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "formsim sweep: warning: no summary.png: %s (log: %s)\n", e.what(),
+                 (dir / "summary.gp.log").c_str());
   }
-  int status = 0;
-  if (pid < 0 || ::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    std::fprintf(stderr, "formsim sweep: warning: gnuplot failed, no summary.png (script: %s)\n",
-                 (dir / "summary.gp").c_str());
 }
 
 // Writes the summaries of a planned sweep from its run folders.
@@ -245,7 +236,8 @@ void writeSummaries(const fs::path& dir, const Plan& plan, bool quiet) {
     }
     g.coll_sum += row.rr.value_or(0) + row.ro.value_or(0);
   }
-  writeFileAtomically((dir / "summary.csv").string(), csv.str());
+  const os::Dir folder = os::Dir::open(dir.string(), false);
+  folder.writeAtomically("summary.csv", csv.str());
 
   std::ostringstream by;
   by << "values";
@@ -261,34 +253,29 @@ void writeSummaries(const fs::path& dir, const Plan& plan, bool quiet) {
        << (g.fe_n ? num(g.fe_sum / g.fe_n) : "") << ',' << (g.fe_n ? num(g.fe_top) : "") << ','
        << num(g.coll_sum / g.runs) << '\n';
   }
-  writeFileAtomically((dir / "summary_by_value.csv").string(), by.str());
+  folder.writeAtomically("summary_by_value.csv", by.str());
   if (!quiet) std::fprintf(stderr, "%s", by.str().c_str());
   writePlot(dir, plan);
 }
 
-// Starts one worker: the formsim binary with `args`, output to the run folder's formsim.log.
-pid_t spawn(const std::string& program, const std::vector<std::string>& args, const fs::path& run_dir) {
-  std::error_code ec;
-  fs::create_directories(run_dir, ec);
-  const std::string log = (run_dir / "formsim.log").string();
-  std::vector<char*> argv;
-  std::string argv0 = "formsim";
-  argv.push_back(argv0.data());
-  std::vector<std::string> copy = args;
-  for (std::string& a : copy) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int null = ::open("/dev/null", O_RDONLY);
-    if (fd < 0 || null < 0) ::_exit(126);
-    ::dup2(null, 0);
-    ::dup2(fd, 1);
-    ::dup2(fd, 2);
-    ::execv(program.c_str(), argv.data());
-    ::_exit(127);
-  }
-  return pid;
+// Starts one worker: the formsim binary with `args` (os::spawn: no shell), its output to the
+// run folder's formsim.log. The run folder is made relative to the sweep folder (a planted
+// link runs/NAME is replaced, never followed).
+os::Child startWorker(const std::string& program, const std::vector<std::string>& args, const os::Dir& runs,
+                      const std::string& name) {
+  const os::Dir run_dir = runs.subdir(name, /*create=*/true);
+  const int log = run_dir.createFile("formsim.log");
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{log};
+  std::vector<std::string> argv = {"formsim"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  os::SpawnOptions so;
+  so.in = os::Stream::null();
+  so.out = os::Stream::file(log);
+  so.err = os::Stream::file(log);
+  return os::spawn(program, argv, so);
 }
 
 }  // namespace
@@ -319,14 +306,17 @@ int runSweep(const SweepOptions& o) {
     }
   }
   const fs::path dir = absolute(o.out_dir);
+  // The sweep folder is opened once and locked for the whole sweep; runs/ and every run folder
+  // are made relative to it (os/dir.hpp).
+  os::Dir out, runs_dir;
   try {
-    prepareOutputDirectory(dir.string());
+    out = openOutputFolder(dir.string(), "formsim sweep");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "formsim sweep: %s\n", e.what());
     return 2;
   }
   const std::string scenario = absolute(o.scenario);
-  writeFileAtomically((dir / "sweep.json").string(), planJson(o, runs).dump(2) + "\n");
+  out.writeAtomically("sweep.json", planJson(o, runs).dump(2) + "\n");
 
   if (!o.emit_jobs.empty()) {
     std::string program = o.emit_program;
@@ -346,47 +336,61 @@ int runSweep(const SweepOptions& o) {
     return 0;
   }
 
-  std::map<pid_t, std::size_t> running;
+  try {
+    runs_dir = out.subdir("runs", /*create=*/true);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "formsim sweep: %s\n", e.what());
+    return 2;
+  }
+  std::map<pid_t, std::pair<std::size_t, os::Child>> running;
   std::size_t next = 0, done = 0;
   bool all_ok = true;
   while (done < runs.size()) {
     while (next < runs.size() && running.size() < static_cast<std::size_t>(o.jobs)) {
       const SweepRun& r = runs[next];
       const fs::path run_dir = dir / "runs" / r.name;
-      const pid_t pid = spawn(o.program, runArguments(scenario, r, run_dir.string()), run_dir);
-      if (pid < 0) {
-        std::fprintf(stderr, "formsim sweep: cannot start run %s: %s\n", r.name.c_str(), std::strerror(errno));
-        writeFileAtomically((run_dir / "exit_code").string(), "127\n");
+      try {
+        os::Child child = startWorker(o.program, runArguments(scenario, r, run_dir.string()), runs_dir, r.name);
+        const pid_t pid = child.pid();
+        running.emplace(pid, std::make_pair(next, std::move(child)));
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "formsim sweep: cannot start run %s: %s\n", r.name.c_str(), e.what());
+        try {
+          runs_dir.subdir(r.name, true).writeAtomically("exit_code", "127\n");
+        } catch (const std::exception&) {
+        }
         all_ok = false;
         ++done;
-      } else {
-        running[pid] = next;
       }
       ++next;
     }
     if (running.empty()) continue;
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
+    const auto [pid, status] = os::waitAny();
     if (pid < 0) {
-      if (errno == EINTR) continue;
-      std::fprintf(stderr, "formsim sweep: waitpid: %s\n", std::strerror(errno));
+      std::fprintf(stderr, "formsim sweep: waitpid: %s\n", std::strerror(status));
       return 1;
     }
     auto it = running.find(pid);
     if (it == running.end()) continue;  // not one of ours
-    const SweepRun& r = runs[it->second];
+    it->second.second.reaped(status);
+    const SweepRun& r = runs[it->second.first];
     running.erase(it);
     ++done;
     // A run killed by a signal is recorded as 128 + signal, as a shell would.
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-    writeFileAtomically((dir / "runs" / r.name / "exit_code").string(), std::to_string(code) + "\n");
+    const int code = os::exitCode(status);
+    runs_dir.subdir(r.name, false).writeAtomically("exit_code", std::to_string(code) + "\n");
     if (code != 0 && code != 3) all_ok = false;
     if (!o.quiet)
       std::fprintf(stderr, "formsim sweep: [%zu/%zu] %s exit %d\n", done, runs.size(), r.name.c_str(), code);
   }
   Plan plan{scenario, {}, runs};
   for (const SweepAxis& a : o.axes) plan.keys.push_back(a.key);
-  writeSummaries(dir, plan, o.quiet);
+  try {
+    writeSummaries(dir, plan, o.quiet);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "formsim sweep: %s\n", e.what());
+    return 1;
+  }
   return all_ok ? 0 : 1;
 }
 
@@ -398,7 +402,13 @@ int collectSweep(const std::string& dir_text, bool quiet) {
                  dir.c_str());
     return 2;
   }
-  writeSummaries(dir, *plan, quiet);
+  try {
+    const os::Dir locked = openOutputFolder(dir.string(), "formsim sweep");
+    writeSummaries(dir, *plan, quiet);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "formsim sweep --collect: %s\n", e.what());
+    return 2;
+  }
   return 0;
 }
 

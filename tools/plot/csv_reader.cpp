@@ -49,6 +49,9 @@ bool readLine(std::ifstream& in, std::string& text) {
 PlotCsvReader::PlotCsvReader(std::string path, const std::vector<std::string>& header)
     : path_(std::move(path)), header_(header) {
   std::error_code ec;
+  // A run folder from a stranger: read its own files, not what a planted link points to.
+  if (std::filesystem::is_symlink(path_, ec))
+    throw RunReadError(path_ + ": is a symbolic link (formsim reads only the run folder's own files)");
   if (!std::filesystem::is_regular_file(path_, ec)) {
     throw RunReadError(path_ + (std::filesystem::exists(path_, ec) ? ": not a regular file" : ": no such file"));
   }

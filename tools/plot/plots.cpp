@@ -1,5 +1,9 @@
 #include "plot/plots.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -7,6 +11,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "os/dir.hpp"
 #include "plot/gnuplot.hpp"
 #include "plot/run_reader.hpp"
 #include "plot/scripts.hpp"
@@ -17,79 +22,67 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// tmp + rename, so that no data file or script is ever seen half-written.
-void writeWhole(const fs::path& path, const std::string& content) {
-  const fs::path tmp = path.string() + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw PlotError("cannot write " + path.string() + ": " + std::strerror(errno));
-  const bool written = std::fwrite(content.data(), 1, content.size(), f) == content.size();
-  const int write_errno = errno;
-  const bool closed = std::fclose(f) == 0;
-  if (!written || !closed) {
-    const int e = written ? errno : write_errno;
-    std::remove(tmp.c_str());
-    throw PlotError("cannot write " + path.string() + ": " + std::strerror(e));
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw PlotError("cannot write " + path.string() + ": " + ec.message());
-  }
-}
-
-void removeQuietly(const fs::path& p) {
-  std::error_code ec;
-  fs::remove(p, ec);
-}
-
 }  // namespace
 
 PlotResult writePlots(const std::string& run_dir, const PlotOptions& options) {
   validatePlotOptions(options);
-  std::string gnuplot = findGnuplot(options.gnuplot);
+  const std::string gnuplot = findGnuplot(options.gnuplot);
   if (gnuplot.empty()) {
     throw GnuplotNotFoundError("formsim plot needs the gnuplot program, and '" + options.gnuplot +
                                "' is not " + (options.gnuplot.find('/') == std::string::npos ? "on PATH" : "an executable file") +
                                ": install the Debian package gnuplot-nox (apt-get install gnuplot-nox)");
   }
-  gnuplot = fs::absolute(gnuplot).string();  // gnuplot runs in DIR/plots: a relative path would break
 
   const RunData data = readRun(run_dir, options.max_points);
 
-  const fs::path plots = fs::path(run_dir) / "plots";
-  std::error_code ec;
-  fs::create_directories(plots, ec);
-  if (ec || !fs::is_directory(plots)) {
-    throw PlotError("cannot create " + plots.string() + ": " + (ec ? ec.message() : "not a folder"));
+  // The run folder is opened once and locked (no run or plot writes into it meanwhile);
+  // plots/ and every file in it are made relative to it, never through a planted link
+  // (os/dir.hpp). gnuplot works in plots/, so no path is written into a script.
+  os::Dir run;
+  os::Dir plots;
+  try {
+    run = os::Dir::open(run_dir, /*create=*/false);
+    run.lock("formsim run or plot");
+    plots = run.subdir("plots", /*create=*/true);
+    for (const PlotFile& f : plotFiles(data, options)) plots.writeAtomically(f.name, f.content);
+  } catch (const os::InUseError& e) {
+    throw RunReadError(e.what());
+  } catch (const os::FileError& e) {
+    throw PlotError(e.what());
   }
-  for (const PlotFile& f : plotFiles(data, options)) writeWhole(plots / f.name, f.content);
 
   const std::vector<std::string>& stems = plotScriptStems();
-  auto tmpOf = [&](const std::string& stem) { return plots / (stem + ".png.tmp"); };
+  // Each PNG is drawn into a fresh temporary file of formsim's own (unpredictable name,
+  // O_EXCL), which gnuplot then overwrites by that name, and renamed into place at the end.
+  std::vector<std::string> temps(stems.size());
+  auto removeTemps = [&] {
+    for (const std::string& t : temps)
+      if (!t.empty()) ::unlinkat(plots.fd(), t.c_str(), 0);
+  };
   try {
-    for (const std::string& stem : stems) {
-      removeQuietly(tmpOf(stem));
-      runGnuplot(gnuplot, plots.string(), stem + ".gp", stem + ".png.tmp");
-      std::error_code size_ec;
-      const auto size = fs::file_size(tmpOf(stem), size_ec);
-      if (size_ec || size == 0) {
-        throw PlotError("gnuplot ran " + (plots / (stem + ".gp")).string() + " but wrote no picture to " +
-                        tmpOf(stem).string());
+    for (std::size_t k = 0; k < stems.size(); ++k) {
+      const std::string& stem = stems[k];
+      ::close(plots.createTemp(stem + ".png", temps[k]));
+      runGnuplot(gnuplot, plots.fd(), plots.path(), stem + ".gp", temps[k]);
+      struct stat st;
+      if (::fstatat(plots.fd(), temps[k].c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0 || !S_ISREG(st.st_mode) || st.st_size == 0) {
+        throw PlotError("gnuplot ran " + plots.pathOf(stem + ".gp") + " but wrote no picture");
       }
     }
     PlotResult result;
-    for (const std::string& stem : stems) {
-      const fs::path png = plots / (stem + ".png");
-      fs::rename(tmpOf(stem), png, ec);
-      if (ec) throw PlotError("cannot rename " + tmpOf(stem).string() + " to " + png.string() + ": " + ec.message());
-      result.pngs.push_back(png.string());
+    for (std::size_t k = 0; k < stems.size(); ++k) {
+      plots.commit(temps[k], stems[k] + ".png");
+      temps[k].clear();
+      result.pngs.push_back(plots.pathOf(stems[k] + ".png"));
     }
     result.trajectory_steps = data.trajectory_steps;
     result.plotted_steps = data.trajectory.size();
     return result;
+  } catch (const os::FileError& e) {
+    removeTemps();
+    throw PlotError(e.what());
   } catch (...) {
-    for (const std::string& stem : stems) removeQuietly(tmpOf(stem));
+    removeTemps();
     throw;
   }
 }

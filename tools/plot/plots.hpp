@@ -28,7 +28,7 @@ struct PlotResult {
 /// Writes the plots. Order: the options are checked (std::invalid_argument), gnuplot is
 /// looked up (GnuplotNotFoundError, nothing read or written), the whole run folder is read
 /// and checked (RunReadError, nothing written), then DIR/plots is created and filled. Each
-/// PNG is drawn under a temporary name (NAME.png.tmp) and the three are renamed into place
+/// PNG is drawn under an unpredictable temporary name (os::Dir::createTemp) and the three are renamed into place
 /// only when all three succeeded; on a PlotError no PNG of this call is left behind
 /// (PNGs of an earlier call stay as they were).
 PlotResult writePlots(const std::string& run_dir, const PlotOptions& options = {});

@@ -28,6 +28,8 @@ class JsonFile {
  public:
   explicit JsonFile(std::string path) : path_(std::move(path)) {
     std::error_code ec;
+    // A run folder from a stranger: read its own files, not what a planted link points to.
+    if (fs::is_symlink(path_, ec)) throw RunReadError(path_ + ": is a symbolic link (formsim reads only the run folder's own files)");
     if (!fs::is_regular_file(path_, ec)) throw RunReadError(path_ + (fs::exists(path_, ec) ? ": not a regular file" : ": no such file"));
     std::ifstream in(path_, std::ios::binary);
     if (!in) throw RunReadError(path_ + ": cannot open the file");

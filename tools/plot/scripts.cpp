@@ -1,5 +1,7 @@
 #include "plot/scripts.hpp"
 
+#include "plot/gnuplot.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -45,23 +47,10 @@ struct Text : std::ostringstream {
   Text() { imbue(std::locale::classic()); }
 };
 
-// A gnuplot double-quoted string literal; control characters become spaces. Text made from
-// user data (the scenario name, a failure message) is set `noenhanced` where it is used, so
-// ^ _ @ & { } in it are printed as they are.
-std::string quoted(const std::string& s) {
-  std::string q = "\"";
-  for (const char c : s) {
-    if (c == '\\' || c == '"') {
-      q += '\\';
-      q += c;
-    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
-      q += ' ';
-    } else {
-      q += c;
-    }
-  }
-  return q + "\"";
-}
+// Every string of user data (the scenario name, a failure message) reaches a script only as
+// a single-quoted literal made by the one audited function, gnuplotString (plot/gnuplot.hpp);
+// it is set `noenhanced` where it is used, so ^ _ @ & { } in it are printed as they are.
+std::string quoted(const std::string& s) { return gnuplotString(s); }
 
 std::string cut(const std::string& s, std::size_t max) { return s.size() <= max ? s : s.substr(0, max) + "..."; }
 
@@ -83,8 +72,8 @@ constexpr double kTrajLeft = 0.07, kTrajRight = 0.77, kTrajBottom = 0.08, kTrajT
 
 std::string header(const std::string& what, const std::string& stem, const RunData& data, const PlotOptions& o) {
   Text s;
-  s << "# formsim plot: " << what << " of the run \"" << cut(data.info.name, 80) << "\" (" << data.info.count
-    << " robots, " << data.info.controller << " controller).\n"
+  s << "# formsim plot: " << what << " of the run \"" << gnuplotComment(cut(data.info.name, 80)) << "\" (" << data.info.count
+    << " robots, " << gnuplotComment(data.info.controller) << " controller).\n"
     << "# Written by `formsim plot`. Edit and re-run in this folder:  gnuplot " << stem << ".gp\n"
     << "# (writes " << stem << ".png; gnuplot -e \"outfile='other.png'\" " << stem << ".gp writes elsewhere).\n"
     << "if (!exists(\"outfile\")) outfile = \"" << stem << ".png\"\n"
@@ -167,7 +156,7 @@ std::string obstaclesDat(const RunData& data) {
   for (const Obstacle& o : data.info.obstacles) {
     const std::vector<Vec2> outline = obstacleOutline(o);
     if (outline.empty()) continue;
-    s += "# " + (o.name.empty() ? std::string("(unnamed)") : cut(o.name, 60)) + "\n";
+    s += "# " + (o.name.empty() ? std::string("(unnamed)") : gnuplotComment(cut(o.name, 60))) + "\n";
     // The first vertex again at the end: filledcurves fills either way, but draws the
     // border only along the rows given.
     for (const Vec2& p : outline) s += num(p.x()) + " " + num(p.y()) + "\n";
@@ -181,7 +170,7 @@ std::string wallsDat(const RunData& data) {
   for (const Obstacle& o : data.info.obstacles) {
     const auto* w = std::get_if<WallObstacle>(&o.shape);
     if (!w) continue;
-    s += "# " + (o.name.empty() ? std::string("(unnamed)") : cut(o.name, 60)) + (w->closed ? " (closed)" : "") + "\n";
+    s += "# " + (o.name.empty() ? std::string("(unnamed)") : gnuplotComment(cut(o.name, 60))) + (w->closed ? " (closed)" : "") + "\n";
     for (const Vec2& p : w->points) s += num(p.x()) + " " + num(p.y()) + "\n";
     if (w->closed) s += num(w->points.front().x()) + " " + num(w->points.front().y()) + "\n";
     s += "\n";

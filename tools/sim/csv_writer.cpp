@@ -1,5 +1,8 @@
 #include "sim/csv_writer.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -13,8 +16,25 @@ constexpr std::size_t kMaxField = 64;
 
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header)
     : path_(path), buffer_(kBufferSize) {
-  file_ = std::fopen(path.c_str(), "wb");
-  if (!file_) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  // A path the caller named (it may be a device such as /dev/full): opened in place, but
+  // never through a symbolic link.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);
+  file_ = fd < 0 ? nullptr : ::fdopen(fd, "wb");
+  if (!file_) {
+    const int e = errno;
+    if (fd >= 0) ::close(fd);
+    throw std::runtime_error("cannot write " + path + ": " + std::strerror(e));
+  }
+  writeHeader(header);
+}
+
+CsvWriter::CsvWriter(const os::Dir& folder, const std::string& name, const std::vector<std::string>& header)
+    : path_(folder.pathOf(name)), buffer_(kBufferSize) {
+  file_ = folder.createStream(name);
+  writeHeader(header);
+}
+
+void CsvWriter::writeHeader(const std::vector<std::string>& header) {
   for (const std::string& h : header) {
     separator();
     if (used_ + h.size() + 2 > buffer_.size()) spill();

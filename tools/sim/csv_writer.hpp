@@ -8,12 +8,18 @@
 #include <string>
 #include <vector>
 
+#include "os/dir.hpp"
+
 namespace formsim {
 
 class CsvWriter {
  public:
-  /// Opens `path` for writing (truncates). Throws std::runtime_error naming the path.
+  /// Opens `path` for writing (truncates; O_NOFOLLOW: a symbolic link there is an error).
+  /// Throws std::runtime_error naming the path.
   CsvWriter(const std::string& path, const std::vector<std::string>& header);
+  /// Creates `name` in the open folder (os::Dir::createStream: a fresh file, an old file or
+  /// planted link of that name unlinked, never followed). Throws std::runtime_error.
+  CsvWriter(const os::Dir& folder, const std::string& name, const std::vector<std::string>& header);
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
@@ -31,6 +37,7 @@ class CsvWriter {
   const std::string& path() const { return path_; }
 
  private:
+  void writeHeader(const std::vector<std::string>& header);
   void separator();
   void spill();
   std::string path_;

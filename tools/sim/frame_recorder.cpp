@@ -76,7 +76,7 @@ render::Scene staticScene(const ScenarioSpec& spec) {
   return scene;
 }
 
-FrameRecorder::FrameRecorder(const ScenarioSpec& spec, const std::string& out_dir)
+FrameRecorder::FrameRecorder(const ScenarioSpec& spec, const os::Dir& out)
     : spec_(spec), renderer_([&] {
         leaveCoresToTheEncoders();
         render::RenderOptions o;
@@ -86,20 +86,17 @@ FrameRecorder::FrameRecorder(const ScenarioSpec& spec, const std::string& out_di
         return o;
       }()) {
   if (spec.output.video) {
-    video_ = std::make_unique<render::VideoEncoder>(out_dir + "/video.mp4", spec.output.width, spec.output.height,
-                                                    spec.output.fps);
+    video_ = std::make_unique<VideoEncoder>(out, "video.mp4", spec.output.width, spec.output.height, spec.output.fps);
   }
   if (spec.output.frames) {
-    const std::string dir = out_dir + "/frames";
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw std::runtime_error("cannot create " + dir + ": " + ec.message());
-    // Old frames from an earlier run in the same folder would be mixed with these.
-    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-      const std::string name = entry.path().filename().string();
-      if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") std::filesystem::remove(entry.path());
-    }
-    frames_ = std::make_unique<render::FrameSink>(dir, 8, kEncoderThreads);
+    // A link named frames is replaced by a real folder (its target is not touched).
+    frames_dir_ = out.subdir("frames", /*create=*/true);
+    // Old frames from an earlier run in the same folder would be mixed with these; unlinkat
+    // removes a planted link itself, never what it points to.
+    frames_dir_.removeMatching([](const std::string& name) {
+      return name.size() > 10 && name.rfind("frame_", 0) == 0 && name.compare(name.size() - 4, 4, ".png") == 0;
+    });
+    frames_ = std::make_unique<render::FrameSink>(frames_dir_.fd(), frames_dir_.path(), 8, kEncoderThreads);
   }
   frame_interval_ = spec.output.speedup / spec.output.fps;
   total_frames_ = frameCount(spec.sim.duration, spec.output.fps, spec.output.speedup);

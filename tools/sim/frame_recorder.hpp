@@ -16,8 +16,9 @@
 #include "render/frame_sink.hpp"
 #include "render/renderer.hpp"
 #include "render/scene.hpp"
-#include "render/video_encoder.hpp"
+#include "os/dir.hpp"
 #include "sim/simulation.hpp"
+#include "sim/video_encoder.hpp"
 
 namespace formsim {
 
@@ -29,9 +30,11 @@ render::Scene staticScene(const ScenarioSpec& spec);
 
 class FrameRecorder {
  public:
-  /// Opens the sinks the spec's output section asks for. Throws std::runtime_error before
-  /// anything runs if ffmpeg is missing (video) or the frames directory cannot be made.
-  FrameRecorder(const ScenarioSpec& spec, const std::string& out_dir);
+  /// Opens the sinks the spec's output section asks for, in the output folder `out` (opened
+  /// once; frames/ and video.mp4 are made relative to it, see os/dir.hpp). Throws
+  /// std::runtime_error before anything runs if ffmpeg is missing (video) or the frames
+  /// folder cannot be made.
+  FrameRecorder(const ScenarioSpec& spec, const os::Dir& out);
   ~FrameRecorder();
 
   /// Call once per step, after senseAndControl (and after the contacts of the previous
@@ -49,7 +52,8 @@ class FrameRecorder {
   const ScenarioSpec& spec_;
   render::Renderer renderer_;
   std::unique_ptr<render::FrameSink> frames_;
-  std::unique_ptr<render::VideoEncoder> video_;
+  std::unique_ptr<VideoEncoder> video_;
+  os::Dir frames_dir_;
   render::Scene scene_;
   std::size_t static_polygons_ = 0, static_circles_ = 0;
   render::CameraView fixed_camera_;

@@ -8,10 +8,13 @@
 #include <csignal>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "os/dir.hpp"
+#include "os/signals.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/csv_writer.hpp"
 #include "sim/frame_recorder.hpp"
@@ -22,9 +25,6 @@
 
 namespace formsim {
 namespace {
-
-std::atomic<int> g_signal{0};
-extern "C" void onSignal(int sig) { g_signal.store(sig); }
 
 /// A speed no robot of this simulator reaches unless the physics has blown up [m/s].
 constexpr double kRunawaySpeed = 1000.0;
@@ -67,7 +67,9 @@ class Progress {
                    elapsed > 0 ? static_cast<double>(step) / elapsed : 0.0);
       next_percent_ = percent + 10;
     }
-    std::fflush(stderr);
+    // A reader that went away (`formsim run ... 2>&1 | head -1`: EPIPE, SIGPIPE is ignored)
+    // ends the progress output, not the run.
+    if (std::fflush(stderr) != 0 || std::ferror(stderr)) quiet_ = true;
   }
 
  private:
@@ -132,23 +134,23 @@ bool checkExpectations(const ScenarioSpec& spec, const std::string& metrics_json
 
 int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   // Everything that can fail for reasons outside the physics fails here, before the run.
-  prepareOutputDirectory(options.out_dir);
+  // The folder is opened once and locked for the whole run (a second run into it fails here,
+  // touching nothing); every file is made relative to it, never through a planted link
+  // (tools/os/dir.hpp).
+  const os::Dir out = openOutputFolder(options.out_dir);
   const std::string dir = options.out_dir;
-  for (const char* stale : {"/metrics.json", "/trajectory.csv", "/leader.csv", "/series.csv", "/video.mp4"}) {
-    std::remove((dir + stale).c_str());
-  }
-  writeFileAtomically(dir + "/scenario.json", runSpecJson(spec).dump(2) + "\n");
+  for (const char* stale : {"metrics.json", "trajectory.csv", "leader.csv", "series.csv", "video.mp4"}) out.remove(stale);
+  out.writeAtomically("scenario.json", runSpecJson(spec).dump(2) + "\n");
   std::unique_ptr<FrameRecorder> frames;
-  if (spec.output.frames || spec.output.video) frames = std::make_unique<FrameRecorder>(spec, dir);
+  if (spec.output.frames || spec.output.video) frames = std::make_unique<FrameRecorder>(spec, out);
 
-  CsvWriter trajectory(dir + "/trajectory.csv", trajectoryColumns());
-  CsvWriter leader(dir + "/leader.csv", {"t", "x", "y", "vx", "vy"});
-  CsvWriter series(dir + "/series.csv",
+  CsvWriter trajectory(out, "trajectory.csv", trajectoryColumns());
+  CsvWriter leader(out, "leader.csv", {"t", "x", "y", "vx", "vy"});
+  CsvWriter series(out, "series.csv",
                    {"t", "formation_error", "shape_error", "min_robot_distance", "min_obstacle_clearance"});
 
-  g_signal.store(0);
-  auto old_int = std::signal(SIGINT, onSignal);
-  auto old_term = std::signal(SIGTERM, onSignal);
+  os::clearStopSignal();
+  std::optional<os::StopSignals> stop_signals(std::in_place);
 
   Simulation sim(spec);
   RunMetrics metrics(spec);
@@ -183,7 +185,7 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
       if (frames) frames->onStep(sim);
       progress.update(k, t, elapsed());
       if (sim.finished()) break;
-      if (int sig = g_signal.load()) {
+      if (int sig = os::stopSignal()) {
         status = "interrupted";
         message = std::string("interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM") + " at t = " +
                   std::to_string(t) + " s";
@@ -198,7 +200,8 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     series.close();
     if (frames) frames->finish();
   } catch (const std::exception& e) {
-    status = "failed";
+    // A failure that follows a stop request (e.g. ffmpeg had to be killed) is the interrupt's.
+    status = os::stopSignal() != 0 ? "interrupted" : "failed";
     message = e.what();
     code = kExitRunFailed;
     // Keep what was computed up to this moment.
@@ -209,12 +212,11 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
       }
     }
   }
-  std::signal(SIGINT, old_int);
-  std::signal(SIGTERM, old_term);
+  stop_signals.reset();
 
   const std::string doc = metrics.toJson(sim, elapsed(), status, message).dump(2) + "\n";
   try {
-    writeFileAtomically(dir + "/metrics.json", doc);
+    out.writeAtomically("metrics.json", doc);
   } catch (const std::exception& e) {
     // E.g. the disk filled up during the run: the run happened, its summary could not be kept.
     std::fprintf(stderr, "formsim: run %s, but %s\n", status.c_str(), e.what());

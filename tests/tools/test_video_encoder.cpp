@@ -6,12 +6,67 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/renderer.hpp"
-#include "render/video_encoder.hpp"
-#include "test_helpers.hpp"
+#include <cstdlib>
 
-namespace formsim::render {
+#include "os/dir.hpp"
+#include "render/renderer.hpp"
+#include "sim/video_encoder.hpp"
+
+// The ffmpeg pipe (moved from render/ to tools/sim/: render knows nothing of processes).
+namespace formsim {
 namespace {
+
+using render::CameraView;
+using render::Image;
+using render::Renderer;
+using render::RenderOptions;
+using render::Scene;
+using render::SceneRobot;
+
+namespace test {
+
+std::filesystem::path freshDir(const std::string& tag) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
+                                    ("formsim_video_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" + tag);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const std::string& value) : name_(name) {
+    if (const char* old = std::getenv(name)) {
+      had_ = true;
+      old_ = old;
+    }
+    ::setenv(name, value.c_str(), 1);
+  }
+  ~ScopedEnv() {
+    if (had_)
+      ::setenv(name_, old_.c_str(), 1);
+    else
+      ::unsetenv(name_);
+  }
+
+ private:
+  const char* name_;
+  bool had_ = false;
+  std::string old_;
+};
+
+}  // namespace test
+
+// The encoder writes `name` in the folder of `path`.
+struct Target {
+  os::Dir dir;
+  std::string name;
+};
+Target at(const std::string& path) {
+  const std::filesystem::path p(path);
+  return {os::Dir::open(p.parent_path().string(), false), p.filename().string()};
+}
 
 // Output of a shell command (for ffprobe), empty if it cannot run.
 std::string run(const std::string& cmd) {
@@ -36,7 +91,8 @@ TEST(VideoEncoder, EncodesH264Yuv420pMp4) {
   Renderer r(o);
   const CameraView view{{0, 0}, 0.05};
   {
-    VideoEncoder enc(mp4, o.width, o.height, 10.0);
+    const Target t = at(mp4);
+    VideoEncoder enc(t.dir, t.name, o.width, o.height, 10.0);
     for (int i = 0; i < 10; ++i) {
       Scene s;
       s.time = 0.1 * i;
@@ -63,9 +119,10 @@ TEST(VideoEncoder, EncodesH264Yuv420pMp4) {
 
 TEST(VideoEncoder, RejectsOddSizesAndBadFps) {
   const std::string mp4 = (test::freshDir("video") / "x.mp4").string();
-  EXPECT_THROW(VideoEncoder(mp4, 95, 64, 30), std::invalid_argument);
-  EXPECT_THROW(VideoEncoder(mp4, 96, 63, 30), std::invalid_argument);
-  EXPECT_THROW(VideoEncoder(mp4, 96, 64, 0), std::invalid_argument);
+  const Target t = at(mp4);
+  EXPECT_THROW(VideoEncoder(t.dir, t.name, 95, 64, 30), std::invalid_argument);
+  EXPECT_THROW(VideoEncoder(t.dir, t.name, 96, 63, 30), std::invalid_argument);
+  EXPECT_THROW(VideoEncoder(t.dir, t.name, 96, 64, 0), std::invalid_argument);
 }
 
 TEST(VideoEncoder, MissingFfmpegFailsAtConstruction) {
@@ -73,7 +130,8 @@ TEST(VideoEncoder, MissingFfmpegFailsAtConstruction) {
   test::ScopedEnv path("PATH", empty_bin.string());
   EXPECT_FALSE(ffmpegAvailable());
   try {
-    VideoEncoder enc((empty_bin / "x.mp4").string(), 64, 64, 30);
+    const Target t = at((empty_bin / "x.mp4").string());
+    VideoEncoder enc(t.dir, t.name, 64, 64, 30);
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("ffmpeg"), std::string::npos) << e.what();
@@ -81,8 +139,29 @@ TEST(VideoEncoder, MissingFfmpegFailsAtConstruction) {
 }
 
 TEST(VideoEncoder, MissingOutputFolderFailsAtConstruction) {
+  EXPECT_THROW(at("/nonexistent-formsim-dir/run.mp4"), std::runtime_error);
+}
+
+TEST(VideoEncoder, ReplacesAPlantedLinkInsteadOfWritingThroughIt) {
   if (!ffmpegAvailable()) GTEST_SKIP() << "ffmpeg is not on PATH";
-  EXPECT_THROW(VideoEncoder("/nonexistent-formsim-dir/run.mp4", 64, 64, 30), std::runtime_error);
+  const auto dir = test::freshDir("video");
+  { std::ofstream(dir / "victim") << "keep me"; }
+  std::filesystem::create_symlink(dir / "victim", dir / "x.mp4");
+  {
+    const Target t = at((dir / "x.mp4").string());
+    VideoEncoder enc(t.dir, t.name, 64, 48, 30);
+    Image right;
+    right.width = 64;
+    right.height = 48;
+    right.rgba.assign(64 * 48 * 4, 200);
+    enc.push(right);
+    enc.finish();
+  }
+  std::ifstream in(dir / "victim");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "keep me");
+  EXPECT_FALSE(std::filesystem::is_symlink(dir / "x.mp4"));
+  EXPECT_GT(std::filesystem::file_size(dir / "x.mp4"), 0u);
 }
 
 TEST(VideoEncoder, DyingFfmpegIsAnErrorWithItsStderrNotASigpipe) {
@@ -99,7 +178,8 @@ TEST(VideoEncoder, DyingFfmpegIsAnErrorWithItsStderrNotASigpipe) {
   frame.rgba.assign(256 * 256 * 4, 128);
   std::string message;
   try {
-    VideoEncoder enc((bin / "x.mp4").string(), 256, 256, 30);
+    const Target t = at((bin / "x.mp4").string());
+    VideoEncoder enc(t.dir, t.name, 256, 256, 30);
     for (int i = 0; i < 50; ++i) enc.push(frame);
     enc.finish();
   } catch (const std::runtime_error& e) {
@@ -112,7 +192,8 @@ TEST(VideoEncoder, DyingFfmpegIsAnErrorWithItsStderrNotASigpipe) {
 TEST(VideoEncoder, FrameSizeMustMatch) {
   if (!ffmpegAvailable()) GTEST_SKIP() << "ffmpeg is not on PATH";
   const std::string mp4 = (test::freshDir("video") / "x.mp4").string();
-  VideoEncoder enc(mp4, 64, 48, 30);
+  const Target t = at(mp4);
+  VideoEncoder enc(t.dir, t.name, 64, 48, 30);
   Image wrong;
   wrong.width = 32;
   wrong.height = 48;
@@ -127,4 +208,4 @@ TEST(VideoEncoder, FrameSizeMustMatch) {
 }
 
 }  // namespace
-}  // namespace formsim::render
+}  // namespace formsim

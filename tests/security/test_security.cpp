@@ -1,0 +1,393 @@
+// docs/security.md, tested as an attacker would try it: the formsim binary with hostile scenario
+// names and paths, links planted in the output folder, two runs at once, broken and closed
+// standard streams, and signals while ffmpeg runs or hangs.
+
+#include <gtest/gtest.h>
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "os/process.hpp"
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;  // stdout and stderr together
+};
+
+// Runs `sh -c CMD` in `cwd`, FORMSIM standing for the binary.
+Result sh(const std::string& cmd, const fs::path& cwd = fs::current_path()) {
+  const std::string full = "cd '" + cwd.string() + "' && FORMSIM='" + FORMSIM_BIN + "'; " + cmd + " 2>&1";
+  std::FILE* pipe = ::popen(full.c_str(), "r");
+  if (!pipe) return {-1, "popen failed"};
+  std::string out;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path freshDir(const std::string& tag) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path d = fs::path(::testing::TempDir()) /
+                     ("formsim_security_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" + tag);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void writeFile(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+bool have(const std::string& program) { return !formsim::os::findProgram(program).empty(); }
+
+// A short scenario (3 robots); `name_yaml` is the YAML text of the name (quoted as needed).
+std::string scenario(const std::string& name_yaml, double duration = 2.0, const std::string& extra = "") {
+  std::ostringstream s;
+  s << "name: " << name_yaml << "\n"
+    << "robots:\n  count: 3\n  start:\n    - [-10, -5, 0]\n    - [-10, 0, 0]\n    - [-10, 5, 0]\n"
+    << "formation:\n  shape: line\ncontroller:\n  type: potential\nleader:\n  position: [0, 0]\n"
+    << "sim:\n  duration: " << duration << "\n"
+    << extra;
+  return s.str();
+}
+
+std::string statusOf(const fs::path& run) {
+  const std::string m = readFile(run / "metrics.json");
+  const auto at = m.find("\"status\": \"");
+  if (at == std::string::npos) return "(no status in metrics.json)";
+  const auto from = at + 11;
+  return m.substr(from, m.find('"', from) - from);
+}
+
+// ---- gnuplot: no user string becomes gnuplot code ---------------------------------------
+
+// The scenario name, the name of an obstacle, through `run --plots`, `plot` and a run folder's
+// own scenario.json (a folder from a stranger): the marker is never made.
+TEST(Gnuplot, HostileNamesRunNothing) {
+  if (!have("gnuplot")) GTEST_SKIP() << "gnuplot is not installed (Debian package gnuplot-nox)";
+  const fs::path dir = freshDir("d");
+  const std::string m1 = (dir / "marker1").string(), m2 = (dir / "marker2").string(), m3 = (dir / "marker3").string();
+  const std::string name = "\"evil\\nsystem \\\"touch " + m1 + "\\\"\\n`touch " + m2 + "` ' \\\" \\\\\"";
+  const std::string obstacles =
+      "obstacles:\n  - name: \"o\\nsystem 'touch " + m3 + "'\\n\"\n    circle: {center: [5, 20], radius: 1}\n";
+  writeFile(dir / "evil.yaml", scenario(name, 1.0, obstacles));
+  Result r = sh("\"$FORMSIM\" run evil.yaml --quiet --plots --out run", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "run/plots/trajectory.png"));
+  r = sh("\"$FORMSIM\" plot run", dir);
+  EXPECT_EQ(r.code, 0) << r.output;
+  // A run folder whose scenario.json and metrics.json carry other hostile strings.
+  std::string spec = readFile(dir / "run/scenario.json");
+  const auto ctl = spec.find("\"potential\"");
+  ASSERT_NE(ctl, std::string::npos);
+  std::string metrics = readFile(dir / "run/metrics.json");
+  const auto st = metrics.find("\"message\": \"");
+  if (st != std::string::npos) {
+    metrics.insert(st + 12, "x\\nsystem \\\"touch " + m1 + "\\\"\\n`touch " + m2 + "`");
+    writeFile(dir / "run/metrics.json", metrics);
+    r = sh("\"$FORMSIM\" plot run", dir);
+  }
+  for (const std::string& m : {m1, m2, m3}) EXPECT_FALSE(fs::exists(m)) << m << " was made: a name ran as gnuplot code";
+}
+
+// The sweep's summary.png script: the scenario's file name and the varied keys.
+TEST(Gnuplot, SweepSummaryRunsNothing) {
+  if (!have("gnuplot")) GTEST_SKIP() << "gnuplot is not installed (Debian package gnuplot-nox)";
+  const fs::path dir = freshDir("d");
+  const std::string file = "x'`touch marker`'.yaml";
+  writeFile(dir / file, scenario("s", 0.5));
+  const Result r = sh("\"$FORMSIM\" sweep \"x'\\`touch marker\\`'.yaml\" --seeds 2 --jobs 2 --quiet --out sw", dir);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "sw/summary.png")) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "marker"));
+  EXPECT_FALSE(fs::exists(dir / "sw/marker"));
+}
+
+// ---- ffmpeg: an output path is a path -------------------------------------------------
+
+// --out tcp://127.0.0.1:PORT is a folder of that name: a listening socket gets no connection.
+TEST(Ffmpeg, UrlLikeOutputOpensNoConnection) {
+  if (!have("ffmpeg")) GTEST_SKIP() << "ffmpeg is not installed";
+  const fs::path dir = freshDir("d");
+  writeFile(dir / "s.yaml", scenario("s", 0.5));
+  const int sock = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK, 0);
+  ASSERT_GE(sock, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  addr.sin_port = 0;
+  ASSERT_EQ(::bind(sock, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  ASSERT_EQ(::listen(sock, 4), 0);
+  socklen_t len = sizeof addr;
+  ::getsockname(sock, reinterpret_cast<sockaddr*>(&addr), &len);
+  const std::string out = "tcp://127.0.0.1:" + std::to_string(ntohs(addr.sin_port));
+  const Result r = sh("\"$FORMSIM\" run s.yaml --quiet --video --size 64x64 --out " + out, dir);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_LT(::accept(sock, nullptr, nullptr), 0) << "ffmpeg connected to the socket";
+  ::close(sock);
+  EXPECT_GT(fs::file_size(dir / out / "video.mp4"), 0u);
+}
+
+// --out -o-dash is a plain folder name, not an ffmpeg option.
+TEST(Ffmpeg, DashOutputIsAFolderName) {
+  if (!have("ffmpeg")) GTEST_SKIP() << "ffmpeg is not installed";
+  const fs::path dir = freshDir("d");
+  writeFile(dir / "s.yaml", scenario("s", 0.5));
+  const Result r = sh("\"$FORMSIM\" run s.yaml --quiet --video --size 64x64 --out -o-dash", dir);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_GT(fs::file_size(dir / "-o-dash" / "video.mp4"), 0u);
+  EXPECT_EQ(statusOf(dir / "-o-dash"), "complete");
+}
+
+// ---- planted links ----------------------------------------------------------------------
+
+// A link under every name formsim writes (and the old temporary names) points at a victim
+// file; frames -> a folder with a PNG in it. After the run every victim is as it was, and
+// the run folder holds real files.
+TEST(Links, PlantedLinksAreReplacedNeverFollowed) {
+  const fs::path dir = freshDir("d");
+  writeFile(dir / "s.yaml", scenario("s", 0.5));
+  const fs::path out = dir / "out", victims = dir / "victims", elsewhere = dir / "elsewhere";
+  fs::create_directories(out);
+  fs::create_directories(victims);
+  fs::create_directories(elsewhere);
+  writeFile(elsewhere / "frame_000000.png", "not a frame: keep");
+  std::vector<std::string> names = {"metrics.json", "trajectory.csv", "leader.csv", "series.csv", "scenario.json",
+                                    "metrics.json.tmp", "scenario.json.tmp", ".formsim-write-test"};
+  const bool video = have("ffmpeg");
+  if (video) names.push_back("video.mp4");
+  for (const std::string& n : names) {
+    writeFile(victims / n, "victim " + n);
+    fs::create_symlink(victims / n, out / n);
+  }
+  fs::create_symlink(elsewhere, out / "frames");
+  const Result r = sh("\"$FORMSIM\" run s.yaml --quiet --frames --size 64x64 " + std::string(video ? "--video " : "") +
+                      "--out out", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const std::string& n : names) EXPECT_EQ(readFile(victims / n), "victim " + n) << n;
+  EXPECT_EQ(readFile(elsewhere / "frame_000000.png"), "not a frame: keep");
+  EXPECT_EQ(std::distance(fs::directory_iterator(elsewhere), fs::directory_iterator()), 1);
+  for (const char* n : {"metrics.json", "trajectory.csv", "leader.csv", "series.csv", "scenario.json"})
+    EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(out / n))) << n;
+  EXPECT_TRUE(fs::is_directory(fs::symlink_status(out / "frames")));
+  EXPECT_TRUE(fs::exists(out / "frames/frame_000000.png"));
+  EXPECT_EQ(statusOf(out), "complete");
+}
+
+// The same for the plots folder and its files.
+TEST(Links, PlantedLinksInThePlotsFolder) {
+  if (!have("gnuplot")) GTEST_SKIP() << "gnuplot is not installed (Debian package gnuplot-nox)";
+  const fs::path dir = freshDir("d");
+  writeFile(dir / "s.yaml", scenario("s", 0.5));
+  ASSERT_EQ(sh("\"$FORMSIM\" run s.yaml --quiet --out run", dir).code, 0);
+  const fs::path victims = dir / "victims";
+  fs::create_directories(victims);
+  fs::create_directories(dir / "run/plots");
+  const std::vector<std::string> names = {"trajectory.png", "trajectory.png.tmp", "trajectory.gp", "paths.dat",
+                                          "series.gp.tmp", "offsets.png"};
+  for (const std::string& n : names) {
+    writeFile(victims / n, "victim");
+    fs::create_symlink(victims / n, dir / "run/plots" / n);
+  }
+  Result r = sh("\"$FORMSIM\" plot run", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const std::string& n : names) EXPECT_EQ(readFile(victims / n), "victim") << n;
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(dir / "run/plots/trajectory.png")));
+  // plots -> elsewhere: replaced by a real folder, elsewhere untouched.
+  fs::remove_all(dir / "run/plots");
+  fs::create_directories(dir / "elsewhere");
+  writeFile(dir / "elsewhere/trajectory.png", "keep");
+  fs::create_symlink(dir / "elsewhere", dir / "run/plots");
+  r = sh("\"$FORMSIM\" plot run", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(readFile(dir / "elsewhere/trajectory.png"), "keep");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir / "elsewhere"), fs::directory_iterator()), 1);
+  EXPECT_TRUE(fs::is_directory(fs::symlink_status(dir / "run/plots")));
+}
+
+// `plot` reads a run folder's own files only: a planted link to another file is an error, and
+// nothing of the target reaches the terminal.
+TEST(Links, PlotReadsNoLinkedFile) {
+  const fs::path dir = freshDir("d");
+  writeFile(dir / "s.yaml", scenario("s", 0.5));
+  ASSERT_EQ(sh("\"$FORMSIM\" run s.yaml --quiet --out run", dir).code, 0);
+  writeFile(dir / "secret", "t,robot,SECRET-LINE\n");
+  fs::remove(dir / "run/trajectory.csv");
+  fs::create_symlink(dir / "secret", dir / "run/trajectory.csv");
+  const Result r = sh("\"$FORMSIM\" plot run", dir);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("symbolic link"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("SECRET"), std::string::npos) << r.output;
+}
+
+// A device (or anything not a regular file or link) where an output goes is an error, never
+// unlinked. (A FIFO stands for a device: no root needed.)
+TEST(Links, ANonRegularFileIsNotReplaced) {
+  const fs::path dir = freshDir("d");
+  writeFile(dir / "s.yaml", scenario("s", 0.5));
+  fs::create_directories(dir / "out");
+  ASSERT_EQ(::mkfifo((dir / "out/leader.csv").c_str(), 0644), 0);
+  const Result r = sh("\"$FORMSIM\" run s.yaml --quiet --out out", dir);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("formsim: "), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_fifo(fs::symlink_status(dir / "out/leader.csv")));
+}
+
+// ---- one run per folder -----------------------------------------------------------------
+
+TEST(Lock, SecondRunIntoTheSameFolderFailsAtOnce) {
+  const fs::path dir = freshDir("d");
+  writeFile(dir / "long.yaml", scenario("long", 100000.0));
+  writeFile(dir / "short.yaml", scenario("short", 0.5));
+  formsim::os::SpawnOptions o;
+  o.out = formsim::os::Stream::null();
+  o.err = formsim::os::Stream::null();
+  const std::string out = (dir / "out").string();
+  formsim::os::Child first =
+      formsim::os::spawn(FORMSIM_BIN, {"formsim", "run", (dir / "long.yaml").string(), "--quiet", "--out", out}, o);
+  // Wait until the first run has its outputs open (scenario.json is written after the lock).
+  for (int i = 0; i < 200 && !fs::exists(dir / "out/trajectory.csv"); ++i) std::this_thread::sleep_for(50ms);
+  ASSERT_TRUE(fs::exists(dir / "out/trajectory.csv"));
+  const std::string before = readFile(dir / "out/scenario.json");
+  const auto start = std::chrono::steady_clock::now();
+  const Result r = sh("\"$FORMSIM\" run short.yaml --quiet --out out", dir);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("formsim: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("is in use by another formsim run"), std::string::npos) << r.output;
+  EXPECT_LT(seconds, 5.0);  // at once, not after waiting for the first
+  EXPECT_EQ(readFile(dir / "out/scenario.json"), before);  // the second touched nothing
+  first.kill(SIGINT);
+  EXPECT_EQ(formsim::os::exitCode(first.wait()), 1);
+  EXPECT_EQ(statusOf(dir / "out"), "interrupted");
+  EXPECT_NE(readFile(dir / "out/scenario.json").find("\"long\""), std::string::npos);
+}
+
+// ---- standard streams ---------------------------------------------------------------------
+
+// stderr is a pipe whose reader went away after one line: the run goes on and finishes.
+TEST(Streams, BrokenStderrPipeDropsProgressOnly) {
+  const fs::path dir = freshDir("d");
+  writeFile(dir / "s.yaml", scenario("s", 20.0));
+  const Result r = sh("\"$FORMSIM\" run s.yaml --out out 2>&1 | head -c 1 >/dev/null; sleep 0", dir);
+  EXPECT_EQ(r.code, 0) << r.output;
+  // The pipeline's status is head's; the run's own is in metrics.json.
+  for (int i = 0; i < 100 && statusOf(dir / "out") != "complete"; ++i) std::this_thread::sleep_for(100ms);
+  EXPECT_EQ(statusOf(dir / "out"), "complete");
+  const std::string traj = readFile(dir / "out/trajectory.csv");
+  ASSERT_FALSE(traj.empty());
+  EXPECT_EQ(traj.back(), '\n');
+  EXPECT_NE(traj.find("\n20,"), std::string::npos);  // the last step is there
+}
+
+// Descriptors 0, 1 and 2 closed at start: no progress text in any output file.
+TEST(Streams, ClosedStandardDescriptorsKeepProgressOutOfTheFiles) {
+  const fs::path dir = freshDir("d");
+  writeFile(dir / "s.yaml", scenario("s", 2.0));
+  const Result r = sh("\"$FORMSIM\" run s.yaml --out out <&- >&- 2>&-; echo rc=$?", dir);
+  EXPECT_NE(r.output.find("rc=0"), std::string::npos) << r.output;
+  for (const auto& e : fs::directory_iterator(dir / "out")) {
+    EXPECT_EQ(readFile(e.path()).find("formsim:"), std::string::npos) << e.path();
+  }
+  EXPECT_EQ(statusOf(dir / "out"), "complete");
+}
+
+// ---- signals while ffmpeg runs -----------------------------------------------------------
+
+// An "ffmpeg" that never reads its input: the pipe fills, then SIGINT ends the run within a
+// few seconds (the write polls and sees the stop flag; ffmpeg gets its grace, then is killed).
+TEST(Signals, InterruptWhileFfmpegBlocks) {
+  const fs::path dir = freshDir("d");
+  writeFile(dir / "s.yaml", scenario("s", 60.0));
+  fs::create_directories(dir / "bin");
+  writeFile(dir / "bin/ffmpeg", "#!/bin/sh\nexec sleep 1000\n");
+  fs::permissions(dir / "bin/ffmpeg", fs::perms::owner_all);
+  const char* path = std::getenv("PATH");
+  ::setenv("PATH", ((dir / "bin").string() + ":" + (path ? path : "")).c_str(), 1);
+  formsim::os::SpawnOptions o;
+  o.out = formsim::os::Stream::null();
+  o.err = formsim::os::Stream::null();
+  formsim::os::Child run = formsim::os::spawn(
+      FORMSIM_BIN, {"formsim", "run", (dir / "s.yaml").string(), "--quiet", "--video", "--out", (dir / "out").string()}, o);
+  if (path) ::setenv("PATH", path, 1);
+  std::this_thread::sleep_for(2s);  // the 1280x720 frames fill the pipe at once
+  ASSERT_TRUE(run.running());
+  const auto start = std::chrono::steady_clock::now();
+  run.kill(SIGINT);
+  std::optional<int> status;
+  while (!(status = run.tryWait()) && std::chrono::steady_clock::now() - start < 30s) std::this_thread::sleep_for(50ms);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!status) run.kill(SIGKILL);
+  ASSERT_TRUE(status) << "the run ignored SIGINT while ffmpeg did not read";
+  EXPECT_LT(seconds, 10.0);
+  EXPECT_EQ(formsim::os::exitCode(*status), 1);
+  EXPECT_EQ(statusOf(dir / "out"), "interrupted");
+}
+
+// Ctrl-C as a terminal sends it: SIGINT to the whole process group. ffmpeg, in a group of its
+// own, is not hit; formsim closes its input, ffmpeg finishes the file, the run says
+// "interrupted" and the MP4 plays (ffprobe counts its frames).
+TEST(Signals, CtrlCToTheGroupLeavesAPlayableVideo) {
+  if (!have("ffmpeg") || !have("ffprobe")) GTEST_SKIP() << "ffmpeg or ffprobe is not installed";
+  const fs::path dir = freshDir("d");
+  writeFile(dir / "s.yaml", scenario("s", 600.0));
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::setpgid(0, 0);  // a group of its own, as a shell makes for a foreground job
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execl(FORMSIM_BIN, "formsim", "run", (dir / "s.yaml").c_str(), "--quiet", "--video", "--size", "160x120", "--out",
+            (dir / "out").c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);
+  for (int i = 0; i < 200 && (!fs::exists(dir / "out/video.mp4") || fs::file_size(dir / "out/video.mp4") == 0); ++i)
+    std::this_thread::sleep_for(50ms);
+  std::this_thread::sleep_for(1500ms);  // some frames encoded
+  ASSERT_EQ(::kill(-pid, SIGINT), 0);
+  int status = 0;
+  const auto start = std::chrono::steady_clock::now();
+  while (::waitpid(pid, &status, WNOHANG) == 0 && std::chrono::steady_clock::now() - start < 30s)
+    std::this_thread::sleep_for(50ms);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 10s);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << status;
+  EXPECT_EQ(statusOf(dir / "out"), "interrupted");
+  const Result probe = sh("ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=codec_name,nb_read_frames "
+                          "-of default=noprint_wrappers=1 out/video.mp4", dir);
+  EXPECT_EQ(probe.code, 0) << probe.output;
+  EXPECT_NE(probe.output.find("codec_name=h264"), std::string::npos) << probe.output;
+  const auto at = probe.output.find("nb_read_frames=");
+  ASSERT_NE(at, std::string::npos) << probe.output;
+  EXPECT_GT(std::stoi(probe.output.substr(at + 15)), 0) << probe.output;
+}
+
+}  // namespace

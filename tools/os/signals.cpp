@@ -1,0 +1,82 @@
+#include "os/signals.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+
+namespace formsim::os {
+
+namespace {
+
+std::atomic<int> g_stop{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the stop flag is set in a signal handler");
+
+extern "C" void onStopSignal(int sig) { g_stop.store(sig); }
+
+struct sigaction g_old_int, g_old_term;
+
+}  // namespace
+
+void setUpProcess() {
+  for (int fd = 0; fd <= 2; ++fd) {
+    if (::fcntl(fd, F_GETFD) == -1 && errno == EBADF) {
+      // open returns the lowest free number: fd itself, as 0..fd-1 are open by now.
+      const int n = ::open("/dev/null", fd == 0 ? O_RDONLY : O_WRONLY);
+      if (n >= 0 && n != fd) {
+        ::dup2(n, fd);
+        ::close(n);
+      }
+    }
+  }
+  struct sigaction ignore{};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  ::sigaction(SIGPIPE, &ignore, nullptr);
+}
+
+StopSignals::StopSignals() {
+  struct sigaction sa{};
+  sa.sa_handler = onStopSignal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  ::sigaction(SIGINT, &sa, &g_old_int);
+  ::sigaction(SIGTERM, &sa, &g_old_term);
+}
+
+StopSignals::~StopSignals() {
+  ::sigaction(SIGINT, &g_old_int, nullptr);
+  ::sigaction(SIGTERM, &g_old_term, nullptr);
+}
+
+int stopSignal() { return g_stop.load(); }
+void clearStopSignal() { g_stop.store(0); }
+
+int writeAllUnlessStopped(int fd, const void* data, unsigned long size, int slice_ms) {
+  // Non-blocking, so that a write takes what fits and never waits; the waiting is poll's,
+  // in slices. (The descriptor is formsim's own end of a pipe: the flag affects no one else.)
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags >= 0 && (flags & O_NONBLOCK) == 0) ::fcntl(fd, F_SETFL, flags | O_NONBLOCK);
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    if (stopSignal() != 0) return -1;
+    const ssize_t w = ::write(fd, p, size);
+    if (w > 0) {
+      p += w;
+      size -= static_cast<unsigned long>(w);
+      continue;
+    }
+    if (w < 0 && errno == EINTR) continue;
+    if (w < 0 && errno != EAGAIN && errno != EWOULDBLOCK) return errno;
+    pollfd pfd{fd, POLLOUT, 0};
+    const int r = ::poll(&pfd, 1, slice_ms);
+    if (r < 0 && errno != EINTR) return errno;
+    if (r > 0 && (pfd.revents & POLLOUT) == 0 && (pfd.revents & (POLLERR | POLLHUP)) != 0) return EPIPE;
+  }
+  return 0;
+}
+
+}  // namespace formsim::os

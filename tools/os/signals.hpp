@@ -1,0 +1,36 @@
+#pragma once
+// Process-wide set-up of signals and standard streams, and the stop flag that every long loop
+// of formsim checks (docs/security.md, "Signals and streams").
+
+namespace formsim::os {
+
+/// First thing in main, before any file is opened: opens /dev/null onto descriptors 0, 1
+/// and 2 where they are closed, so that no file formsim opens later gets one of those numbers
+/// (progress text written to stderr would otherwise land in an output file); then ignores
+/// SIGPIPE process-wide, so that a reader that went away (`formsim ... 2>&1 | head -1`, an
+/// ffmpeg that exited) gives EPIPE on that write instead of killing the run.
+void setUpProcess();
+
+/// While one exists, SIGINT and SIGTERM set the stop flag instead of ending the process
+/// (SA_RESTART: a plain file write is not cut short; poll and waits see EINTR). The previous
+/// handlers come back when it is destroyed. Not nested across threads.
+class StopSignals {
+ public:
+  StopSignals();
+  ~StopSignals();
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+};
+
+/// The signal that asked formsim to stop (SIGINT, SIGTERM), 0 when none; async-signal-safe.
+int stopSignal();
+/// Forgets a stop request (at the start of a run).
+void clearStopSignal();
+
+/// Writes all of [data, data + size) to a pipe or stream descriptor, waiting in poll() at most
+/// `slice_ms` at a time and checking stopSignal() between waits, so that a reader that stopped
+/// reading never blocks formsim past a stop request. Returns 0, an errno value (EPIPE: the
+/// reader is gone), or -1 when a stop was requested before everything was written.
+int writeAllUnlessStopped(int fd, const void* data, unsigned long size, int slice_ms = 200);
+
+}  // namespace formsim::os
