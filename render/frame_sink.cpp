@@ -138,6 +138,10 @@ void FrameSink::work() {
       std::lock_guard lock(mutex_);
       ++written_;
       if (spare_.size() < spare_limit_) spare_.push_back(std::move(job.frame));
+    } catch (const std::exception& e) {
+      // Say which folder: writePngAt names the file only.
+      std::lock_guard lock(mutex_);
+      if (!error_) error_ = std::make_exception_ptr(std::runtime_error("frames: in " + dir_ + ": " + e.what()));
     } catch (...) {
       std::lock_guard lock(mutex_);
       if (!error_) error_ = std::current_exception();

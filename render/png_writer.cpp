@@ -88,15 +88,15 @@ namespace {
 void writeIn(int dir_fd, const std::string& name, const std::string& path, const Image& img, const PngOptions& options) {
   if (img.width <= 0 || img.height <= 0 ||
       img.rgba.size() != static_cast<std::size_t>(img.width) * img.height * 4) {
-    throw std::invalid_argument("writePng " + path + ": image is empty or its rgba size does "
+    throw std::invalid_argument("png " + path + ": image is empty or its rgba size does "
                                 "not match " + std::to_string(img.width) + "x" +
                                 std::to_string(img.height) + "x4");
   }
   if (options.compression_level < 0 || options.compression_level > 9) {
-    throw std::invalid_argument("writePng: compression_level must be in [0, 9]");
+    throw std::invalid_argument("png: compression_level must be in [0, 9]");
   }
   if (name.empty() || name.find('/') != std::string::npos) {
-    throw std::invalid_argument("writePng: not a file name: '" + name + "'");
+    throw std::invalid_argument("png: not a file name: '" + name + "'");
   }
   // A fresh temporary file with an unpredictable name (O_EXCL | O_NOFOLLOW: nothing planted
   // in the folder is followed or reused), renamed over `name` when whole.
@@ -110,14 +110,14 @@ void writeIn(int dir_fd, const std::string& name, const std::string& path, const
       if (fd < 0 && errno != EEXIST) break;
     }
   }
-  if (fd < 0) throw std::runtime_error("writePng: cannot create " + path + ": " + std::strerror(errno));
+  if (fd < 0) throw std::runtime_error("cannot create " + path + ": " + std::strerror(errno));
   std::vector<char> buffer;  // the stream's buffer: declared first, so it outlives the FILE
   std::unique_ptr<std::FILE, FileCloser> f(::fdopen(fd, "wb"));
   if (!f) {
     const int e = errno;
     ::close(fd);
     ::unlinkat(dir_fd, tmp.c_str(), 0);
-    throw std::runtime_error("writePng: cannot create " + path + ": " + std::strerror(e));
+    throw std::runtime_error("cannot create " + path + ": " + std::strerror(e));
   }
   std::string reason;
   // The whole file in memory (reused per thread: no allocation per frame), one write.
@@ -141,7 +141,7 @@ void writeIn(int dir_fd, const std::string& name, const std::string& path, const
     reason = std::string("cannot rename ") + tmp + ": " + std::strerror(errno);
   if (!reason.empty()) {
     ::unlinkat(dir_fd, tmp.c_str(), 0);
-    throw std::runtime_error("writePng: cannot write " + path + ": " + reason);
+    throw std::runtime_error("cannot write " + path + ": " + reason);
   }
 }
 
@@ -155,7 +155,7 @@ void writePng(const std::string& path, const Image& img, const PngOptions& optio
   const std::filesystem::path p(path);
   const std::string folder = p.has_parent_path() ? p.parent_path().string() : std::string(".");
   const int dir_fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dir_fd < 0) throw std::runtime_error("writePng: cannot create " + path + ": " + std::strerror(errno));
+  if (dir_fd < 0) throw std::runtime_error("cannot create " + path + ": " + std::strerror(errno));
   struct Closer {
     int fd;
     ~Closer() { ::close(fd); }

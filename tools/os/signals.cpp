@@ -2,11 +2,13 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <pthread.h>
 #include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
+#include <ctime>
 
 namespace formsim::os {
 
@@ -55,7 +57,37 @@ StopSignals::~StopSignals() {
 int stopSignal() { return g_stop.load(); }
 void clearStopSignal() { g_stop.store(0); }
 
+namespace {
+
+// While one exists, SIGPIPE is blocked in this thread, so a write to a pipe whose reader is
+// gone gives EPIPE even in a program that did not ignore SIGPIPE (formsim as a library); a
+// SIGPIPE left pending by such a write is consumed before the old mask comes back.
+class NoSigpipeHere {
+ public:
+  NoSigpipeHere() {
+    sigemptyset(&pipe_set_);
+    sigaddset(&pipe_set_, SIGPIPE);
+    pthread_sigmask(SIG_BLOCK, &pipe_set_, &old_set_);
+  }
+  ~NoSigpipeHere() {
+    sigset_t pending;
+    sigpending(&pending);
+    if (!sigismember(&old_set_, SIGPIPE) && sigismember(&pending, SIGPIPE)) {
+      const timespec zero{0, 0};
+      while (sigtimedwait(&pipe_set_, nullptr, &zero) < 0 && errno == EINTR) {
+      }
+    }
+    pthread_sigmask(SIG_SETMASK, &old_set_, nullptr);
+  }
+
+ private:
+  sigset_t pipe_set_, old_set_;
+};
+
+}  // namespace
+
 int writeAllUnlessStopped(int fd, const void* data, unsigned long size, int slice_ms) {
+  const NoSigpipeHere no_sigpipe;
   // Non-blocking, so that a write takes what fits and never waits; the waiting is poll's,
   // in slices. (The descriptor is formsim's own end of a pipe: the flag affects no one else.)
   const int flags = ::fcntl(fd, F_GETFL);

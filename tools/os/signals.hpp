@@ -30,7 +30,9 @@ void clearStopSignal();
 /// Writes all of [data, data + size) to a pipe or stream descriptor, waiting in poll() at most
 /// `slice_ms` at a time and checking stopSignal() between waits, so that a reader that stopped
 /// reading never blocks formsim past a stop request. Returns 0, an errno value (EPIPE: the
-/// reader is gone), or -1 when a stop was requested before everything was written.
+/// reader is gone), or -1 when a stop was requested before everything was written. SIGPIPE is
+/// blocked in the calling thread meanwhile, so EPIPE is returned even where SIGPIPE is not
+/// ignored (a program using formsim as a library).
 int writeAllUnlessStopped(int fd, const void* data, unsigned long size, int slice_ms = 200);
 
 }  // namespace formsim::os
