@@ -73,6 +73,9 @@ VideoEncoder::VideoEncoder(const os::Dir& folder, const std::string& name, int w
     throw std::runtime_error(std::string("video: ") + e.what());
   }
   ::close(out_fd);
+  // A larger pipe (Linux: up to /proc/sys/fs/pipe-max-size, 1 MiB by default) means fewer
+  // wake-ups per frame; the default 64 KiB is kept where that is refused.
+  ::fcntl(child_.stdinFd(), F_SETPIPE_SZ, 1 << 20);
   const int err_fd = child_.stderrFd();
   // Drain stderr continuously so ffmpeg never blocks on a full pipe; keep the tail.
   stderr_reader_ = std::thread([this, err_fd] { stderr_text_ = os::readTail(err_fd, kStderrKeep); });
