@@ -72,7 +72,7 @@ std::string findProgram(const std::string& name) {
 
 Child& Child::operator=(Child&& o) noexcept {
   if (this != &o) {
-    this->~Child();
+    finish();
     pid_ = std::exchange(o.pid_, -1);
     in_ = std::exchange(o.in_, -1);
     out_ = std::exchange(o.out_, -1);
@@ -83,12 +83,15 @@ Child& Child::operator=(Child&& o) noexcept {
   return *this;
 }
 
-Child::~Child() {
+Child::~Child() { finish(); }
+
+void Child::finish() {
   closeFd(in_);
   closeFd(out_);
   closeFd(err_);
   if (pid_ > 0 && !status_) wait();
   pid_ = -1;
+  status_.reset();
 }
 
 void Child::closeStdin() { closeFd(in_); }

@@ -82,6 +82,7 @@ class Child {
   bool running() const { return pid_ > 0 && !status_; }
 
  private:
+  void finish();  // closes the pipes, waits if not yet waited for, forgets the child
   friend Child spawn(const std::string&, const std::vector<std::string>&, const SpawnOptions&);
   pid_t pid_ = -1;
   int in_ = -1, out_ = -1, err_ = -1;
