@@ -30,7 +30,6 @@ set(FORMSIM_RENDER_HEADERS
   gl_module.hpp
   png_writer.hpp
   frame_sink.hpp
-  video_encoder.hpp
 )
 
 add_library(formsim_render STATIC
@@ -45,7 +44,6 @@ add_library(formsim_render STATIC
   png_writer.cpp
   fast_png.cpp  # internal (not installed): opaque frames compressed with libdeflate
   frame_sink.cpp
-  video_encoder.cpp
 )
 add_library(formsim::render ALIAS formsim_render)
 target_compile_features(formsim_render PUBLIC cxx_std_20)

@@ -10,7 +10,6 @@ add_executable(formsim_render_tests
   test_renderer.cpp
   test_png.cpp
   test_frame_sink.cpp
-  test_video_encoder.cpp
 )
 # formsim_render_gl: the font tests use FontFace directly; the Renderer tests load the
 # modules from the build tree.

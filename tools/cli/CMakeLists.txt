@@ -5,7 +5,7 @@ add_library(formsim_cli STATIC
   reproduce.cpp sweep.cpp sweep_plan.cpp bench.cpp bench_workload.cpp)
 add_library(formsim::cli ALIAS formsim_cli)
 target_include_directories(formsim_cli PUBLIC ${FORMSIM_TOOLS_INCLUDES})
-target_link_libraries(formsim_cli PUBLIC formsim_sim formsim_scenario formsim_plot CLI11::CLI11
+target_link_libraries(formsim_cli PUBLIC formsim_sim formsim_scenario formsim_plot formsim_os CLI11::CLI11
   PRIVATE Threads::Threads yaml-cpp $<BUILD_INTERFACE:formsim_warnings>)
 # `formsim reproduce` finds the thesis scenarios installed beside the program (share/formsim,
 # relative to the program's own folder); only a program of this build tree falls back to the
@@ -18,7 +18,7 @@ include(${PROJECT_SOURCE_DIR}/cmake/formsim_version.cmake)
 formsim_version_header(formsim_cli)
 
 add_executable(formsim main.cpp)
-target_link_libraries(formsim PRIVATE formsim_cli formsim_warnings)
+target_link_libraries(formsim PRIVATE formsim_cli formsim_os formsim_warnings)
 # The GL modules are loaded at run time, only for frames (render/gl_module.hpp).
 add_dependencies(formsim formsim_gl_osmesa formsim_gl_egl)
 # The program stays at build/tools/formsim, where the README and tools/quickstart.sh look.
