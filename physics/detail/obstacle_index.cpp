@@ -78,6 +78,10 @@ bool ObstacleIndex::buildGrid(double reach) {
     ux = std::max(ux, f.ux + grow);
     uy = std::max(uy, f.uy + grow);
   }
+  // An extent that is not finite (a body past float range: the loaders keep them within the
+  // world) has no grid: the doubling below would never end. A finite one ends it in at most
+  // ~1100 doublings (cell reaches the extent), so the build cannot run long.
+  if (!std::isfinite(ux - lx) || !std::isfinite(uy - ly)) return false;
   // Cells of half the reach: a query's cell then holds few children beyond its box. Coarser
   // when the field or the listing would pass a budget proportional to the obstacle count
   // (a field of 1e5 m with 3 m of range would otherwise need 1e9 cells).
@@ -94,6 +98,7 @@ bool ObstacleIndex::buildGrid(double reach) {
       if (listed <= listing_budget) break;
     }
     cell *= 2.0;
+    if (!std::isfinite(cell)) return false;
   }
   reach_ = accept;
   lo_x_ = lx;

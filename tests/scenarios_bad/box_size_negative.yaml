@@ -1,4 +1,4 @@
-# expect-error: box_size_negative.yaml:10:38: obstacles.0.box.size.1: expected a finite number > 0, found -1
+# expect-error: box_size_negative.yaml:10:38: obstacles.0.box.size.1: expected a number in (0, 200000], found -1
 name: box_size_negative
 robots:
   count: 4

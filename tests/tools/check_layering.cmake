@@ -10,8 +10,8 @@ set(allowed_tools/scenario "core;physics;scenario")
 set(allowed_tools/plot "core;plot")
 set(allowed_tools/sim "core;physics;render;scenario;sim")
 set(allowed_tools/cli "core;physics;render;scenario;sim;plot;cli")
-# sim/ uses the scenario room's plain data only, never the YAML loader.
-set(only_tools/sim_scenario "scenario/spec.hpp")
+# sim/ uses the scenario room's plain data (and its printable() for messages) only, never the YAML loader.
+set(only_tools/sim_scenario "scenario/spec.hpp;scenario/printable.hpp")
 
 set(errors "")
 foreach(folder core physics render tools/scenario tools/plot tools/sim tools/cli)

@@ -3,12 +3,14 @@
 #include "cli/app.hpp"
 
 #include <cstdio>
+#include <new>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "cli/subcommands.hpp"
 #include "scenario/error.hpp"
+#include "scenario/printable.hpp"
 #include "sim/run.hpp"
 
 namespace formsim {
@@ -36,6 +38,17 @@ int runCli(int argc, char** argv) {
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "formsim: %s\n", e.what());
     return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    // The last net: no failure may end in std::terminate (an abort, exit 134). The paths that
+    // can fail map their failures themselves; what reaches here is a run that failed.
+    std::fprintf(stderr, "formsim: out of memory\n");
+    return kExitRunFailed;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "formsim: %s\n", printable(e.what()).c_str());
+    return kExitRunFailed;
+  } catch (...) {
+    std::fprintf(stderr, "formsim: failed for an unknown reason\n");
+    return kExitRunFailed;
   }
 }
 

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +17,8 @@
 #include <thread>
 
 #include <nlohmann/json.hpp>
+
+#include "scenario/printable.hpp"
 
 #include "cli/bench_workload.hpp"
 #include "cli/subcommands.hpp"
@@ -299,10 +303,15 @@ int runBench(const BenchOptions& options) {
     doc["render"] = r;
   }
   if (!options.json_path.empty()) {
+    // The stream buffers: a full disk (or /dev/full) shows only when it is flushed and closed.
     std::ofstream out(options.json_path);
     out << doc.dump(2) << "\n";
+    out.flush();
+    const int err = errno;
+    out.close();
     if (!out) {
-      std::fprintf(stderr, "formsim bench: cannot write %s\n", options.json_path.c_str());
+      std::fprintf(stderr, "formsim: bench: cannot write %s: %s\n", printable(options.json_path).c_str(),
+                   std::strerror(err != 0 ? err : errno));
       return 1;
     }
   }

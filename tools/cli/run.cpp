@@ -7,11 +7,29 @@
 #include "cli/subcommands.hpp"
 #include "plot/gnuplot.hpp"
 #include "plot/plots.hpp"
+#include "scenario/printable.hpp"
+#include "sim/preflight.hpp"
 #include "sim/run.hpp"
 
 namespace formsim::cli {
 
 namespace {
+
+std::string exactNumber(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", x);
+  return text;
+}
+
+/// Everything about the machine that would make this run fail, checked before the output
+/// folder is touched (the scenario's own facts were checked by the loader): the programs
+/// and paths of sim/preflight.hpp, and gnuplot with the plots/ folder for --plots.
+void preflight(const ScenarioSpec& spec, const std::string& out_dir) {
+  if (spec.output.plots && findGnuplot(PlotOptions{}.gnuplot).empty())
+    throw std::runtime_error("--plots / output.plots needs the gnuplot program (Debian package gnuplot-nox); nothing was run");
+  checkRunEnvironment(spec, out_dir);
+  if (spec.output.plots) checkOutputSubfolder(out_dir, "plots");
+}
 
 struct RunArgs {
   ScenarioArgs scenario;
@@ -32,13 +50,15 @@ int runCommand(const RunArgs& a) {
   if (a.rays) args.overrides.push_back("output.rays=true");
   if (a.plots) args.overrides.push_back("output.plots=true");
   if (a.threads) args.overrides.push_back("sim.threads=" + std::to_string(*a.threads));
-  if (a.fps) args.overrides.push_back("output.fps=" + std::to_string(*a.fps));
-  if (a.speedup) args.overrides.push_back("output.speedup=" + std::to_string(*a.speedup));
+  // The exact double ("%.17g" reads back to the same value), not std::to_string's 6 decimals.
+  if (a.fps) args.overrides.push_back("output.fps=" + exactNumber(*a.fps));
+  if (a.speedup) args.overrides.push_back("output.speedup=" + exactNumber(*a.speedup));
   if (!a.size.empty()) {
     static const std::regex kSize("([0-9]{1,5})x([0-9]{1,5})");
     std::smatch m;
     if (!std::regex_match(a.size, m, kSize)) {
-      std::fprintf(stderr, "formsim: --size: expected WIDTHxHEIGHT in pixels (e.g. 1280x720), found '%s'\n", a.size.c_str());
+      std::fprintf(stderr, "formsim: --size: expected WIDTHxHEIGHT in pixels (e.g. 1280x720), found '%s'\n",
+                   printable(a.size).c_str());
       return kExitBadInput;
     }
     args.overrides.push_back("output.size=[" + m[1].str() + ", " + m[2].str() + "]");
@@ -49,11 +69,13 @@ int runCommand(const RunArgs& a) {
   options.out_dir = a.out_dir;
   options.quiet = a.quiet;
   try {
-    // --plots needs gnuplot: say so before the run, not after it.
-    if (spec.output.plots && findGnuplot(PlotOptions{}.gnuplot).empty()) {
-      std::fprintf(stderr, "formsim: --plots / output.plots needs the gnuplot program (Debian package gnuplot-nox); nothing was run\n");
-      return kExitBadInput;
-    }
+    preflight(spec, a.out_dir);
+  } catch (const std::exception& e) {
+    // Missing program, unusable output folder: nothing was simulated or written.
+    std::fprintf(stderr, "formsim: %s\n", printable(e.what()).c_str());
+    return kExitBadInput;
+  }
+  try {
     const int code = runScenario(spec, options);
     if (spec.output.plots && (code == kExitOk || code == kExitExpectationFailed)) {
       PlotOptions po;

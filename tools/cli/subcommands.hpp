@@ -30,8 +30,11 @@ Subcommand addBenchCommand(CLI::App& app);
 struct ScenarioArgs {
   std::string path;
   std::vector<std::string> overrides;
-  std::optional<long long> seed;
+  std::optional<std::string> seed;  ///< --seed as given; parseSeed reads it
 };
+/// --seed's text as a uint64; throws ScenarioError ("--seed: expected an integer in
+/// 0..18446744073709551615, found ...") for anything else, including values beyond 2^64 − 1.
+std::uint64_t parseSeed(const std::string& text);
 void addScenarioArgs(CLI::App& cmd, ScenarioArgs& args);
 ScenarioSpec load(const ScenarioArgs& args);
 void printWarnings(const ScenarioSpec& spec);

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -20,6 +21,7 @@
 #include "sim/atomic_file.hpp"
 #include "cli/subcommands.hpp"
 #include "scenario/error.hpp"
+#include "scenario/printable.hpp"
 #include "sim/run.hpp"
 #include <memory>
 
@@ -110,7 +112,8 @@ Row readRow(const fs::path& run_dir) {
     }
   }
   if (!have_metrics) return row;
-  row.status = m.value("status", std::string());
+  // A folder from elsewhere may hold anything: a status that is not a string is none.
+  if (m.contains("status") && m["status"].is_string()) row.status = m["status"].get<std::string>();
   if (!row.exit_code) row.exit_code = row.status == "complete" ? 0 : 1;
   row.rr = numberAt(m, {"collisions", "robot_robot"});
   row.ro = numberAt(m, {"collisions", "robot_obstacle"});
@@ -293,7 +296,34 @@ pid_t spawn(const std::string& program, const std::vector<std::string>& args, co
 
 }  // namespace
 
-int runSweep(const SweepOptions& o) {
+static int runSweepUnguarded(const SweepOptions& o);
+static int collectSweepUnguarded(const std::string& dir_text, bool quiet);
+
+namespace {
+
+/// Every failure of a sweep ends as an exit code and a message, never an abort: a folder
+/// that cannot be written, a run folder from elsewhere with odd files. Failures after the
+/// sweep folder was touched are exit 1.
+int guarded(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "formsim sweep: out of memory\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "formsim sweep: %s\n", printable(e.what()).c_str());
+  }
+  return kExitRunFailed;
+}
+
+}  // namespace
+
+int runSweep(const SweepOptions& o) { return guarded([&] { return runSweepUnguarded(o); }); }
+
+int collectSweep(const std::string& dir_text, bool quiet) {
+  return guarded([&] { return collectSweepUnguarded(dir_text, quiet); });
+}
+
+int runSweepUnguarded(const SweepOptions& o) {
   if (o.jobs < 1 || o.jobs > 256) {
     std::fprintf(stderr, "formsim sweep: --jobs must be in 1..256\n");
     return 2;
@@ -313,7 +343,7 @@ int runSweep(const SweepOptions& o) {
       last = r.overrides;
       const std::string message = o.validate(r.overrides);
       if (!message.empty()) {
-        std::fprintf(stderr, "formsim sweep: run %s: %s\n", r.name.c_str(), message.c_str());
+        std::fprintf(stderr, "formsim sweep: run %s: %s\n", printable(r.name).c_str(), message.c_str());
         return 2;
       }
     }
@@ -390,7 +420,7 @@ int runSweep(const SweepOptions& o) {
   return all_ok ? 0 : 1;
 }
 
-int collectSweep(const std::string& dir_text, bool quiet) {
+int collectSweepUnguarded(const std::string& dir_text, bool quiet) {
   const fs::path dir = absolute(dir_text);
   const auto plan = readPlan(dir);
   if (!plan) {
@@ -448,10 +478,12 @@ Subcommand addSweepCommand(CLI::App& app) {
             }
             opts.validate = [&opts](const std::vector<std::string>& overrides) -> std::string {
               try {
-                load(ScenarioArgs{opts.scenario, overrides, 1});
+                load(ScenarioArgs{opts.scenario, overrides, std::string("1")});
                 return {};
               } catch (const ScenarioError& e) {
                 return e.what();
+              } catch (const std::exception& e) {
+                return printable(e.what());
               }
             };
             return runSweep(opts);

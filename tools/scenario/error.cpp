@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "scenario/printable.hpp"
+
 namespace formsim {
 namespace {
 
@@ -14,7 +16,9 @@ std::string compose(const std::string& message, const std::string& file, int lin
   }
   if (!out.empty()) out += ": ";
   if (!key.empty()) out += key + ": ";
-  return out + message;
+  // The file name, the key and the message can all hold user text: a message is shown on a
+  // terminal, so everything in it is printable.
+  return printable(out + message);
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include "core/path_planner.hpp"
 #include "scenario/overrides.hpp"
 #include "scenario/sections.hpp"
+#include "scenario/yaml_scan.hpp"
 
 namespace formsim {
 namespace scenario_yaml {
@@ -37,6 +38,14 @@ SimSpec readSim(const Value& section) {
     Value where = map.find("dt").value_or(map.find("duration").value_or(section));
     where.fail("expected dt <= duration, found dt " + numberText(sim.dt) + " s > duration " +
                numberText(sim.duration) + " s");
+  }
+  // The step count must be an integer the run loop, the CSVs and metrics.json hold exactly,
+  // and a run that finishes: duration 1e300 or dt 1e-300 would overflow it.
+  const double steps = std::round(sim.duration / sim.dt);
+  if (!(steps <= SimSpec::kMaxSteps)) {
+    Value where = map.find("duration").value_or(map.find("dt").value_or(section));
+    where.fail("expected at most " + numberText(SimSpec::kMaxSteps) + " steps (duration / dt), found duration " +
+               numberText(sim.duration) + " s / dt " + numberText(sim.dt) + " s = " + numberText(steps) + " steps");
   }
   // Box2D's solver iterations: >= 1; beyond 1000 a step costs seconds for no gain.
   sim.velocity_iterations = static_cast<int>(map.integer("velocity_iterations", sim.velocity_iterations, 1, 1000));
@@ -148,7 +157,7 @@ void planLeader(const LeaderPlanRequest& plan, ScenarioSpec& spec) {
                             " m, so the formation must squeeze");
 }
 
-OutputSpec readOutput(const Value& section) {
+OutputSpec readOutput(const Value& section, const SimSpec& sim) {
   MapReader map = section.map({"trajectory_every", "convergence_tolerance", "frames", "fps", "speedup", "size",
                                "video", "follow", "rays", "trail", "plots"});
   OutputSpec out;
@@ -182,6 +191,17 @@ OutputSpec readOutput(const Value& section) {
   out.rays = map.boolean("rays", out.rays);
   out.trail_seconds = map.number("trail", out.trail_seconds, Range::nonNegative());
   out.plots = map.boolean("plots", out.plots);
+  if (out.frames || out.video) {
+    // ⌊duration · fps / speedup⌋ + 1 frames (docs/outputs.md): a count that must be an integer
+    // and a run that ends; a tiny speedup would overflow it.
+    const double frames = std::floor(sim.duration * out.fps / out.speedup + 1e-9) + 1.0;
+    if (!(frames <= OutputSpec::kMaxFrames)) {
+      Value where = map.find("speedup").value_or(map.find("fps").value_or(section));
+      where.fail("expected at most " + numberText(OutputSpec::kMaxFrames) +
+                 " frames (duration × fps / speedup + 1), found " + numberText(sim.duration) + " s × " +
+                 numberText(out.fps) + " / " + numberText(out.speedup) + " + 1 = " + numberText(frames) + " frames");
+    }
+  }
   return out;
 }
 
@@ -196,6 +216,16 @@ std::vector<Expectation> readExpect(const Value& section) {
     if (!valid)
       value.fail("expected a metric name like collisions.robot_obstacle (letters, digits, _ and dots), found '" +
                  metric + "'");
+    // A part of digits is a list index of metrics.json (final_offsets.3.0): it must be one.
+    for (std::size_t begin = 0; begin <= metric.size();) {
+      const std::size_t dot = std::min(metric.find('.', begin), metric.size());
+      const std::string part = metric.substr(begin, dot - begin);
+      if (!part.empty() && part.find_first_not_of("0123456789") == std::string::npos &&
+          (part.size() > 9 || (part.size() > 1 && part[0] == '0')))
+        value.fail("expected list indices in 0..999999999 in the metric name, found '" + part + "' in '" + metric +
+                   "'");
+      begin = dot + 1;
+    }
     Expectation check;
     check.metric = metric;
     check.where = section.source().where(value.path(), value.mark());
@@ -261,7 +291,7 @@ ScenarioSpec readScenario(const Value& top, const LoadOptions& options) {
   spec.obstacles = readObstacles(sectionOrAbsent(map, "obstacles"));
   if (plan) planLeader(*plan, spec);
   spec.start = readStart(robots.require("start"), spec.count, spec.robot, spec.obstacles, spec.seed);
-  spec.output = readOutput(sectionOrAbsent(map, "output"));
+  spec.output = readOutput(sectionOrAbsent(map, "output"), spec.sim);
   spec.expect = readExpect(sectionOrAbsent(map, "expect"));
   return spec;
 }
@@ -271,39 +301,10 @@ ScenarioSpec readScenario(const Value& top, const LoadOptions& options) {
 
 namespace {
 
-/// Counts the documents of `text` with yaml-cpp's event parser, stopping at `limit`.
-/// yaml-cpp 0.7's LoadAll never returns on some malformed input (a ',' outside any flow
-/// collection, e.g. a file starting ", [3]]": it yields an endless stream of null documents
-/// and grows memory; yaml-cpp issue 1040, fixed upstream by PR 1319, Debian 12 ships 0.7).
-/// Found by tests/fuzz. Returns false when there are more than `limit` documents.
-class DocumentCounter : public YAML::EventHandler {
- public:
-  void OnDocumentStart(const YAML::Mark& mark) override { mark_ = mark; }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-  const YAML::Mark& mark() const { return mark_; }
-
- private:
-  YAML::Mark mark_ = YAML::Mark::null_mark();
-};
-
-void requireFewDocuments(const std::string& text, const std::string& source_name) {
-  constexpr int kLimit = 64;  // a scenario file has one; the multi-document error needs a few
-  std::istringstream in(text);
-  YAML::Parser parser(in);
-  DocumentCounter counter;
-  for (int n = 0; parser.HandleNextDocument(counter);) {
-    if (++n > kLimit)
-      throw ScenarioError("YAML syntax error: no value parses here (a ',' outside [ ] or { }?)", source_name,
-                          counter.mark().line >= 0 ? counter.mark().line + 1 : 0,
-                          counter.mark().column >= 0 ? counter.mark().column + 1 : 0, "");
-  }
+ScenarioError fileTooLarge(const std::string& source_name) {
+  return ScenarioError("the file is larger than " + std::to_string(kMaxScenarioBytes) +
+                           " bytes (16 MiB), the limit of a scenario file",
+                       source_name, 0, 0, "");
 }
 
 }  // namespace
@@ -311,9 +312,10 @@ void requireFewDocuments(const std::string& text, const std::string& source_name
 ScenarioSpec loadScenarioString(const std::string& yaml_text, const std::string& source_name,
                                 const LoadOptions& options) {
   using namespace scenario_yaml;
+  if (yaml_text.size() > kMaxScenarioBytes) throw fileTooLarge(source_name);
   std::vector<YAML::Node> documents;
   try {
-    requireFewDocuments(yaml_text, source_name);
+    scanYamlText(yaml_text, source_name, /*is_override=*/false);
     documents = YAML::LoadAll(yaml_text);
   } catch (const YAML::ParserException& e) {
     throw ScenarioError("YAML syntax error: " + e.msg, source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0,
@@ -345,10 +347,19 @@ ScenarioSpec loadScenarioFile(const std::string& path, const LoadOptions& option
     throw ScenarioError("cannot read the file: it is a directory", path, 0, 0, "");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(std::string("cannot open the file: ") + std::strerror(errno), path, 0, 0, "");
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Read at most one byte past the limit, whatever the file is: /dev/zero, a FIFO or a file
+  // that grows while it is read never make the loader take more than the limit.
+  std::string text;
+  std::vector<char> chunk(1 << 16);
+  while (text.size() <= kMaxScenarioBytes) {
+    const std::size_t want = std::min(chunk.size(), kMaxScenarioBytes + 1 - text.size());
+    in.read(chunk.data(), static_cast<std::streamsize>(want));
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    if (!in) break;
+  }
   if (in.bad()) throw ScenarioError(std::string("cannot read the file: ") + std::strerror(errno), path, 0, 0, "");
-  return loadScenarioString(text.str(), path, options);
+  if (text.size() > kMaxScenarioBytes) throw fileTooLarge(path);
+  return loadScenarioString(text, path, options);
 }
 
 }  // namespace formsim

@@ -15,6 +15,11 @@
 
 namespace formsim {
 
+/// The largest scenario file (or text) the loader reads [bytes]: 16 MiB, a thousand times the
+/// largest scenario of scenarios/. A larger one is a ScenarioError before it is parsed; a file
+/// is read with this bound, so /dev/zero or an endless FIFO is refused too.
+inline constexpr std::size_t kMaxScenarioBytes = std::size_t{16} << 20;
+
 struct LoadOptions {
   /// "KEY=VALUE" from --set, applied in order before validation. KEY is a dotted path
   /// (controller.k_ob, robot.sensor.rays, leader.path.1); VALUE is parsed as YAML.

@@ -52,14 +52,28 @@ bool collinear(const std::vector<Vec2>& points) {
   return true;
 }
 
+// A box's angle: one turn either way [rad]. Beyond a few turns the float angle of the physics
+// loses its precision, and past 3.4e38 it is infinite (and the box's corners NaN).
+constexpr double kMaxBoxAngle = 2.0 * std::numbers::pi;
+
 BoxObstacle readBox(const Value& value) {
   MapReader map = value.map({"center", "size", "angle", "angle_deg"});
   BoxObstacle box;
   box.center = map.require("center").point();
   Value size = map.require("size");
   auto parts = size.list(2, 2);
-  box.size = Vec2(parts[0].number(Range::positive()), parts[1].number(Range::positive()));
-  box.angle = map.angle("angle", "angle_deg").value_or(0.0);
+  // No side longer than the world is wide; the corners are checked below.
+  const Range side{0.0, 2.0 * kWorldLimit, true, false, false};
+  box.size = Vec2(parts[0].number(side), parts[1].number(side));
+  // The degree range is the radian one converted, with a hair of slack so that 360 is in it.
+  box.angle = map.angle("angle", "angle_deg", Range::closed(-kMaxBoxAngle * (1 + 1e-15), kMaxBoxAngle * (1 + 1e-15)))
+                  .value_or(0.0);
+  // Every corner, after size and angle, is a point of the world like any other.
+  for (const Vec2& corner : boxVertices(box)) {
+    if (!(std::abs(corner.x()) <= kWorldLimit && std::abs(corner.y()) <= kWorldLimit))
+      value.fail("expected the box's corners within ±" + numberText(kWorldLimit) + " m, found a corner at (" +
+                 numberText(corner.x()) + ", " + numberText(corner.y()) + ")");
+  }
   return box;
 }
 
@@ -67,7 +81,13 @@ CircleObstacle readCircle(const Value& value) {
   MapReader map = value.map({"center", "radius"});
   CircleObstacle circle;
   circle.center = map.require("center").point();
-  circle.radius = map.require("radius").number(Range::positive());
+  Value radius = map.require("radius");
+  circle.radius = radius.number(Range{0.0, 2.0 * kWorldLimit, true, false, false});
+  // The circle's extent, like a box's corners, within the world.
+  const double reach = std::max(std::abs(circle.center.x()), std::abs(circle.center.y())) + circle.radius;
+  if (!(reach <= kWorldLimit))
+    radius.fail("expected the circle within ±" + numberText(kWorldLimit) + " m, found it reaching " +
+                numberText(reach) + " m from the origin along an axis");
   return circle;
 }
 

@@ -3,6 +3,8 @@
 #include <charconv>
 
 #include "scenario/error.hpp"
+#include "scenario/printable.hpp"
+#include "scenario/yaml_scan.hpp"
 
 namespace formsim::scenario_yaml {
 namespace {
@@ -53,6 +55,9 @@ void applyOverrides(YAML::Node& root, const std::vector<std::string>& overrides,
       throw ScenarioError("expected KEY=VALUE, e.g. controller.k_ob=2.0", location, 0, 0, "");
     const std::string key = text.substr(0, equals);
     const std::string value_text = text.substr(equals + 1);
+    if (!isValidUtf8(text)) throw ScenarioError("expected KEY=VALUE in UTF-8, found bytes that are not UTF-8", location, 0, 0, "");
+    // The same checks as the file's text: no YAML tags.
+    scanYamlText(value_text, location, /*is_override=*/true);
     std::vector<std::string> segments = splitKey(key, location);
 
     YAML::Node value;

@@ -37,7 +37,7 @@ std::vector<Obstacle> readObstacles(const Value& section);
 StartSpec readStart(const Value& start, int count, const RobotBodyDef& robot,
                     const std::vector<Obstacle>& obstacles, std::uint64_t seed);
 
-OutputSpec readOutput(const Value& section);
+OutputSpec readOutput(const Value& section, const SimSpec& sim);
 
 std::vector<Expectation> readExpect(const Value& section);
 

@@ -23,12 +23,15 @@ namespace formsim {
 
 struct SimSpec {
   double dt = 1.0 / 60.0;         ///< step [s], in (0, 1]
-  double duration = 60.0;         ///< simulated time [s], > 0
+  double duration = 60.0;         ///< simulated time [s], > 0, with duration / dt <= kMaxSteps
   int velocity_iterations = 8;    ///< Box2D solver iterations, >= 1
   int position_iterations = 3;    ///< >= 1
   /// Threads that sense, control and measure the robots [-], 1..64. Outputs are byte-identical
   /// for every value (each thread owns a fixed contiguous block of robots; docs/performance.md).
   int threads = 1;
+  /// The most steps (duration / dt, rounded) a run may have [-]: 1e9, a count every output
+  /// holds exactly and a run that ends (about 3 h at 10 µs a step).
+  static constexpr double kMaxSteps = 1e9;
 };
 
 /// Where robots start: the loader fills `states` in both cases.
@@ -62,6 +65,9 @@ struct ControllerSpec {
 };
 
 struct OutputSpec {
+  /// The most frames (⌊duration · fps / speedup⌋ + 1) a run with frames or video may have [-]:
+  /// 1e7, 11.5 h of video at 240 fps.
+  static constexpr double kMaxFrames = 1e7;
   int trajectory_every = 1;          ///< record trajectory.csv every N steps, >= 1
   double convergence_tolerance = 0.1;///< [m]: converged_time is the first time after which the
                                      ///< formation error stays below this, > 0

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <numbers>
 #include <sstream>
+#include <unordered_set>
 
 #include "scenario/error.hpp"
 
@@ -318,14 +319,16 @@ std::vector<std::pair<std::string, Value>> Value::entries() const {
   std::vector<std::pair<std::string, Value>> out;
   if (!node_.IsDefined() || node_.IsNull()) return out;  // `sim:` with nothing: all defaults
   if (!node_.IsMap()) expected("a map");
+  std::unordered_set<std::string> seen;
+  seen.reserve(node_.size());
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const YAML::Node key_node = it->first;
     const YAML::Node value_node = it->second;
     if (!key_node.IsScalar()) Value(*source_, key_node, path_, key_node.Mark()).expected("a key name");
     const std::string key = key_node.Scalar();
     const std::string path = joinPath(path_, key);
-    for (const auto& [earlier, unused] : out)
-      if (earlier == key) source_->fail(path, key_node.Mark(), "duplicate key '" + key + "'");
+    // A hash set: linear in the number of keys (a 100k-key map is checked in milliseconds).
+    if (!seen.insert(key).second) source_->fail(path, key_node.Mark(), "duplicate key '" + key + "'");
     // A null value's own mark points at the next token; the key's position is the useful one.
     YAML::Mark mark = value_node.IsNull() ? key_node.Mark() : value_node.Mark();
     out.emplace_back(key, Value(*source_, value_node, path, mark));

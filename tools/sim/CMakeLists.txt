@@ -1,9 +1,9 @@
 # sim/: one run. Simulation (the step loop: sense, control, apply, step, drain), its metrics,
 # the CSV and JSON outputs, the frame recorder, and runScenario (a whole run into a folder).
-# Uses scenario/spec.hpp (header only), not the YAML loader.
+# Uses scenario/spec.hpp and scenario/printable.hpp (headers only), not the YAML loader.
 add_library(formsim_sim STATIC
   simulation.cpp worker_pool.cpp cell_grid.cpp run_metrics.cpp csv_writer.cpp trajectory_csv.cpp
-  atomic_file.cpp frame_recorder.cpp run_spec_json.cpp run.cpp)
+  atomic_file.cpp frame_recorder.cpp run_spec_json.cpp preflight.cpp run.cpp)
 add_library(formsim::sim ALIAS formsim_sim)
 target_include_directories(formsim_sim PUBLIC ${FORMSIM_TOOLS_INCLUDES})
 target_link_libraries(formsim_sim PUBLIC formsim_core formsim_physics formsim_render nlohmann_json::nlohmann_json

@@ -15,9 +15,12 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& he
     : path_(path), buffer_(kBufferSize) {
   file_ = std::fopen(path.c_str(), "wb");
   if (!file_) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  // No stdio buffer: this class buffers whole rows itself, and a stdio buffer would hand the
+  // file a partial row whenever it filled up (seen in a folder after a kill -9).
+  std::setvbuf(file_, nullptr, _IONBF, 0);
   for (const std::string& h : header) {
     separator();
-    if (used_ + h.size() + 2 > buffer_.size()) spill();
+    if (used_ + h.size() + 2 > buffer_.size()) buffer_.resize(used_ + h.size() + 2 + kMaxField);
     std::memcpy(buffer_.data() + used_, h.data(), h.size());
     used_ += h.size();
   }
@@ -65,14 +68,23 @@ void CsvWriter::endRow() {
   if (used_ + 1 > buffer_.size()) spill();
   buffer_[used_++] = '\n';
   row_start_ = true;
+  row_begin_ = used_;
 }
 
 void CsvWriter::spill() {
-  if (used_ == 0) return;
-  if (std::fwrite(buffer_.data(), 1, used_, file_) != used_) {
+  // Only whole rows reach the file; the row being written moves to the front of the buffer.
+  // A row longer than half the buffer grows it instead (no row of formsim comes near 1 MiB).
+  if (row_begin_ == 0) {
+    if (used_ + kMaxField + 1 > buffer_.size()) buffer_.resize(2 * buffer_.size());
+    return;
+  }
+  if (std::fwrite(buffer_.data(), 1, row_begin_, file_) != row_begin_) {
     throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
   }
-  used_ = 0;
+  std::memmove(buffer_.data(), buffer_.data() + row_begin_, used_ - row_begin_);
+  used_ -= row_begin_;
+  row_begin_ = 0;
+  if (used_ + kMaxField + 1 > buffer_.size()) buffer_.resize(2 * buffer_.size());
 }
 
 void CsvWriter::flush() {

@@ -1,6 +1,7 @@
 #pragma once
 // Streaming CSV output for the per-step files (trajectory.csv, leader.csv, metrics.csv).
-// Numbers are written with std::to_chars: the shortest text that reads back to the same
+// Rows reach the file whole, in one write each batch, so a folder whose process was killed
+// holds only whole rows. Numbers are written with std::to_chars: the shortest text that reads back to the same
 // double, with no locale and no per-row allocation, so outputs are byte-identical run to run.
 
 #include <charconv>
@@ -23,8 +24,9 @@ class CsvWriter {
   CsvWriter& field(int value) { return field(static_cast<long long>(value)); }
   CsvWriter& empty();  ///< an empty field (a missing value)
   void endRow();
-  /// Writes everything buffered to the file and flushes it; throws on a write error
-  /// (e.g. a full disk) naming the path.
+  /// Writes every whole row buffered to the file (a row being written stays buffered: the
+  /// file only ever holds whole rows) and flushes it; throws on a write error (e.g. a full
+  /// disk) naming the path.
   void flush();
   /// flush() and close; throws like flush().
   void close();
@@ -37,6 +39,7 @@ class CsvWriter {
   std::FILE* file_ = nullptr;
   std::vector<char> buffer_;
   std::size_t used_ = 0;
+  std::size_t row_begin_ = 0;  ///< where the row being written starts in buffer_
   bool row_start_ = true;
 };
 

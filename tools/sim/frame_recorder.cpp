@@ -103,7 +103,9 @@ FrameRecorder::FrameRecorder(const ScenarioSpec& spec, const std::string& out_di
   }
   frame_interval_ = spec.output.speedup / spec.output.fps;
   total_frames_ = frameCount(spec.sim.duration, spec.output.fps, spec.output.speedup);
-  trail_samples_ = static_cast<std::size_t>(std::ceil(spec.output.trail_seconds / frame_interval_));
+  // At most one trail sample per frame: a trail longer than the run is the whole run.
+  trail_samples_ = static_cast<std::size_t>(
+      std::min(std::ceil(spec.output.trail_seconds / frame_interval_), static_cast<double>(total_frames_)));
   trails_.resize(static_cast<std::size_t>(spec.count));
 
   scene_ = staticScene(spec);
@@ -192,7 +194,7 @@ void FrameRecorder::buildScene(const Simulation& sim) {
   }
 }
 
-void FrameRecorder::onStep(const Simulation& sim) {
+void FrameRecorder::onStep(const Simulation& sim, const std::atomic<int>* stop) {
   // Remember where the contacts of the last step happened (for the red marks).
   const auto snap = sim.snapshot();
   for (const ContactEvent& e : sim.newContacts()) {
@@ -210,6 +212,7 @@ void FrameRecorder::onStep(const Simulation& sim) {
   const double t = sim.time();
   const double half_step = 0.5 * spec_.sim.dt;
   while (next_frame_ < total_frames_ && static_cast<double>(next_frame_) * frame_interval_ <= t + half_step) {
+    if (stop != nullptr && stop->load() != 0) return;
     const auto start = std::chrono::steady_clock::now();
     buildScene(sim);
     const render::Image& image = renderer_.render(scene_, camera(sim));

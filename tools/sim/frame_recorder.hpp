@@ -8,6 +8,7 @@
 // or past t_j − dt/2 (the nearest step). A run of duration D therefore has
 // floor(D · fps / speedup) + 1 frames.
 
+#include <atomic>
 #include <deque>
 #include <memory>
 #include <string>
@@ -36,7 +37,9 @@ class FrameRecorder {
 
   /// Call once per step, after senseAndControl (and after the contacts of the previous
   /// advance were collected): renders every frame due at this step.
-  void onStep(const Simulation& sim);
+  /// With `stop` given, stops rendering this step's frames as soon as it is nonzero (a signal
+  /// arrived): a step may owe many frames when speedup is small.
+  void onStep(const Simulation& sim, const std::atomic<int>* stop = nullptr);
   /// Waits for the encoders; throws if one failed.
   void finish();
   std::int64_t framesRendered() const { return next_frame_; }

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -12,9 +13,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scenario/printable.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/csv_writer.hpp"
 #include "sim/frame_recorder.hpp"
+#include "sim/preflight.hpp"
 #include "sim/run_metrics.hpp"
 #include "sim/run_spec_json.hpp"
 #include "sim/simulation.hpp"
@@ -88,8 +91,9 @@ const nlohmann::json* lookup(const nlohmann::json& doc, const std::string& dotte
       if (it == node->end()) return nullptr;
       node = &*it;
     } else if (node->is_array() && !part.empty() && part.find_first_not_of("0123456789") == std::string::npos) {
-      const std::size_t index = std::stoul(part);
-      if (index >= node->size()) return nullptr;
+      std::size_t index = 0;
+      const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), index);
+      if (error != std::errc() || index >= node->size()) return nullptr;
       node = &(*node)[index];
     } else {
       return nullptr;
@@ -98,6 +102,19 @@ const nlohmann::json* lookup(const nlohmann::json& doc, const std::string& dotte
     start = dot + 1;
   }
   return node;
+}
+
+/// What metrics.json says while the run is under way, or when it failed before the first step.
+constexpr const char* kRunningMessage =
+    "the run has started and not ended; if no formsim process is writing this folder, it was killed";
+
+std::string unfinishedJson(const ScenarioSpec& spec, const std::string& status, const std::string& message) {
+  nlohmann::json j;
+  j["scenario"] = spec.name;
+  j["status"] = status;
+  j["complete"] = false;
+  j["message"] = message;
+  return j.dump(2) + "\n";
 }
 
 }  // namespace
@@ -131,20 +148,36 @@ bool checkExpectations(const ScenarioSpec& spec, const std::string& metrics_json
 }
 
 int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
-  // Everything that can fail for reasons outside the physics fails here, before the run.
+  // Everything that can fail for reasons outside the physics fails here, before the output
+  // folder is touched: a refused run leaves the disk as it was.
+  checkRunEnvironment(spec, options.out_dir);
   prepareOutputDirectory(options.out_dir);
   const std::string dir = options.out_dir;
   for (const char* stale : {"/metrics.json", "/trajectory.csv", "/leader.csv", "/series.csv", "/video.mp4"}) {
     std::remove((dir + stale).c_str());
   }
-  writeFileAtomically(dir + "/scenario.json", runSpecJson(spec).dump(2) + "\n");
+  // From here on the folder says what it holds: "running" until metrics.json is replaced at
+  // the end, so a folder whose process was killed says it is incomplete (docs/outputs.md).
+  writeFileAtomically(dir + "/metrics.json", unfinishedJson(spec, "running", kRunningMessage));
   std::unique_ptr<FrameRecorder> frames;
-  if (spec.output.frames || spec.output.video) frames = std::make_unique<FrameRecorder>(spec, dir);
-
-  CsvWriter trajectory(dir + "/trajectory.csv", trajectoryColumns());
-  CsvWriter leader(dir + "/leader.csv", {"t", "x", "y", "vx", "vy"});
-  CsvWriter series(dir + "/series.csv",
-                   {"t", "formation_error", "shape_error", "min_robot_distance", "min_obstacle_clearance"});
+  std::unique_ptr<CsvWriter> trajectory, leader, series;
+  try {
+    writeFileAtomically(dir + "/scenario.json", runSpecJson(spec).dump(2) + "\n");
+    if (spec.output.frames || spec.output.video) frames = std::make_unique<FrameRecorder>(spec, dir);
+    trajectory = std::make_unique<CsvWriter>(dir + "/trajectory.csv", trajectoryColumns());
+    leader = std::make_unique<CsvWriter>(dir + "/leader.csv", std::vector<std::string>{"t", "x", "y", "vx", "vy"});
+    series = std::make_unique<CsvWriter>(
+        dir + "/series.csv",
+        std::vector<std::string>{"t", "formation_error", "shape_error", "min_robot_distance", "min_obstacle_clearance"});
+  } catch (const std::exception& e) {
+    // Passed the pre-flight, failed on the disk (full, or changed under us): a failed run.
+    std::fprintf(stderr, "formsim: run failed: %s\n", printable(e.what()).c_str());
+    try {
+      writeFileAtomically(dir + "/metrics.json", unfinishedJson(spec, "failed", e.what()));
+    } catch (const std::exception&) {
+    }
+    return kExitRunFailed;
+  }
 
   g_signal.store(0);
   auto old_int = std::signal(SIGINT, onSignal);
@@ -171,16 +204,16 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
         if (!problem.empty()) throw std::runtime_error("the run diverged: " + problem);
       }
       if (k % spec.output.trajectory_every == 0 || sim.finished()) {
-        writeTrajectoryRows(trajectory, t, snap);
+        writeTrajectoryRows(*trajectory, t, snap);
         const LeaderSample& l = sim.leader();
-        leader.field(t).field(l.p_WVL.x()).field(l.p_WVL.y()).field(l.v_WVL.x()).field(l.v_WVL.y());
-        leader.endRow();
-        series.field(t).field(sample.formation_error).field(sample.shape_error);
-        sample.min_robot_distance ? series.field(*sample.min_robot_distance) : series.empty();
-        sample.min_obstacle_clearance ? series.field(*sample.min_obstacle_clearance) : series.empty();
-        series.endRow();
+        leader->field(t).field(l.p_WVL.x()).field(l.p_WVL.y()).field(l.v_WVL.x()).field(l.v_WVL.y());
+        leader->endRow();
+        series->field(t).field(sample.formation_error).field(sample.shape_error);
+        sample.min_robot_distance ? series->field(*sample.min_robot_distance) : series->empty();
+        sample.min_obstacle_clearance ? series->field(*sample.min_obstacle_clearance) : series->empty();
+        series->endRow();
       }
-      if (frames) frames->onStep(sim);
+      if (frames) frames->onStep(sim, &g_signal);
       progress.update(k, t, elapsed());
       if (sim.finished()) break;
       if (int sig = g_signal.load()) {
@@ -193,16 +226,16 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
       sim.advance();
       metrics.addContacts(sim);
     }
-    trajectory.close();
-    leader.close();
-    series.close();
+    trajectory->close();
+    leader->close();
+    series->close();
     if (frames) frames->finish();
   } catch (const std::exception& e) {
     status = "failed";
     message = e.what();
     code = kExitRunFailed;
     // Keep what was computed up to this moment.
-    for (CsvWriter* w : {&trajectory, &leader, &series}) {
+    for (CsvWriter* w : {trajectory.get(), leader.get(), series.get()}) {
       try {
         w->flush();
       } catch (...) {
@@ -217,23 +250,23 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     writeFileAtomically(dir + "/metrics.json", doc);
   } catch (const std::exception& e) {
     // E.g. the disk filled up during the run: the run happened, its summary could not be kept.
-    std::fprintf(stderr, "formsim: run %s, but %s\n", status.c_str(), e.what());
+    std::fprintf(stderr, "formsim: run %s, but %s\n", status.c_str(), printable(e.what()).c_str());
     return kExitRunFailed;
   }
 
   if (code != kExitOk) {
-    std::fprintf(stderr, "formsim: run %s: %s\n", status.c_str(), message.c_str());
+    std::fprintf(stderr, "formsim: run %s: %s\n", status.c_str(), printable(message).c_str());
     return code;
   }
   if (!options.quiet) {
     std::fprintf(stderr, "formsim: %lld steps, %.1f s simulated in %.2f s wall; outputs in %s\n",
-                 static_cast<long long>(sim.stepIndex()), sim.time(), elapsed(), dir.c_str());
+                 static_cast<long long>(sim.stepIndex()), sim.time(), elapsed(), printable(dir).c_str());
   }
   if (!spec.expect.empty()) {
     std::string report;
     const bool ok = checkExpectations(spec, doc, report);
     // --quiet keeps the output for what needs attention: failed checks only.
-    if (!options.quiet || !ok) std::fprintf(stderr, "formsim: expectations of %s:\n%s", spec.name.c_str(), report.c_str());
+    if (!options.quiet || !ok) std::fprintf(stderr, "formsim: expectations of %s:\n%s", printable(spec.name).c_str(), report.c_str());
     if (!ok) return kExitExpectationFailed;
   }
   return kExitOk;

@@ -1,0 +1,90 @@
+#include "scenario/yaml_scan.hpp"
+
+#include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/exceptions.h>
+#include <yaml-cpp/parser.h>
+
+#include "scenario/error.hpp"
+#include "scenario/printable.hpp"
+
+namespace formsim::scenario_yaml {
+namespace {
+
+/// A tag as the user wrote it: yaml-cpp resolves `!!x` to "tag:yaml.org,2002:x".
+std::string tagAsWritten(const std::string& tag) {
+  const std::string core = "tag:yaml.org,2002:";
+  if (tag.rfind(core, 0) == 0) return "!!" + tag.substr(core.size());
+  return tag;
+}
+
+class Scanner : public YAML::EventHandler {
+ public:
+  Scanner(const std::string& where, bool is_override) : where_(where), is_override_(is_override) {}
+
+  void OnDocumentStart(const YAML::Mark& mark) override { mark_ = mark; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t, const std::string& value) override {
+    checkTag(mark, tag);
+    if (!isValidUtf8(value)) {
+      std::string shown = value.size() > 40 ? value.substr(0, 37) + "..." : value;
+      fail(mark, "expected text in UTF-8, found bytes that are not UTF-8 in '" + shown + "'");
+    }
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    checkTag(mark, tag);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    checkTag(mark, tag);
+  }
+  void OnMapEnd() override {}
+
+  const YAML::Mark& documentMark() const { return mark_; }
+
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& message) const {
+    if (is_override_) throw ScenarioError(message, where_, 0, 0, "");
+    throw ScenarioError(message, where_, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0,
+                        "");
+  }
+
+ private:
+  // "?" is an untagged plain node, "!" a quoted scalar (YAML's non-specific tags); anything
+  // else was written by the user.
+  void checkTag(const YAML::Mark& mark, const std::string& tag) const {
+    if (tag.empty() || tag == "?" || tag == "!") return;
+    fail(mark, "YAML tags are not accepted, found '" + tagAsWritten(tag) +
+                   "': write the value without a tag (quote it to make it a string)");
+  }
+
+  std::string where_;
+  bool is_override_;
+  YAML::Mark mark_ = YAML::Mark::null_mark();
+};
+
+}  // namespace
+
+void scanYamlText(const std::string& text, const std::string& where, bool is_override) {
+  // yaml-cpp 0.7's LoadAll never returns on some malformed input (a ',' outside any flow
+  // collection, e.g. a file starting ", [3]]": it yields an endless stream of null documents
+  // and grows memory; yaml-cpp issue 1040, fixed upstream by PR 1319, Debian 12 ships 0.7).
+  // Found by tests/fuzz. A scenario has one document; the multi-document error needs a few.
+  constexpr int kDocumentLimit = 64;
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  Scanner scanner(where, is_override);
+  try {
+    for (int n = 0; parser.HandleNextDocument(scanner);) {
+      if (++n > kDocumentLimit)
+        scanner.fail(scanner.documentMark(), "YAML syntax error: no value parses here (a ',' outside [ ] or { }?)");
+    }
+  } catch (const YAML::Exception&) {
+    // A syntax error: the tree parse that follows reports it with its position.
+  }
+}
+
+}  // namespace formsim::scenario_yaml
