@@ -8,6 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -100,4 +103,168 @@ TEST(Cli, BadArgumentsExitTwo) {
   EXPECT_NE(typo.output.find("did you mean 'k_vl'"), std::string::npos) << typo.output;
   EXPECT_EQ(formsim("run " + good + " --out /tmp/formsim_cli_x --fps 0").code, 2);
   EXPECT_EQ(formsim("--help").code, 0);
+}
+
+// ---- issue 16: validate everything before writing anything; no abort, ever ---------------
+
+namespace {
+
+const std::string kMinimal = (fs::path(FORMSIM_TEST_DATA_DIR) / "scenarios_good" / "minimal.yaml").string();
+
+/// Every file of a folder (relative path, contents) and every folder in it, to compare a
+/// folder before and after a command byte for byte.
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  if (!fs::exists(dir)) return out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string rel = fs::relative(e.path(), dir).string();
+    if (e.is_directory()) {
+      out[rel + "/"] = "";
+    } else {
+      std::ifstream in(e.path(), std::ios::binary);
+      std::ostringstream s;
+      s << in.rdbuf();
+      out[rel] = s.str();
+    }
+  }
+  return out;
+}
+
+/// A folder holding the outputs of an earlier run (stand-ins with known bytes).
+fs::path earlierRun(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("formsim_cli_untouched_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* f : {"metrics.json", "trajectory.csv", "leader.csv", "series.csv", "scenario.json", "video.mp4"})
+    std::ofstream(dir / f) << "earlier " << f << "\n";
+  return dir;
+}
+
+/// Runs `args` (with OUT replaced by the folder) and checks: exit 2, `message` in the output,
+/// the folder byte-for-byte as it was.
+void refusedAndUntouched(const std::string& name, const std::string& args, const std::string& message,
+                         const std::function<void(const fs::path&)>& prepare = {}) {
+  const fs::path dir = earlierRun(name);
+  if (prepare) prepare(dir);
+  const auto before = snapshot(dir);
+  std::string command = args;
+  for (std::size_t at; (at = command.find("OUT")) != std::string::npos;) command.replace(at, 3, dir.string());
+  const Result r = formsim(command);
+  EXPECT_EQ(r.code, 2) << command << "\n" << r.output;
+  EXPECT_NE(r.output.find("formsim: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(message), std::string::npos) << "expected: " << message << "\nfound: " << r.output;
+  EXPECT_EQ(snapshot(dir), before) << command << ": the folder changed";
+  fs::remove_all(dir);
+}
+
+}  // namespace
+
+TEST(CliUntouched, MissingFfmpegForVideo) {
+  // The binary is named by its path; PATH holds no ffmpeg.
+  const std::string bin = FORMSIM_BIN;
+  const fs::path dir = earlierRun("ffmpeg");
+  const auto before = snapshot(dir);
+  const std::string cmd = "env PATH=/nonexistent " + bin + " run " + kMinimal + " --quiet --video --out " + dir.string() + " 2>&1";
+  std::FILE* pipe = popen(cmd.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
+  const int status = pclose(pipe);
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 2) << out;
+  EXPECT_NE(out.find("needs the ffmpeg program"), std::string::npos) << out;
+  EXPECT_EQ(snapshot(dir), before);
+  fs::remove_all(dir);
+}
+
+TEST(CliUntouched, FramesPathIsAFile) {
+  refusedAndUntouched("frames_file", "run " + kMinimal + " --quiet --frames --out OUT", "is in the way: it is a file",
+                      [](const fs::path& dir) { std::ofstream(dir / "frames") << "a file\n"; });
+}
+
+TEST(CliUntouched, OutputFileIsAFolder) {
+  refusedAndUntouched("metrics_dir", "run " + kMinimal + " --quiet --out OUT", "is in the way: it is a folder",
+                      [](const fs::path& dir) {
+                        fs::remove(dir / "metrics.json");
+                        fs::create_directory(dir / "metrics.json");
+                      });
+}
+
+TEST(CliUntouched, OutIsAFileOrBelowOne) {
+  refusedAndUntouched("out_file", "run " + kMinimal + " --quiet --out OUT/metrics.json", "is not a directory");
+  refusedAndUntouched("below_file", "run " + kMinimal + " --quiet --out OUT/metrics.json/sub", "Not a directory");
+}
+
+TEST(CliUntouched, ScenarioCountsThatOverflow) {
+  refusedAndUntouched("steps", "run " + kMinimal + " --quiet --set sim.duration=1e300 --out OUT",
+                      "sim.duration: expected at most 1000000000 steps");
+  refusedAndUntouched("frames", "run " + kMinimal + " --quiet --frames --speedup 1e-12 --out OUT",
+                      "output.speedup: expected at most 10000000 frames");
+  refusedAndUntouched("box", "run " + kMinimal + " --quiet --set 'obstacles=[{box: {center: [0, 0], size: [1, 1], angle: 3e38}}]' --out OUT",
+                      "obstacles.0.box.angle: expected a number in [-6.283185307, 6.283185307], found 3e38");
+}
+
+TEST(CliUntouched, SeedBeyondUint64IsARangeErrorNotAClamp) {
+  refusedAndUntouched("seed", "run " + kMinimal + " --quiet --seed 18446744073709551616 --out OUT",
+                      "--seed: expected an integer in 0..18446744073709551615, found '18446744073709551616'");
+  refusedAndUntouched("seed_neg", "run " + kMinimal + " --quiet --seed -1 --out OUT",
+                      "--seed: expected an integer in 0..18446744073709551615, found '-1'");
+  const Result top = formsim("validate " + kMinimal + " --seed 18446744073709551615");
+  EXPECT_EQ(top.code, 0) << top.output;
+}
+
+TEST(CliUntouched, TagsAndNonUtf8FromTheCommandLine) {
+  refusedAndUntouched("tag", "run " + kMinimal + " --quiet --set 'sim.dt=!!str 0.01' --out OUT",
+                      "YAML tags are not accepted, found '!!str'");
+  refusedAndUntouched("utf8", "run " + kMinimal + " --quiet --set \"$(printf 'name=caf\\351')\" --out OUT",
+                      "bytes that are not UTF-8");
+}
+
+TEST(CliNoAbort, EndlessFileIsRefusedWithTheLimit) {
+  const Result r = formsim("validate /dev/zero");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("formsim: /dev/zero: the file is larger than 16777216 bytes (16 MiB)"), std::string::npos)
+      << r.output;
+}
+
+TEST(CliNoAbort, BenchJsonOnAFullDiskFails) {
+  const Result r = formsim("bench --robots 1 --threads 1 --steps 1 --warmup 0 --repeats 1 --no-render --no-memory "
+                           "--json /dev/full");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("formsim: bench: cannot write /dev/full: No space left on device"), std::string::npos)
+      << r.output;
+}
+
+TEST(CliNoAbort, SweepFailuresAreExitCodesWithMessages) {
+  const fs::path dir = fs::temp_directory_path() / "formsim_cli_sweep_noabort";
+  fs::remove_all(dir);
+  // --emit-jobs into a folder that does not exist: the write fails after the plan.
+  Result r = formsim("sweep " + kMinimal + " --quiet --out " + dir.string() + " --emit-jobs " +
+                     (dir / "missing" / "jobs.txt").string());
+  EXPECT_TRUE(r.code == 1 || r.code == 2) << r.output;
+  EXPECT_EQ(r.output.find("terminate"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("formsim sweep: cannot write"), std::string::npos) << r.output;
+  // --collect of a folder from elsewhere: a sweep.json and a metrics.json of odd types.
+  fs::create_directories(dir / "runs" / "a");
+  std::ofstream(dir / "sweep.json") << R"({"scenario": "x.yaml", "axes": [], "runs": [{"index": 0, "name": "a", "values": [], "seed": 1}]})";
+  std::ofstream(dir / "runs" / "a" / "metrics.json") << R"({"status": 5, "collisions": "many"})";
+  r = formsim("sweep --quiet --collect " + dir.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("terminate"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
+TEST(CliExact, FpsAndSpeedupReachTheScenarioUnrounded) {
+  const fs::path dir = fs::temp_directory_path() / "formsim_cli_exact_fps";
+  fs::remove_all(dir);
+  const Result r = formsim("run " + kMinimal + " --quiet --set sim.duration=0.05 --fps 29.97002997002997 --speedup 0.0000001234 --out " +
+                           dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(dir / "scenario.json");
+  std::ostringstream s;
+  s << in.rdbuf();
+  // nlohmann writes the shortest text that reads back to the same double.
+  EXPECT_NE(s.str().find("\"fps\": 29.97002997002997"), std::string::npos) << s.str();
+  EXPECT_NE(s.str().find("\"speedup\": 1.234e-07"), std::string::npos) << s.str();
+  fs::remove_all(dir);
 }

@@ -265,7 +265,10 @@ void writeSummaries(const fs::path& dir, const Plan& plan, bool quiet) {
        << num(g.coll_sum / g.runs) << '\n';
   }
   writeFileAtomically((dir / "summary_by_value.csv").string(), by.str());
-  if (!quiet) std::fprintf(stderr, "%s", by.str().c_str());
+  if (!quiet) {
+    std::istringstream lines(by.str());
+    for (std::string line; std::getline(lines, line);) std::fprintf(stderr, "%s\n", printable(line).c_str());
+  }
   writePlot(dir, plan);
 }
 
@@ -372,7 +375,7 @@ int runSweepUnguarded(const SweepOptions& o) {
       lines << '\n';
     }
     writeFileAtomically(absolute(o.emit_jobs), lines.str());
-    if (!o.quiet) std::fprintf(stderr, "formsim sweep: %zu command lines in %s\n", runs.size(), o.emit_jobs.c_str());
+    if (!o.quiet) std::fprintf(stderr, "formsim sweep: %zu command lines in %s\n", runs.size(), printable(o.emit_jobs).c_str());
     return 0;
   }
 
@@ -385,7 +388,7 @@ int runSweepUnguarded(const SweepOptions& o) {
       const fs::path run_dir = dir / "runs" / r.name;
       const pid_t pid = spawn(o.program, runArguments(scenario, r, run_dir.string()), run_dir);
       if (pid < 0) {
-        std::fprintf(stderr, "formsim sweep: cannot start run %s: %s\n", r.name.c_str(), std::strerror(errno));
+        std::fprintf(stderr, "formsim sweep: cannot start run %s: %s\n", printable(r.name).c_str(), std::strerror(errno));
         writeFileAtomically((run_dir / "exit_code").string(), "127\n");
         all_ok = false;
         ++done;
@@ -412,7 +415,7 @@ int runSweepUnguarded(const SweepOptions& o) {
     writeFileAtomically((dir / "runs" / r.name / "exit_code").string(), std::to_string(code) + "\n");
     if (code != 0 && code != 3) all_ok = false;
     if (!o.quiet)
-      std::fprintf(stderr, "formsim sweep: [%zu/%zu] %s exit %d\n", done, runs.size(), r.name.c_str(), code);
+      std::fprintf(stderr, "formsim sweep: [%zu/%zu] %s exit %d\n", done, runs.size(), printable(r.name).c_str(), code);
   }
   Plan plan{scenario, {}, runs};
   for (const SweepAxis& a : o.axes) plan.keys.push_back(a.key);

@@ -1,0 +1,9 @@
+# expect-error: yaml_tag_str_as_number.yaml:3:11: YAML tags are not accepted, found '!!str': write the value without a tag (quote it to make it a string)
+name: yaml_tag_str_as_number
+sim: {dt: !!str 0.01}
+robots:
+  count: 4
+  start: [[0, 0, 0], [0, 3, 0], [3, 0, 0], [3, 3, 0]]
+formation: {shape: square, spacing: 2}
+controller: {type: potential}
+leader: {path: [[0, 0], [10, 0]], speed: 0.5}
