@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -13,6 +15,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -240,4 +243,97 @@ TEST(Hardening, BodiesBeyondBox2dFloatRangeAreRejectedByTheLoader) {
   }
   // The thesis's bodies are far inside the range.
   EXPECT_NO_THROW((void)loadScenarioString(kRunaway, "runaway.yaml", {{"robot={mass: 1e6, radius: 0.01, handle_length: 0.05}"}, {}}));
+}
+
+// ---- issue 16: crash-evident folders ---------------------------------------------------------
+// A run killed with SIGKILL (no handler can run) leaves a folder that says what it holds:
+// metrics.json is written with "status": "running" before any other output and replaced
+// atomically at the end, and the CSV files hold whole rows only. The kill lands at several
+// moments of the run, each chosen by what is on disk (not by a clock): at once, once
+// metrics.json exists, once trajectory.csv has rows, and after several 1 MiB batches.
+
+namespace {
+
+/// A CSV killed mid-run: empty, or whole rows of `columns` fields each, every one ending in
+/// '\n' — except that the last line may be cut when the kill landed inside the kernel's
+/// write() of a batch: Linux stops a large write at a page boundary on SIGKILL, and no
+/// user-space order of writes can prevent it (docs/outputs.md). Such a line has no '\n'; the
+/// folder's metrics.json says "running", and readers drop the line.
+void expectWholeRows(const fs::path& path, std::size_t columns) {
+  std::string text = readFile(path);
+  if (!text.empty() && text.back() != '\n') {
+    const std::size_t cut = text.rfind('\n');
+    text.erase(cut == std::string::npos ? 0 : cut + 1);
+    // The write that was cut started at a row boundary: what is left ends in whole rows.
+  }
+  if (text.empty()) return;
+  std::istringstream in(text);
+  std::size_t row = 0;
+  for (std::string line; std::getline(in, line); ++row)
+    EXPECT_EQ(static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1, columns)
+        << path << " row " << row << ": " << line;
+}
+
+/// Kills a run of kLong into `dir` with SIGKILL once `ready()` holds, then checks the folder.
+void killedWhen(const std::string& name, const std::function<bool(const fs::path&)>& ready) {
+  const ScenarioSpec spec = loadScenarioString(kLong, "long.yaml");
+  const fs::path dir = freshDir("kill9_" + name);
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) ::_exit(run(spec, dir));
+  for (int polls = 0; !ready(dir) && polls < 60000; ++polls) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_TRUE(ready(dir)) << name << ": the run never reached the moment to kill it";
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << name << ": the run ended before the kill";
+
+  const bool has_outputs = fs::exists(dir / "scenario.json") || fs::exists(dir / "trajectory.csv") ||
+                           fs::exists(dir / "leader.csv") || fs::exists(dir / "series.csv");
+  if (!fs::exists(dir / "metrics.json")) {
+    EXPECT_FALSE(has_outputs) << name << ": outputs without a metrics.json that says what they are";
+    return;
+  }
+  const auto m = nlohmann::json::parse(readFile(dir / "metrics.json"));  // whole: written atomically
+  EXPECT_FALSE(m["complete"].get<bool>()) << name;
+  EXPECT_EQ(m["status"], "running") << name;
+  EXPECT_NE(m["message"].get<std::string>().find("was killed"), std::string::npos);
+  expectWholeRows(dir / "trajectory.csv", 11);
+  expectWholeRows(dir / "leader.csv", 5);
+  expectWholeRows(dir / "series.csv", 5);
+}
+
+std::uintmax_t sizeOf(const fs::path& path) {
+  std::error_code ec;
+  const auto n = fs::file_size(path, ec);
+  return ec ? 0 : n;
+}
+
+}  // namespace
+
+TEST(CrashEvident, KilledAtOnce) {
+  killedWhen("at_once", [](const fs::path&) { return true; });
+}
+
+TEST(CrashEvident, KilledOnceMetricsJsonExists) {
+  killedWhen("metrics", [](const fs::path& dir) { return fs::exists(dir / "metrics.json"); });
+}
+
+TEST(CrashEvident, KilledAfterTheFirstRows) {
+  killedWhen("first_rows", [](const fs::path& dir) { return sizeOf(dir / "trajectory.csv") > 0; });
+}
+
+TEST(CrashEvident, KilledAfterSeveralBatches) {
+  killedWhen("batches", [](const fs::path& dir) { return sizeOf(dir / "trajectory.csv") > (3u << 20); });
+}
+
+TEST(CrashEvident, AFinishedRunReplacesRunningWithComplete) {
+  const ScenarioSpec spec = loadScenarioString(
+      std::string(kLong).replace(std::string(kLong).find("duration: 10000"), 15, "duration: 1"), "short.yaml");
+  const fs::path dir = freshDir("kill9_finished");
+  EXPECT_EQ(run(spec, dir), kExitOk);
+  const auto m = nlohmann::json::parse(readFile(dir / "metrics.json"));
+  EXPECT_TRUE(m["complete"].get<bool>());
+  EXPECT_EQ(m["status"], "complete");
+  expectNoTemporaryFiles(dir);
 }

@@ -14,6 +14,7 @@
 #include "core/rng.hpp"
 #include "core/shapes.hpp"
 #include "scenario/loader.hpp"
+#include "scenario/printable.hpp"
 
 namespace formsim {
 namespace {
@@ -607,6 +608,78 @@ TEST_P(GoodScenario, Loads) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Files, GoodScenario, testing::ValuesIn(yamlFiles("scenarios_good")), testName);
+
+// ---- issue 16: strict typing is strict, strings are UTF-8 and shown escaped -----------------
+
+TEST(ScenarioStrings, Utf8ValidityFollowsRfc3629) {
+  EXPECT_TRUE(isValidUtf8("plain ascii"));
+  EXPECT_TRUE(isValidUtf8("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80"));  // é € 😀
+  EXPECT_FALSE(isValidUtf8("caf\xe9"));                                     // Latin-1
+  EXPECT_FALSE(isValidUtf8("\xc0\xaf"));                                    // overlong '/'
+  EXPECT_FALSE(isValidUtf8("\xed\xa0\x80"));                                // a surrogate
+  EXPECT_FALSE(isValidUtf8("\xf4\x90\x80\x80"));                            // above U+10FFFF
+  EXPECT_FALSE(isValidUtf8("\xe2\x82"));                                    // cut short
+}
+
+TEST(ScenarioStrings, PrintableEscapesWhatATerminalActsOn) {
+  EXPECT_EQ(printable("a\x1b[31mb"), "a\\x1B[31mb");
+  EXPECT_EQ(printable("line\nnext\ttab\r\x7f"), "line\\nnext\\ttab\\r\\x7F");
+  EXPECT_EQ(printable("\xc2\x9b" "2J"), "\\u009B2J");          // C1 CSI
+  EXPECT_EQ(printable("\xe2\x80\xae" "abc"), "\\u202Eabc");    // right-to-left override
+  EXPECT_EQ(printable("caf\xe9"), "caf\\xE9");
+  EXPECT_EQ(printable("caf\xc3\xa9 m\xc2\xb2"), "caf\xc3\xa9 m\xc2\xb2");  // kept
+}
+
+TEST(ScenarioStrings, EveryTagIsRejectedWherePlainValuesWork) {
+  for (const char* value : {"!!str 5", "!!float 1", "!!int 3", "!!null ~", "!local x", "!<tag:yaml.org,2002:str> 5"}) {
+    const std::string e = baseErrorOf({std::string("sim.dt=") + value});
+    EXPECT_NE(e.find("YAML tags are not accepted"), std::string::npos) << value << ": " << e;
+  }
+  EXPECT_NE(errorOf(std::string(kBase) + "sim: !!map {dt: 0.01}\n").find("t.yaml:20:6: YAML tags are not accepted, found '!!map'"),
+            std::string::npos)
+      << errorOf(std::string(kBase) + "sim: !!map {dt: 0.01}\n");
+  EXPECT_EQ(baseErrorOf({"sim.dt=0.01"}), "");
+}
+
+TEST(ScenarioStrings, ControlCharactersInMessagesAreEscaped) {
+  const std::string e = errorOf(std::string(kBase) + "\"x\\e]0;owned\\a\": 1\n");
+  EXPECT_EQ(e.find('\x1b'), std::string::npos) << e;
+  EXPECT_EQ(e.find('\a'), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key 'x\\x1B]0;owned\\x07'"), std::string::npos) << e;
+}
+
+TEST(ScenarioSize, TextAboveTheLimitIsRefusedBeforeParsing) {
+  std::string text(kBase);
+  text += "# " + std::string(kMaxScenarioBytes - text.size() - 3, 'x') + "\n";
+  ASSERT_EQ(text.size(), kMaxScenarioBytes);
+  EXPECT_EQ(errorOf(text), "");  // exactly the limit: read
+  text += "\n";
+  EXPECT_EQ(errorOf(text), "t.yaml: the file is larger than 16777216 bytes (16 MiB), the limit of a scenario file");
+}
+
+TEST(ScenarioSize, EndlessFileIsReadOnlyUpToTheLimit) {
+  try {
+    loadScenarioFile("/dev/zero");
+    FAIL() << "loaded /dev/zero";
+  } catch (const ScenarioError& e) {
+    EXPECT_STREQ(e.what(), "/dev/zero: the file is larger than 16777216 bytes (16 MiB), the limit of a scenario file");
+  }
+}
+
+// The duplicate-key check is a hash set (linear): a map of 100,000 keys loads, and a repeat
+// of its first key after all of them is found, at its line. No timing: a quadratic check
+// would still pass, only slowly; this keeps the behaviour right on large maps.
+TEST(ScenarioDuplicateKeys, LargeMapsAreCheckedWhole) {
+  std::string text(kBase);
+  text += "expect:\n";
+  constexpr int kKeys = 100000;
+  for (int k = 0; k < kKeys; ++k) text += "  m" + std::to_string(k) + ": {min: 0}\n";
+  const ScenarioSpec spec = loadScenarioString(text, "t.yaml");
+  EXPECT_EQ(spec.expect.size(), static_cast<std::size_t>(kKeys));
+  const int line = 20 + kKeys + 1;  // kBase is 19 lines, then "expect:" and the keys
+  text += "  m0: 1\n";
+  EXPECT_EQ(errorOf(text), "t.yaml:" + std::to_string(line) + ":3: expect.m0: duplicate key 'm0'");
+}
 
 }  // namespace
 }  // namespace formsim
