@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
-# Fuzzes the scenario loader with libFuzzer (GitHub issue 7; target: tests/fuzz/fuzz_scenario.cpp).
+# Fuzzes the scenario loader (GitHub issue 7; target: tests/fuzz/fuzz_scenario.cpp) and the
+# command line (issue 16; tests/fuzz/fuzz_cli.cpp: argv and --set values of `validate`) with
+# libFuzzer, two thirds of SECONDS on the first, one third on the second.
 # Installs clang if missing, configures build-fuzz (clang, -fsanitize=fuzzer-no-link,address,
 # undefined on all of formsim's code, -fsanitize=fuzzer on the target), seeds the corpus with
 # every scenario file of the repo and runs for SECONDS (default 60). Prints the number of
 # executions. Exits non-zero on a finding (crash, escaped exception, hang, leak, sanitizer
 # report); the input is saved as build-fuzz/artifacts/crash-* (or timeout-*, leak-*): add it
-# to tests/fuzz/regressions/ with the fix, so fuzz.regressions (normal build) keeps it fixed.
+# to tests/fuzz/regressions/ (regressions_cli/ for fuzz_cli) with the fix, so fuzz.regressions
+# and fuzz.cli_regressions (normal build) keep it fixed.
 # Usage: bash tools/fuzz.sh [SECONDS]      (build dir: $FORMSIM_FUZZ_BUILD_DIR or build-fuzz)
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -32,7 +35,7 @@ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DFORMSIM_FUZZ=ON >/dev/null
-cmake --build "$build_dir" -j"$(nproc)" --target fuzz_scenario
+cmake --build "$build_dir" -j"$(nproc)" --target fuzz_scenario fuzz_cli
 
 # Seeds: every scenario file in the repo, copied fresh each time (build-fuzz/seeds); what the
 # fuzzer finds interesting accumulates in build-fuzz/corpus across runs.
@@ -48,17 +51,38 @@ echo "fuzz: $n seed files, $seconds s" >&2
 
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1"
 export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
-log="$build_dir/fuzz.log"
-status=0
-# -timeout: an input the loader needs more than 10 s for is a hang; -rss_limit_mb: memory
-# blow-ups are findings too. One process: the machine is shared. -seed: the same mutations in
-# every run (FORMSIM_FUZZ_SEED=0 lets libFuzzer pick one), so a CI result can be reproduced.
-"$build_dir/tests/fuzz/fuzz_scenario" -max_total_time="$seconds" -seed="${FORMSIM_FUZZ_SEED:-1}" -timeout=10 -rss_limit_mb=2048 \
-  -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" "$seeds" >"$log" 2>&1 || status=$?
-execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-if ((status != 0)); then
-  tail -n 60 "$log" >&2
-  echo "fuzz: FINDING after ${execs:-?} executions (exit $status); input in $artifacts/, log in $log" >&2
-  exit 1
-fi
-echo "fuzz: ${execs:-?} executions in $seconds s, no finding (corpus: $(ls "$corpus" | wc -l) inputs)"
+scenario_seconds=$((seconds * 2 / 3))
+cli_seconds=$((seconds - scenario_seconds))
+
+# The command-line target's seeds: its regression corpus (NUL-separated scenario text and
+# arguments) and every scenario file as a scenario with no arguments.
+cli_seeds="$build_dir/seeds_cli" cli_corpus="$build_dir/corpus_cli"
+rm -rf "$cli_seeds"
+mkdir -p "$cli_seeds" "$cli_corpus"
+cp tests/fuzz/regressions_cli/* "$cli_seeds/"
+cp "$seeds"/* "$cli_seeds/"
+
+# fuzz TARGET SECONDS CORPUS SEEDS [libFuzzer options...]: runs one target; prints its
+# executions; exits on a finding.
+fuzz() {
+  local target=$1 secs=$2 corpus_dir=$3 seed_dir=$4
+  shift 4
+  local log="$build_dir/fuzz_$target.log" status=0
+  # -timeout: an input that needs more than 10 s is a hang; -rss_limit_mb: memory blow-ups
+  # are findings too. One process: the machine is shared. -seed: the same mutations in every
+  # run (FORMSIM_FUZZ_SEED=0 lets libFuzzer pick one), so a CI result can be reproduced.
+  "$build_dir/tests/fuzz/$target" -max_total_time="$secs" -seed="${FORMSIM_FUZZ_SEED:-1}" -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="$artifacts/" "$@" "$corpus_dir" "$seed_dir" >"$log" 2>&1 || status=$?
+  local execs
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  if ((status != 0)); then
+    tail -n 60 "$log" >&2
+    echo "fuzz: $target: FINDING after ${execs:-?} executions (exit $status); input in $artifacts/, log in $log" >&2
+    exit 1
+  fi
+  echo "fuzz: $target: ${execs:-?} executions in $secs s, no finding (corpus: $(ls "$corpus_dir" | wc -l) inputs)"
+}
+
+fuzz fuzz_scenario "$scenario_seconds" "$corpus" "$seeds"
+# -close_fd_mask=3: validate's messages for every input would flood the log.
+fuzz fuzz_cli "$cli_seconds" "$cli_corpus" "$cli_seeds" -close_fd_mask=3

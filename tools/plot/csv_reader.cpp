@@ -64,6 +64,9 @@ bool PlotCsvReader::next() {
     if (in_.bad()) fail("read error after this line");
     return false;
   }
+  // formsim ends every row with '\n': a last line without one was cut by a kill during the
+  // write of a batch (docs/outputs.md, metrics.json says "running"); it is not a row.
+  if (in_.eof()) return false;
   ++line_;
   split(text_, fields_);
   if (fields_.size() != header_.size()) {
