@@ -12,6 +12,7 @@
 #include <memory>
 #include <cstdio>
 #include <string>
+#include <new>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -21,6 +22,7 @@
 #include "cli/subcommands.hpp"
 #include "cli/version.hpp"
 #include "scenario/error.hpp"
+#include "scenario/printable.hpp"
 #include "sim/run.hpp"
 
 namespace formsim {
@@ -148,6 +150,17 @@ int runCli(int argc, char** argv) {
     const std::string usage = s ? "formsim help " + s->app->get_name() : "formsim help";
     std::fprintf(stderr, "formsim: %s%s\nformsim: see '%s'\n", where.c_str(), e.what(), usage.c_str());
     return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    // The last net: no failure may end in std::terminate (an abort, exit 134). The paths that
+    // can fail map their failures themselves; what reaches here is a run that failed.
+    std::fprintf(stderr, "formsim: out of memory\n");
+    return kExitRunFailed;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "formsim: %s\n", printable(e.what()).c_str());
+    return kExitRunFailed;
+  } catch (...) {
+    std::fprintf(stderr, "formsim: failed for an unknown reason\n");
+    return kExitRunFailed;
   }
 
   int code = kExitBadInput;

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -24,6 +25,7 @@
 #include "sim/csv_writer.hpp"
 #include "cli/subcommands.hpp"
 #include "scenario/error.hpp"
+#include "scenario/printable.hpp"
 #include "sim/run.hpp"
 #include <memory>
 
@@ -94,7 +96,8 @@ Row readRow(const fs::path& run_dir) {
     }
   }
   if (!have_metrics) return row;
-  row.status = m.value("status", std::string());
+  // A folder from elsewhere may hold anything: a status that is not a string is none.
+  if (m.contains("status") && m["status"].is_string()) row.status = m["status"].get<std::string>();
   if (!row.exit_code) row.exit_code = row.status == "complete" ? 0 : 1;
   row.rr = numberAt(m, {"collisions", "robot_robot"});
   row.ro = numberAt(m, {"collisions", "robot_obstacle"});
@@ -252,7 +255,10 @@ void writeSummaries(const fs::path& dir, const Plan& plan, bool quiet) {
        << num(g.coll_sum / g.runs) << '\n';
   }
   folder.writeAtomically("summary_by_value.csv", by.str());
-  if (!quiet) std::fprintf(stderr, "%s", by.str().c_str());
+  if (!quiet) {
+    std::istringstream lines(by.str());
+    for (std::string line; std::getline(lines, line);) std::fprintf(stderr, "%s\n", printable(line).c_str());
+  }
   writePlot(dir, plan);
 }
 
@@ -278,7 +284,34 @@ os::Child startWorker(const std::string& program, const std::vector<std::string>
 
 }  // namespace
 
-int runSweep(const SweepOptions& o) {
+static int runSweepUnguarded(const SweepOptions& o);
+static int collectSweepUnguarded(const std::string& dir_text, bool quiet);
+
+namespace {
+
+/// Every failure of a sweep ends as an exit code and a message, never an abort: a folder
+/// that cannot be written, a run folder from elsewhere with odd files. Failures after the
+/// sweep folder was touched are exit 1.
+int guarded(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "formsim sweep: out of memory\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "formsim sweep: %s\n", printable(e.what()).c_str());
+  }
+  return kExitRunFailed;
+}
+
+}  // namespace
+
+int runSweep(const SweepOptions& o) { return guarded([&] { return runSweepUnguarded(o); }); }
+
+int collectSweep(const std::string& dir_text, bool quiet) {
+  return guarded([&] { return collectSweepUnguarded(dir_text, quiet); });
+}
+
+int runSweepUnguarded(const SweepOptions& o) {
   if (o.jobs < 1 || o.jobs > 256) {
     std::fprintf(stderr, "formsim: sweep: --jobs must be in 1..256\n");
     return 2;
@@ -298,7 +331,7 @@ int runSweep(const SweepOptions& o) {
       last = r.overrides;
       const std::string message = o.validate(r.overrides);
       if (!message.empty()) {
-        std::fprintf(stderr, "formsim: sweep: run %s: %s\n", r.name.c_str(), message.c_str());
+        std::fprintf(stderr, "formsim: sweep: run %s: %s\n", printable(r.name).c_str(), message.c_str());
         return 2;
       }
     }
@@ -330,7 +363,7 @@ int runSweep(const SweepOptions& o) {
       lines << '\n';
     }
     writeFileAtomically(absolute(o.emit_jobs), lines.str());
-    if (!o.quiet) std::fprintf(stderr, "formsim: sweep: %zu command lines in %s\n", runs.size(), o.emit_jobs.c_str());
+    if (!o.quiet) std::fprintf(stderr, "formsim: sweep: %zu command lines in %s\n", runs.size(), printable(o.emit_jobs).c_str());
     return 0;
   }
 
@@ -352,7 +385,7 @@ int runSweep(const SweepOptions& o) {
         const pid_t pid = child.pid();
         running.emplace(pid, std::make_pair(next, std::move(child)));
       } catch (const std::exception& e) {
-        std::fprintf(stderr, "formsim: sweep: cannot start run %s: %s\n", r.name.c_str(), e.what());
+        std::fprintf(stderr, "formsim: sweep: cannot start run %s: %s\n", printable(r.name).c_str(), e.what());
         try {
           runs_dir.subdir(r.name, true).writeAtomically("exit_code", "127\n");
         } catch (const std::exception&) {
@@ -379,7 +412,7 @@ int runSweep(const SweepOptions& o) {
     runs_dir.subdir(r.name, false).writeAtomically("exit_code", std::to_string(code) + "\n");
     if (code != 0 && code != 3) all_ok = false;
     if (!o.quiet)
-      std::fprintf(stderr, "formsim: sweep: [%zu/%zu] %s exit %d\n", done, runs.size(), r.name.c_str(), code);
+      std::fprintf(stderr, "formsim: sweep: [%zu/%zu] %s exit %d\n", done, runs.size(), printable(r.name).c_str(), code);
   }
   Plan plan{scenario, {}, runs};
   for (const SweepAxis& a : o.axes) plan.keys.push_back(a.key);
@@ -392,7 +425,7 @@ int runSweep(const SweepOptions& o) {
   return all_ok ? 0 : 1;
 }
 
-int collectSweep(const std::string& dir_text, bool quiet) {
+int collectSweepUnguarded(const std::string& dir_text, bool quiet) {
   const fs::path dir = absolute(dir_text);
   const auto plan = readPlan(dir);
   if (!plan) {
@@ -457,10 +490,12 @@ Subcommand addSweepCommand(CLI::App& app) {
             }
             opts.validate = [&opts](const std::vector<std::string>& overrides) -> std::string {
               try {
-                load(ScenarioArgs{opts.scenario, overrides, 1});
+                load(ScenarioArgs{opts.scenario, overrides, std::string("1")});
                 return {};
               } catch (const ScenarioError& e) {
                 return e.what();
+              } catch (const std::exception& e) {
+                return printable(e.what());
               }
             };
             return runSweep(opts);
