@@ -113,6 +113,7 @@ constexpr const char* kRunningMessage =
 
 std::string unfinishedJson(const ScenarioSpec& spec, const std::string& status, const std::string& message) {
   nlohmann::json j;
+  j["format"] = "formsim-metrics-1";  // the same format key as the final document (run_metrics.cpp)
   j["scenario"] = spec.name;
   j["status"] = status;
   j["complete"] = false;
