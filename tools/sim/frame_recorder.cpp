@@ -1,5 +1,7 @@
 #include "sim/frame_recorder.hpp"
 
+#include "os/signals.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -193,7 +195,7 @@ void FrameRecorder::buildScene(const Simulation& sim) {
   }
 }
 
-void FrameRecorder::onStep(const Simulation& sim, const std::atomic<int>* stop) {
+void FrameRecorder::onStep(const Simulation& sim) {
   // Remember where the contacts of the last step happened (for the red marks).
   const auto snap = sim.snapshot();
   for (const ContactEvent& e : sim.newContacts()) {
@@ -211,7 +213,7 @@ void FrameRecorder::onStep(const Simulation& sim, const std::atomic<int>* stop) 
   const double t = sim.time();
   const double half_step = 0.5 * spec_.sim.dt;
   while (next_frame_ < total_frames_ && static_cast<double>(next_frame_) * frame_interval_ <= t + half_step) {
-    if (stop != nullptr && stop->load() != 0) return;
+    if (os::stopSignal() != 0) return;
     const auto start = std::chrono::steady_clock::now();
     buildScene(sim);
     const render::Image& image = renderer_.render(scene_, camera(sim));

@@ -40,9 +40,9 @@ class FrameRecorder {
 
   /// Call once per step, after senseAndControl (and after the contacts of the previous
   /// advance were collected): renders every frame due at this step.
-  /// With `stop` given, stops rendering this step's frames as soon as it is nonzero (a signal
-  /// arrived): a step may owe many frames when speedup is small.
-  void onStep(const Simulation& sim, const std::atomic<int>* stop = nullptr);
+  /// Stops rendering this step's frames as soon as a stop was requested (os::stopSignal(): a
+  /// SIGINT or SIGTERM arrived): a step may owe many frames when speedup is small.
+  void onStep(const Simulation& sim);
   /// Waits for the encoders; throws if one failed.
   void finish();
   std::int64_t framesRendered() const { return next_frame_; }

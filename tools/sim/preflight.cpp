@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "render/video_encoder.hpp"
+#include "sim/video_encoder.hpp"
 
 namespace formsim {
 namespace {
@@ -41,7 +41,7 @@ void checkOutputSubfolder(const std::string& out_dir, const std::string& name) {
 
 void checkRunEnvironment(const ScenarioSpec& spec, const std::string& out_dir) {
   if (out_dir.empty()) throw std::runtime_error("the output folder is an empty path");
-  if (spec.output.video && !render::ffmpegAvailable())
+  if (spec.output.video && !ffmpegAvailable())
     throw std::runtime_error("--video / output.video needs the ffmpeg program on PATH (Debian package ffmpeg); "
                              "nothing was run");
 

@@ -220,7 +220,7 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
         sample.min_obstacle_clearance ? series->field(*sample.min_obstacle_clearance) : series->empty();
         series->endRow();
       }
-      if (frames) frames->onStep(sim, &g_signal);
+      if (frames) frames->onStep(sim);
       progress.update(k, t, elapsed());
       if (sim.finished()) break;
       if (int sig = os::stopSignal()) {
