@@ -4,7 +4,13 @@ add_library(formsim_core STATIC
   formation.cpp
   formation_graph.cpp
   geometry.cpp
+  behavior_controller.cpp
+  builtin_controllers.cpp
+  consensus_controller.cpp
+  controller.cpp
+  controller_registry.cpp
   graph_controller.cpp
+  leader_follower_controller.cpp
   leader_path.cpp
   leader_pacing.cpp
   metrics.cpp

@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -57,6 +58,69 @@ GraphTerms graphControl(const GraphObservation& obs, const GraphGains& g) {
   t.damping = -g.u_max * lambda2 * sigma(obs.v_WH);
   t.u = t.structural + t.f_rr + t.damping;
   return t;
+}
+
+FormationGraphController::FormationGraphController(const GraphGains& gains) : gains_(gains) {
+  validateGraphGains(gains_);
+}
+
+Command FormationGraphController::control(const Observation& o) const {
+  GraphObservation obs;
+  obs.p_WH = o.handle.p_WH;
+  obs.v_WH = o.handle.v_WH;
+  obs.neighbor_p_WH = o.neighbor_p_WH;
+  obs.desired_distance = o.neighbor_distance;
+  obs.nearby_robot_p_WH = o.nearby_p_WH;
+  return {CommandKind::HandleAcceleration, graphControl(obs, gains_).u};
+}
+
+namespace {
+// Tolerance of λ1 + λ2 = 1 (4.9): decimal inputs like 0.3 + 0.7 are not exact in binary.
+constexpr double kLambdaSumTolerance = 1e-9;
+
+std::string text(double x) {
+  std::ostringstream out;
+  out.precision(10);
+  out << x;
+  return out.str();
+}
+}  // namespace
+
+ControllerInfo graphControllerInfo() {
+  const GraphGains d;
+  ControllerInfo info;
+  info.name = "graph";
+  info.summary = "formation graph of distances (thesis ch. 4, eq. 4.9-4.11; Olfati-Saber & Murray 2002)";
+  info.param_noun = "a graph-controller gain";
+  info.formation = FormationKind::Edges;
+  info.params = {
+      ParamDecl::number("u_max", "m/s^2", d.u_max, ParamRange::positive(), "u-bar: bound on |u| (4.9)"),
+      ParamDecl::number("lambda1", "-", d.lambda1, ParamRange::open(0.0, 1.0), "weight of the structural term (4.9)"),
+      ParamDecl::number("lambda2", "-", 1.0 - d.lambda1, ParamRange::open(0.0, 1.0),
+                        "weight of the damping, 1 - lambda1 (give either)"),
+  };
+  for (ParamDecl& p : avoidRobotsParams("m", 0.5, "k_rr: avoidance weight, added to the structural vector"))
+    info.params.push_back(std::move(p));
+  info.make = [](const ParamValues& v) {
+    GraphGains g;
+    g.u_max = v.number("u_max");
+    double l1 = v.number("lambda1");
+    if (v.given("lambda2")) {
+      const double l2 = v.number("lambda2");
+      if (!v.given("lambda1")) {
+        l1 = 1.0 - l2;  // giving one derives the other
+      } else if (std::abs(l1 + l2 - 1.0) > kLambdaSumTolerance) {
+        throw ParamError("lambda2", "expected lambda1 + lambda2 = 1 (eq. 4.9), found " + text(l1) + " + " + text(l2) +
+                                        " = " + text(l1 + l2));
+      }
+    }
+    g.lambda1 = l1;
+    const AvoidRobots a = avoidRobots(v);
+    g.k_rr = a.gain;
+    g.robot_avoid_radius = a.radius;
+    return std::make_shared<const FormationGraphController>(g);
+  };
+  return info;
 }
 
 }  // namespace formsim

@@ -9,6 +9,8 @@
 
 #include <span>
 
+#include "core/controller.hpp"
+#include "core/controller_registry.hpp"
 #include "core/types.hpp"
 
 namespace formsim {
@@ -53,5 +55,23 @@ GraphTerms graphControl(const GraphObservation& obs, const GraphGains& gains);
 /// σ(y) = y / √(1 + ‖y‖²)  (4.11): ‖σ(y)‖ < 1 (rounds to 1 for huge y), σ(y) ≈ y near 0.
 Vec2 sigma(const Vec2& y);
 double sigma(double y);
+
+/// The formation-graph law as a Controller (`controller.type: graph`): graphControl on the
+/// Observation (neighbours = the edges i -> j, d_ij = neighbor_distance), commanding u.
+class FormationGraphController final : public Controller {
+ public:
+  /// Throws std::invalid_argument for gains out of range (validateGraphGains).
+  explicit FormationGraphController(const GraphGains& gains);
+  Command control(const Observation& obs) const override;
+  double nearbyRadius() const override { return gains_.robot_avoid_radius; }
+  const GraphGains& gains() const { return gains_; }
+
+ private:
+  GraphGains gains_;
+};
+
+/// Its registry entry. lambda1 + lambda2 = 1 (4.9): giving one derives the other; giving both
+/// that do not sum to 1 (within 1e-9) is refused at lambda2.
+ControllerInfo graphControllerInfo();
 
 }  // namespace formsim

@@ -110,4 +110,74 @@ PotentialTerms potentialControl(const PotentialObservation& obs, const Potential
   return t;
 }
 
+PotentialFieldController::PotentialFieldController(const PotentialGains& gains) : gains_(gains) {
+  validatePotentialGains(gains_);
+}
+
+PotentialTerms PotentialFieldController::terms(const Observation& o) const {
+  PotentialObservation obs;
+  obs.p_WH = o.handle.p_WH;
+  obs.v_WH = o.handle.v_WH;
+  obs.p_WVL = o.leader.p_WVL;
+  obs.v_WVL = o.leader.v_WVL;
+  obs.a_WVL = o.leader.a_WVL;
+  obs.offset_W = o.offset_W;
+  obs.neighbor_p_WH = o.neighbor_p_WH;
+  obs.neighbor_offset_W = o.neighbor_offset_W;
+  obs.obstacle_points_W = o.obstacle_points_W;
+  obs.nearby_robot_p_WH = o.nearby_p_WH;
+  return potentialControl(obs, gains_);
+}
+
+Command PotentialFieldController::control(const Observation& o) const {
+  return {CommandKind::HandleAcceleration, terms(o).u};
+}
+
+ControllerInfo potentialControllerInfo() {
+  const PotentialGains d;  // the thesis's flocking gains (THESIS-NOTES §2)
+  ControllerInfo info;
+  info.name = "potential";
+  info.summary = "potential field around a virtual leader (thesis ch. 3, eq. 3.1-3.21)";
+  info.param_noun = "a potential-field gain";
+  info.formation = FormationKind::Places;
+  ParamDecl saturation = ParamDecl::number("saturation", "m/s^2", d.saturation, ParamRange::positive().withInf(),
+                                           "lambda: bound on u (3.21); none = no bound");
+  saturation.inf_word = "none";
+  info.params = {
+      ParamDecl::number("k_vl", "1/s^2", d.k_vl, ParamRange::nonNegative(), "leader attraction toward the place q_VL + o_i (3.1-3.3)"),
+      ParamDecl::number("k_iv", "1/s^2", d.k_iv, ParamRange::nonNegative(), "neighbour spring over J_i (3.4-3.7)"),
+      ParamDecl::number("k_ob", "m^2/s^2", d.k_ob, ParamRange::nonNegative(), "obstacle repulsion, magnitude k_ob/d (3.8-3.9)"),
+      ParamDecl::number("k_f", "1/s", d.k_f, ParamRange::nonNegative(), "damping -k_f p/sqrt(1+|p|) (3.18)"),
+      ParamDecl::boolean("rotate_obstacle_force", d.rotate_obstacle_force, "rotate F_OB toward the leader (3.10-3.14)"),
+      saturation,
+      ParamDecl::keyword("saturation_mode", {"norm", "componentwise", "none"}, "norm",
+                         "norm keeps the direction; componentwise clamps each component (3.21)"),
+      ParamDecl::keyword("damping", {"absolute", "relative"}, "absolute",
+                         "damp the absolute velocity (3.18) or the velocity relative to the leader"),
+      ParamDecl::boolean("leader_feedforward", d.leader_feedforward, "add the leader's acceleration a_VL to u"),
+  };
+  for (ParamDecl& p : avoidRobotsParams("m^2/s^2", 0.5, "k_rr: repulsion k_rr (1/d - 1/R) along (h - h_k)/d"))
+    info.params.push_back(std::move(p));
+  info.make = [](const ParamValues& v) {
+    PotentialGains g;
+    g.k_vl = v.number("k_vl");
+    g.k_iv = v.number("k_iv");
+    g.k_ob = v.number("k_ob");
+    g.k_f = v.number("k_f");
+    g.rotate_obstacle_force = v.boolean("rotate_obstacle_force");
+    g.saturation = v.number("saturation");
+    const std::string& mode = v.word("saturation_mode");
+    g.saturation_mode = mode == "norm" ? SaturationMode::Norm
+                        : mode == "componentwise" ? SaturationMode::ComponentWise
+                                                  : SaturationMode::None;
+    g.damping = v.word("damping") == "relative" ? DampingMode::RelativeToLeader : DampingMode::Absolute;
+    g.leader_feedforward = v.boolean("leader_feedforward");
+    const AvoidRobots a = avoidRobots(v);
+    g.k_rr = a.gain;
+    g.robot_avoid_radius = a.radius;
+    return std::make_shared<const PotentialFieldController>(g);
+  };
+  return info;
+}
+
 }  // namespace formsim

@@ -7,6 +7,8 @@
 #include <limits>
 #include <span>
 
+#include "core/controller.hpp"
+#include "core/controller_registry.hpp"
 #include "core/saturation.hpp"
 #include "core/types.hpp"
 
@@ -91,5 +93,24 @@ double neighborPotential(const Vec2& p_WH, std::span<const Vec2> neighbor_p_WH,
 /// Potential of the obstacle repulsion: U = −k_ob Σ_m ln ‖h − q_m‖, so −∇U = F_OB (3.9).
 /// Unit [m²/s²] (up to an additive constant). Points at distance 0 are skipped.
 double obstaclePotential(const Vec2& p_WH, std::span<const Vec2> obstacle_points_W, double k_ob);
+
+/// The potential-field law as a Controller (`controller.type: potential`): potentialControl
+/// on the Observation, commanding the handle acceleration u (fed through eq. 2.5).
+class PotentialFieldController final : public Controller {
+ public:
+  /// Throws std::invalid_argument for gains out of range (validatePotentialGains).
+  explicit PotentialFieldController(const PotentialGains& gains);
+  Command control(const Observation& obs) const override;
+  /// Every term of robot obs's law (what control() commands is terms(obs).u).
+  PotentialTerms terms(const Observation& obs) const;
+  double nearbyRadius() const override { return gains_.robot_avoid_radius; }
+  const PotentialGains& gains() const { return gains_; }
+
+ private:
+  PotentialGains gains_;
+};
+
+/// Its registry entry: the parameters of `controller:` for type potential.
+ControllerInfo potentialControllerInfo();
 
 }  // namespace formsim

@@ -14,12 +14,10 @@ target_link_libraries(stop_when_formed PRIVATE formsim_sim formsim_scenario CLI1
                                                nlohmann_json::nlohmann_json formsim_warnings)
 target_compile_definitions(stop_when_formed PRIVATE FORMSIM_DEFAULT_SCENARIO="${FORMSIM_DEFAULT_SCENARIO}")
 
-# A control law of its own (linear damping relative to the leader) on the library's pieces:
-# Simulation has no controller hook, so it drives PhysicsWorld and core directly.
+# A control law of its own (linear damping relative to the leader), registered, then the whole
+# formsim command line (runCli): run, validate, sweep, reproduce, ... with every output.
 add_executable(linear_damping programs/linear_damping.cpp)
-target_link_libraries(linear_damping PRIVATE formsim_physics formsim_scenario CLI11::CLI11
-                                             nlohmann_json::nlohmann_json formsim_warnings)
-target_compile_definitions(linear_damping PRIVATE FORMSIM_DEFAULT_SCENARIO="${FORMSIM_DEFAULT_SCENARIO}")
+target_link_libraries(linear_damping PRIVATE formsim_cli formsim_warnings)
 
 if(FORMSIM_BUILD_TESTS)
   # This directory is added before the top level's enable_testing(); without this call its
@@ -55,26 +53,34 @@ if(FORMSIM_BUILD_TESTS)
 
   # One robot 2 m from its place, k_vl = 1, critical linear damping: e(5 s) = 2·6·e^-5 =
   # 0.08086 m analytically; the simulation's semi-implicit Euler at dt = 0.01 s gives 0.08164
-  # (+1 %), so the band is ±2 %. A critically damped approach never rises (float noise only).
+  # (+1 %), so the band is ±2 %. A critically damped approach never rises: the largest error
+  # is the initial one (at t = 0).
+  set(damp_out ${CMAKE_CURRENT_BINARY_DIR}/linear_damping_runs)
+  set(ld --set controller.type=linear_damping)
   add_test(NAME scenarios.linear_damping.critical_matches_analytic
-    COMMAND ${CMAKE_COMMAND} -DPROGRAM=${damp} -DEXPECT_EXIT=0 "-DARGS=${step}"
-      "-DBOUNDS=formation_error;0.0792;0.0825;max_rise;0;1e-6;collisions.robot_robot;0;0"
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=${damp} -DEXPECT_EXIT=0
+      "-DARGS=run;${step};${ld};--out;${damp_out}/critical" -DJSON_FILE=${damp_out}/critical/metrics.json
+      "-DBOUNDS=formation_error.final;0.0792;0.0825;formation_error.max_time;0;0;collisions.robot_robot;0;0"
       -P ${check})
-  # ζ = 0.3 overshoots (by e^(-πζ/√(1-ζ²)) ≈ 37 % of 2 m): the error must rise again, and at
-  # 5 s it is still outside 0.1 m (measured 0.109 m), so exit 1.
+  # ζ = 0.3 overshoots (by e^(-πζ/√(1-ζ²)) ≈ 37 % of 2 m) and at 5 s is still outside 0.1 m
+  # (0.109 m; critical damping gives 0.082 m, an overdamped approach more): only the
+  # oscillating solution is in this band.
   add_test(NAME scenarios.linear_damping.underdamped_overshoots
-    COMMAND ${CMAKE_COMMAND} -DPROGRAM=${damp} -DEXPECT_EXIT=1 "-DARGS=${step};--zeta;0.3"
-      "-DBOUNDS=max_rise;0.005;1;formation_error;0.1;1"
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=${damp} -DEXPECT_EXIT=0
+      "-DARGS=run;${step};${ld};--set;controller.zeta=0.3;--out;${damp_out}/under" -DJSON_FILE=${damp_out}/under/metrics.json
+      "-DBOUNDS=formation_error.final;0.1;0.12"
       -P ${check})
-  # The graph controller is not what the program implements: bad input.
-  add_test(NAME scenarios.linear_damping.rejects_graph_controller
+  # A graph scenario's edges are not what the law uses: bad input (exit 2), nothing simulated.
+  add_test(NAME scenarios.linear_damping.rejects_graph_scenario
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=${damp} -DEXPECT_EXIT=2
-      "-DARGS=${PROJECT_SOURCE_DIR}/tests/scenarios_good/graph_v.yaml" -P ${check})
-
-  # Nor is leader pacing (the leader would follow the robots): bad input, not a different run.
-  add_test(NAME scenarios.linear_damping.rejects_pacing
+      "-DARGS=validate;${PROJECT_SOURCE_DIR}/tests/scenarios_good/graph_v.yaml;${ld}" -P ${check})
+  # The thesis's damping key is not a key of this law: bad input, with the reason.
+  add_test(NAME scenarios.linear_damping.rejects_k_f
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=${damp} -DEXPECT_EXIT=2
-      "-DARGS=${PROJECT_SOURCE_DIR}/tests/scenarios_good/full.yaml;--set;leader.pacing.enabled=true" -P ${check})
+      "-DARGS=validate;${step};${ld};--set;controller.k_f=1" -P ${check})
+  # The whole CLI: the program lists its own law next to the built-ins.
+  add_test(NAME scenarios.linear_damping.lists_its_law COMMAND ${damp} controllers)
+  set_tests_properties(scenarios.linear_damping.lists_its_law PROPERTIES PASS_REGULAR_EXPRESSION "linear_damping: .*zeta")
 
   get_property(program_tests DIRECTORY PROPERTY TESTS)
   set_tests_properties(${program_tests} PROPERTIES LABELS scenarios TIMEOUT 60)

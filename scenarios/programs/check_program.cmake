@@ -4,6 +4,8 @@
 #   -DPROGRAM=  the program
 #   -DARGS=     its arguments (a CMake list; --json is appended)
 #   -DEXPECT_EXIT=  the exit status it must return
+#   -DJSON_FILE=  (optional) read the JSON from this file (e.g. a run's metrics.json, removed
+#               first) instead of stdout; --json is then not appended
 #   -DBOUNDS=   (optional) a list of triples KEY;MIN;MAX: the JSON value at KEY (dots for
 #               nesting, e.g. collisions.robot_robot) must lie in [MIN, MAX]. if() compares
 #               decimal numbers as doubles; CMake has no floating-point arithmetic, so bounds
@@ -14,10 +16,18 @@ cmake_minimum_required(VERSION 3.20)  # policies of this CMake (CMP0054: quoted 
 if(NOT PROGRAM OR NOT DEFINED EXPECT_EXIT)
   message(FATAL_ERROR "check_program: -DPROGRAM and -DEXPECT_EXIT are required")
 endif()
-execute_process(COMMAND ${PROGRAM} ${ARGS} --json RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(JSON_FILE)
+  file(REMOVE "${JSON_FILE}")
+  execute_process(COMMAND ${PROGRAM} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+else()
+  execute_process(COMMAND ${PROGRAM} ${ARGS} --json RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+endif()
 message("exit ${rc}\n${out}${err}")
 if(NOT rc STREQUAL EXPECT_EXIT)
   message(FATAL_ERROR "expected exit ${EXPECT_EXIT}, got ${rc}")
+endif()
+if(JSON_FILE AND BOUNDS)
+  file(READ "${JSON_FILE}" out)
 endif()
 
 list(LENGTH BOUNDS n)

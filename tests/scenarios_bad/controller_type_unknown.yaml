@@ -1,4 +1,4 @@
-# expect-error: controller_type_unknown.yaml:8:9: controller.type: expected one of potential, graph, found string 'potentail'; did you mean 'potential'?
+# expect-error: controller_type_unknown.yaml:8:9: controller.type: expected one of potential, graph, consensus, behavior, leader_follower, found string 'potentail'; did you mean 'potential'?
 name: controller_type_unknown
 robots:
   count: 4

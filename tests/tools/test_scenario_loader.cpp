@@ -18,6 +18,15 @@
 namespace formsim {
 namespace {
 
+// The gains of a loaded thesis law (the spec holds the law built from them).
+const PotentialGains& potentialGains(const ScenarioSpec& s) {
+  return dynamic_cast<const PotentialFieldController&>(*s.controller.law).gains();
+}
+const GraphGains& graphGains(const ScenarioSpec& s) {
+  return dynamic_cast<const FormationGraphController&>(*s.controller.law).gains();
+}
+
+
 namespace fs = std::filesystem;
 
 const fs::path kDataDir = FORMSIM_TEST_DATA_DIR;
@@ -113,8 +122,8 @@ TEST(ScenarioLoader, FullScenarioLoadsEveryValueAsGiven) {
   EXPECT_EQ(s.formation.frame, OffsetFrame::World);
   EXPECT_TRUE(s.formation.edges.empty());  // potential controller: no graph edges
 
-  EXPECT_EQ(s.controller.type, ControllerType::Potential);
-  const PotentialGains& g = s.controller.potential;
+  EXPECT_EQ(s.controller.type, "potential");
+  const PotentialGains& g = potentialGains(s);
   EXPECT_DOUBLE_EQ(g.k_vl, 0.05);
   EXPECT_DOUBLE_EQ(g.k_iv, 0.02);
   EXPECT_DOUBLE_EQ(g.k_ob, 2.0);
@@ -195,7 +204,7 @@ TEST(ScenarioLoader, DefaultsWhenOmitted) {
   EXPECT_EQ(s.robot.sensor.noise_stddev, body.sensor.noise_stddev);
 
   const PotentialGains gains;
-  const PotentialGains& g = s.controller.potential;
+  const PotentialGains& g = potentialGains(s);
   EXPECT_EQ(g.k_vl, gains.k_vl);
   EXPECT_EQ(g.k_iv, gains.k_iv);
   EXPECT_EQ(g.k_ob, gains.k_ob);
@@ -271,17 +280,17 @@ TEST(ScenarioLoader, ClockwisePolygonIsNormalizedToCounterClockwise) {
 }
 
 TEST(ScenarioLoader, SaturationNoneAndInfinityMeanNoLimit) {
-  EXPECT_TRUE(std::isinf(loadBase({"controller.saturation=none"}).controller.potential.saturation));
-  EXPECT_TRUE(std::isinf(loadBase({"controller.saturation=.inf"}).controller.potential.saturation));
-  EXPECT_EQ(loadBase({"controller.saturation=2.5"}).controller.potential.saturation, 2.5);
+  EXPECT_TRUE(std::isinf(potentialGains(loadBase({"controller.saturation=none"})).saturation));
+  EXPECT_TRUE(std::isinf(potentialGains(loadBase({"controller.saturation=.inf"})).saturation));
+  EXPECT_EQ(potentialGains(loadBase({"controller.saturation=2.5"})).saturation, 2.5);
 }
 
 TEST(ScenarioLoader, GraphGainsDeriveTheOtherLambda) {
   const std::vector<std::string> graph = {"controller={type: graph, u_max: 2, lambda2: 0.3}"};
   const ScenarioSpec s = loadBase(graph);
-  EXPECT_EQ(s.controller.type, ControllerType::Graph);
-  EXPECT_DOUBLE_EQ(s.controller.graph.u_max, 2.0);
-  EXPECT_NEAR(s.controller.graph.lambda1, 0.7, 1e-15);
+  EXPECT_EQ(s.controller.type, "graph");
+  EXPECT_DOUBLE_EQ(graphGains(s).u_max, 2.0);
+  EXPECT_NEAR(graphGains(s).lambda1, 0.7, 1e-15);
   // 0.3 + 0.7 is not exactly 1 in binary: accepted within the tolerance.
   EXPECT_NO_THROW(loadBase({"controller={type: graph, lambda1: 0.7, lambda2: 0.3}"}));
   EXPECT_NE(baseErrorOf({"controller={type: graph, lambda1: 0.7, lambda2: 0.4}"})
@@ -335,16 +344,16 @@ TEST(ScenarioLoader, OverridesSetNumbersBoolsListsAndNestedKeys) {
       "controller.avoid_robots={enabled: true, radius: 2}",  // map
       "controller.k_ob=4.5",                  // later overrides win
   });
-  EXPECT_EQ(s.controller.potential.k_ob, 4.5);
+  EXPECT_EQ(potentialGains(s).k_ob, 4.5);
   EXPECT_TRUE(s.output.frames);
   EXPECT_EQ(s.robot.sensor.rays, 8);
   ASSERT_EQ(s.leader.waypoints.size(), 4u);
   EXPECT_EQ(s.leader.waypoints[1], Vec2(5, 0));
   EXPECT_EQ(s.leader.waypoints[2], Vec2(10, 10));
   EXPECT_EQ(s.leader.waypoints[3], Vec2(20, 20));
-  EXPECT_EQ(s.controller.potential.robot_avoid_radius, 2.0);
-  EXPECT_EQ(s.controller.potential.k_rr, 0.5);  // gain's default
-  EXPECT_EQ(s.controller.potential.k_vl, 0.1);  // untouched
+  EXPECT_EQ(potentialGains(s).robot_avoid_radius, 2.0);
+  EXPECT_EQ(potentialGains(s).k_rr, 0.5);  // gain's default
+  EXPECT_EQ(potentialGains(s).k_vl, 0.1);  // untouched
 }
 
 TEST(ScenarioLoader, OverrideExpectTakesTheRestOfThePathAsTheMetric) {

@@ -20,7 +20,8 @@ int runCli(int argc, char** argv) {
 
   const std::vector<cli::Subcommand> subcommands{
       cli::addRunCommand(app),       cli::addPlotCommand(app),  cli::addValidateCommand(app),
-      cli::addReproduceCommand(app), cli::addSweepCommand(app), cli::addBenchCommand(app)};
+      cli::addReproduceCommand(app), cli::addSweepCommand(app), cli::addBenchCommand(app),
+      cli::addControllersCommand(app)};
 
   try {
     app.parse(argc, argv);

@@ -52,7 +52,7 @@ ScenarioSpec benchScenario(const BenchWorkloadDef& def) {
 
   // Gains that make the groups move at the leader's pace within a few seconds (the
   // thesis's gains are for millimetres per second), with the rotation of F_OB on.
-  PotentialGains& g = spec.controller.potential;
+  PotentialGains g;
   g.k_vl = 0.5;
   g.k_iv = 0.2;
   g.k_ob = 0.5;
@@ -62,7 +62,7 @@ ScenarioSpec benchScenario(const BenchWorkloadDef& def) {
   g.rotate_obstacle_force = true;
   g.k_rr = 0.5;
   g.robot_avoid_radius = 1.2;
-  spec.controller.type = ControllerType::Potential;
+  spec.controller = makeControllerSpec("potential", FormationKind::Places, std::make_shared<const PotentialFieldController>(g));
 
   const int groups = (def.robots + def.group_size - 1) / def.group_size;
   const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(groups))));

@@ -25,6 +25,7 @@ Subcommand addValidateCommand(CLI::App& app);
 Subcommand addReproduceCommand(CLI::App& app);
 Subcommand addSweepCommand(CLI::App& app);
 Subcommand addBenchCommand(CLI::App& app);
+Subcommand addControllersCommand(CLI::App& app);
 
 /// The scenario arguments shared by run, validate and the sweep's checks.
 struct ScenarioArgs {

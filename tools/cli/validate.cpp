@@ -15,7 +15,7 @@ Subcommand addValidateCommand(CLI::App& app) {
             const ScenarioSpec spec = load(*a);
             printWarnings(spec);
             std::printf("%s: valid (%d robots, %s controller, %.6g s)\n", spec.source.c_str(), spec.count,
-                        spec.controller.type == ControllerType::Potential ? "potential" : "graph", spec.sim.duration);
+                        spec.controller.type.c_str(), spec.sim.duration);
             return 0;
           }};
 }

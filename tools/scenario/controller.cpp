@@ -1,130 +1,127 @@
-// `controller:` — the potential-field (thesis ch. 3) or formation-graph (ch. 4) law and its
-// gains (docs/scenario-format.md, "controller").
+// `controller:` — `type` names a registered law (core/controller_registry.hpp); the other keys
+// are its declared parameters (docs/scenario-format.md, "controller"). Nothing here knows a
+// particular law: the keys, types, ranges and defaults all come from the declarations.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
+#include "core/controller_registry.hpp"
 #include "scenario/sections.hpp"
 
 namespace formsim::scenario_yaml {
 namespace {
 
-const std::vector<std::string> kPotentialKeys = {"k_vl",     "k_iv",       "k_ob",
-                                                 "k_f",      "rotate_obstacle_force",
-                                                 "saturation", "saturation_mode", "damping",
-                                                 "leader_feedforward"};
-const std::vector<std::string> kGraphKeys = {"u_max", "lambda1", "lambda2"};
-
-// Tolerance of λ1 + λ2 = 1 (4.9): decimal inputs like 0.3 + 0.7 are not exact in binary.
-constexpr double kLambdaSumTolerance = 1e-9;
-
-struct Avoidance {
-  double gain = 0.0;    // k_rr: [m²/s²] for potential, [m] for graph
-  double radius = 0.0;  // R [m]; 0 = off
-};
-
-Avoidance readAvoidance(const MapReader& controller, std::vector<std::string>& warnings) {
-  Avoidance out;
-  auto value = controller.find("avoid_robots");
-  if (!value) return out;
-  MapReader map = value->map({"enabled", "radius", "gain"});
-  bool enabled = map.boolean("enabled", false);
-  double radius = map.number("radius", 1.5, Range::positive());
-  double gain = map.number("gain", 0.5, Range::nonNegative());
-  if (!enabled) {
-    if (map.has("radius") || map.has("gain"))
-      warnings.push_back(value->path() + ": radius and gain have no effect while enabled is false");
-    return out;
-  }
-  out.gain = gain;
-  out.radius = radius;
-  return out;
+std::string topKey(const std::string& name) { return name.substr(0, name.find('.')); }
+std::string subKey(const std::string& name) {
+  const auto dot = name.find('.');
+  return dot == std::string::npos ? std::string() : name.substr(dot + 1);
 }
 
-PotentialGains readPotential(const MapReader& map, const Avoidance& avoidance) {
-  PotentialGains gains;  // defaults: the thesis's flocking gains (THESIS-NOTES §2)
-  gains.k_vl = map.number("k_vl", gains.k_vl, Range::nonNegative());
-  gains.k_iv = map.number("k_iv", gains.k_iv, Range::nonNegative());
-  gains.k_ob = map.number("k_ob", gains.k_ob, Range::nonNegative());
-  gains.k_f = map.number("k_f", gains.k_f, Range::nonNegative());
-  gains.rotate_obstacle_force = map.boolean("rotate_obstacle_force", gains.rotate_obstacle_force);
-  if (auto value = map.find("saturation")) {
-    if (value->isWord("none")) {
-      gains.saturation = std::numeric_limits<double>::infinity();
-    } else {
-      Range range = Range::positive();
-      range.allow_inf = true;
-      gains.saturation = value->number(range, range.describe() + " or none");
-    }
-  }
-  if (auto value = map.find("saturation_mode")) {
-    std::string mode = value->keyword({"norm", "componentwise", "none"});
-    gains.saturation_mode = mode == "norm"            ? SaturationMode::Norm
-                            : mode == "componentwise" ? SaturationMode::ComponentWise
-                                                      : SaturationMode::None;
-  }
-  if (auto value = map.find("damping"))
-    gains.damping = value->keyword({"absolute", "relative"}) == "relative" ? DampingMode::RelativeToLeader
-                                                                           : DampingMode::Absolute;
-  gains.leader_feedforward = map.boolean("leader_feedforward", gains.leader_feedforward);
-  gains.k_rr = avoidance.gain;
-  gains.robot_avoid_radius = avoidance.radius;
-  return gains;
+Range toRange(const ParamRange& r) { return {r.lo, r.hi, r.lo_open, r.hi_open, r.allow_inf}; }
+
+bool declaresTop(const ControllerInfo& info, const std::string& key) {
+  return std::any_of(info.params.begin(), info.params.end(), [&](const ParamDecl& d) { return topKey(d.name) == key; });
 }
 
-GraphGains readGraph(const MapReader& map, const Avoidance& avoidance) {
-  GraphGains gains;
-  gains.u_max = map.number("u_max", gains.u_max, Range::positive());
-  const Range unit_open = Range::open(0.0, 1.0);
-  auto lambda1 = map.find("lambda1");
-  auto lambda2 = map.find("lambda2");
-  double l1 = lambda1 ? lambda1->number(unit_open) : gains.lambda1;
-  if (lambda2) {
-    double l2 = lambda2->number(unit_open);
-    if (!lambda1) {
-      l1 = 1.0 - l2;  // giving one derives the other
-    } else if (std::abs(l1 + l2 - 1.0) > kLambdaSumTolerance) {
-      lambda2->fail("expected lambda1 + lambda2 = 1 (eq. 4.9), found " + numberText(l1) + " + " + numberText(l2) +
-                    " = " + numberText(l1 + l2));
+void readParam(const ParamDecl& decl, const Value& value, ParamValues& out) {
+  switch (decl.type) {
+    case ParamType::Boolean:
+      out.setBoolean(decl.name, value.boolean());
+      return;
+    case ParamType::Keyword:
+      out.setWord(decl.name, value.keyword(decl.words));
+      return;
+    case ParamType::Number: {
+      if (!decl.inf_word.empty() && value.isWord(decl.inf_word)) {
+        out.setNumber(decl.name, std::numeric_limits<double>::infinity());
+        return;
+      }
+      const Range range = toRange(decl.range);
+      out.setNumber(decl.name, value.number(range, decl.inf_word.empty() ? "" : range.describe() + " or " + decl.inf_word));
+      return;
     }
   }
-  gains.lambda1 = l1;
-  gains.k_rr = avoidance.gain;
-  gains.robot_avoid_radius = avoidance.radius;
-  return gains;
+}
+
+// The Value of a declared parameter (present in the file), for blaming a combination of values.
+std::optional<Value> valueOf(const ControllerInfo& info, const MapReader& map, const std::string& name) {
+  auto top = map.find(topKey(name));
+  if (!top || subKey(name).empty()) return top;
+  std::vector<std::string> keys;
+  for (const ParamDecl& d : info.params)
+    if (topKey(d.name) == topKey(name)) keys.push_back(subKey(d.name));
+  return top->map(keys).find(subKey(name));
 }
 
 }  // namespace
 
 ControllerSpec readController(const Value& section, std::vector<std::string>& warnings) {
-  std::vector<std::string> allowed = {"type", "avoid_robots"};
-  allowed.insert(allowed.end(), kPotentialKeys.begin(), kPotentialKeys.end());
-  allowed.insert(allowed.end(), kGraphKeys.begin(), kGraphKeys.end());
+  const std::vector<const ControllerInfo*> laws = registeredControllers();
+  std::vector<std::string> allowed = {"type"}, names;
+  for (const ControllerInfo* law : laws) {
+    names.push_back(law->name);
+    for (const ParamDecl& d : law->params)
+      if (std::find(allowed.begin(), allowed.end(), topKey(d.name)) == allowed.end()) allowed.push_back(topKey(d.name));
+  }
   MapReader map = section.map(allowed);
 
-  ControllerSpec spec;
-  spec.type = map.require("type").keyword({"potential", "graph"}) == "graph" ? ControllerType::Graph
-                                                                            : ControllerType::Potential;
-  // Keys of the other law are errors, not silently ignored: a k_vl under a graph
-  // controller means the user expects an effect that will not happen.
-  const auto& foreign = spec.type == ControllerType::Graph ? kPotentialKeys : kGraphKeys;
-  for (const std::string& key : foreign)
-    if (map.has(key))
-      map.notUsed(key, spec.type == ControllerType::Graph ? "by controller type graph (it is a potential-field gain)"
-                                                          : "by controller type potential (it is a graph-controller gain)");
+  const std::string type = map.require("type").keyword(names);
+  const ControllerInfo& info = *findController(type);
+  // Keys of another law are errors, not silently ignored: a k_vl under a graph controller
+  // means the user expects an effect that will not happen.
+  for (const std::string& key : map.keys()) {
+    if (key == "type" || declaresTop(info, key)) continue;
+    for (const ControllerInfo* other : laws)
+      if (declaresTop(*other, key)) map.notUsed(key, "by controller type " + type + " (it is " + other->param_noun + ")");
+  }
 
-  Avoidance avoidance = readAvoidance(map, warnings);
-  try {
-    if (spec.type == ControllerType::Potential) {
-      spec.potential = readPotential(map, avoidance);
-      validatePotentialGains(spec.potential);
-    } else {
-      spec.graph = readGraph(map, avoidance);
-      validateGraphGains(spec.graph);
+  ParamValues values = info.defaults();
+  // Nested groups first (`avoid_robots: {enabled, radius, gain}`), then the plain keys.
+  std::vector<std::string> groups;
+  for (const ParamDecl& d : info.params)
+    if (!subKey(d.name).empty() && std::find(groups.begin(), groups.end(), topKey(d.name)) == groups.end())
+      groups.push_back(topKey(d.name));
+  for (const std::string& group : groups) {
+    auto value = map.find(group);
+    if (!value) continue;
+    std::vector<std::string> keys;
+    for (const ParamDecl& d : info.params)
+      if (topKey(d.name) == group) keys.push_back(subKey(d.name));
+    MapReader sub = value->map(keys);
+    std::vector<std::string> others;
+    for (const ParamDecl& d : info.params) {
+      if (topKey(d.name) != group) continue;
+      if (subKey(d.name) != "enabled") others.push_back(subKey(d.name));
+      if (auto v = sub.find(subKey(d.name))) readParam(d, *v, values);
     }
+    const std::string enabled = group + ".enabled";
+    if (info.find(enabled) && !values.boolean(enabled)) {
+      const bool any = std::any_of(others.begin(), others.end(), [&](const std::string& k) { return sub.has(k); });
+      if (any) {
+        std::string list;
+        for (std::size_t k = 0; k < others.size(); ++k)
+          list += (k == 0 ? "" : k + 1 == others.size() ? " and " : ", ") + others[k];
+        warnings.push_back(value->path() + ": " + list + (others.size() > 1 ? " have" : " has") +
+                           " no effect while enabled is false");
+      }
+    }
+  }
+  for (const ParamDecl& d : info.params)
+    if (subKey(d.name).empty())
+      if (auto v = map.find(d.name)) readParam(d, *v, values);
+
+  ControllerSpec spec;
+  spec.type = type;
+  spec.formation = info.formation;
+  try {
+    spec.law = info.build(values);
+  } catch (const ParamError& e) {
+    if (auto v = valueOf(info, map, e.param)) v->fail(e.what());
+    section.fail(e.what());
   } catch (const std::invalid_argument& e) {
-    // Every key was range-checked above; this catches a rule only core knows.
+    // Every key was range-checked above; this catches a rule only the law knows.
     section.fail(e.what());
   }
   return spec;

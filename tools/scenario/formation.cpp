@@ -115,7 +115,7 @@ std::vector<Edge> edgesFromNeighbors(const Formation& formation, const Value& wh
 
 }  // namespace
 
-FormationSpec readFormation(const Value& section, int count, ControllerType type,
+FormationSpec readFormation(const Value& section, int count, const ControllerSpec& controller,
                             std::vector<std::string>& warnings) {
   MapReader map = section.map({"shape", "spacing", "radius", "angle", "angle_deg", "columns", "column", "offsets",
                                "neighbors", "edges", "frame"});
@@ -182,7 +182,7 @@ FormationSpec readFormation(const Value& section, int count, ControllerType type
   if (auto value = map.find("frame"))
     spec.frame = value->keyword({"world", "leader"}) == "leader" ? OffsetFrame::Leader : OffsetFrame::World;
 
-  if (type == ControllerType::Graph) {
+  if (controller.formation == FormationKind::Edges) {
     if (auto value = map.find("edges")) {
       spec.edges = readEdges(*value, spec.formation.offsets);
     } else {
@@ -201,7 +201,7 @@ FormationSpec readFormation(const Value& section, int count, ControllerType type
                          " independent distance constraints (2n−3) are missing; the graph controller may "
                          "settle in a distorted shape");
   } else if (map.has("edges")) {
-    map.notUsed("edges", "by controller type potential (it aligns to J_i = neighbors)");
+    map.notUsed("edges", "by controller type " + controller.type + " (it aligns to J_i = neighbors)");
   }
   return spec;
 }

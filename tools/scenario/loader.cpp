@@ -251,12 +251,13 @@ ScenarioSpec readScenario(const Value& top, const LoadOptions& options) {
 
   Value formation = map.require("formation");
   if (!formation.isMap()) formation.expected("a map with shape and its parameters");
-  spec.formation = readFormation(formation, spec.count, spec.controller.type, spec.warnings);
+  spec.formation = readFormation(formation, spec.count, spec.controller, spec.warnings);
 
   std::optional<LeaderPlanRequest> plan;
   spec.leader = readLeader(map.require("leader"), spec.pacing, plan);
-  if (spec.pacing.enabled && spec.controller.type == ControllerType::Graph) {
-    spec.warnings.push_back("leader.pacing has no effect with the graph controller (it does not follow the leader)");
+  if (spec.pacing.enabled && spec.controller.formation == FormationKind::Edges) {
+    spec.warnings.push_back("leader.pacing has no effect with the " + spec.controller.type +
+                            " controller (it does not follow the leader)");
   }
   spec.obstacles = readObstacles(sectionOrAbsent(map, "obstacles"));
   if (plan) planLeader(*plan, spec);

@@ -26,7 +26,7 @@ ControllerSpec readController(const Value& section, std::vector<std::string>& wa
 
 /// `formation:` for `count` robots; the edges (and the rigidity warning) only for the graph
 /// controller.
-FormationSpec readFormation(const Value& section, int count, ControllerType type,
+FormationSpec readFormation(const Value& section, int count, const ControllerSpec& controller,
                             std::vector<std::string>& warnings);
 
 LeaderPath readLeader(const Value& section);

@@ -6,10 +6,14 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "core/controller.hpp"
+#include "core/controller_registry.hpp"
 #include "core/formation.hpp"
 #include "core/formation_graph.hpp"
 #include "core/geometry.hpp"
@@ -53,13 +57,26 @@ struct FormationSpec {
   OffsetFrame frame = OffsetFrame::World;
 };
 
-enum class ControllerType { Potential, Graph };
-
+/// The control law: a registered controller (core/controller_registry.hpp) built from the
+/// other keys of `controller:`. A spec built in code sets all three (e.g. with useController).
 struct ControllerSpec {
-  ControllerType type = ControllerType::Potential;
-  PotentialGains potential;          ///< used when type == Potential
-  GraphGains graph;                  ///< used when type == Graph
+  std::string type = "potential";                 ///< the registered name
+  FormationKind formation = FormationKind::Places;  ///< of the registered law
+  std::shared_ptr<const Controller> law;          ///< built from the parameters; never null in a loaded spec
 };
+
+/// Sets `controller` to the registered law `name` with `values` (the law's defaults for
+/// ParamValues{}-less calls). Throws std::invalid_argument for an unknown name or bad values.
+inline ControllerSpec makeControllerSpec(const std::string& name, const ParamValues* values = nullptr) {
+  const ControllerInfo* info = findController(name);
+  if (!info) throw std::invalid_argument("no controller registered as '" + name + "'");
+  return {name, info->formation, info->build(values ? *values : info->defaults())};
+}
+/// A ControllerSpec for a law object built in code (type names it in metrics.json).
+inline ControllerSpec makeControllerSpec(const std::string& name, FormationKind formation,
+                                         std::shared_ptr<const Controller> law) {
+  return {name, formation, std::move(law)};
+}
 
 struct OutputSpec {
   int trajectory_every = 1;          ///< record trajectory.csv every N steps, >= 1

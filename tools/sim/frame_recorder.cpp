@@ -163,7 +163,7 @@ void FrameRecorder::buildScene(const Simulation& sim) {
       }
     }
     scene_.robots.push_back(robot);
-    if (spec_.controller.type == ControllerType::Potential) scene_.formation_places.push_back(pt(r.place_W));
+    if (spec_.controller.formation == FormationKind::Places) scene_.formation_places.push_back(pt(r.place_W));
     for (const SensedObstacle& s : sim.sensedBy(static_cast<int>(i))) scene_.sensed_points.push_back(pt(s.p_W));
   }
   if (spec_.output.rays) {
@@ -177,7 +177,7 @@ void FrameRecorder::buildScene(const Simulation& sim) {
 
   scene_.links.clear();
   const auto& neighbors = spec_.formation.formation.neighbors;
-  if (spec_.controller.type == ControllerType::Potential) {
+  if (spec_.controller.formation == FormationKind::Places) {
     for (std::size_t i = 0; i < neighbors.size(); ++i) {
       for (int j : neighbors[i]) scene_.links.push_back({static_cast<int>(i), j});
     }

@@ -49,7 +49,7 @@ MetricsSample RunMetrics::sample(const Simulation& sim) {
     s.formation_error = snap.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(snap.size()));
     s.shape_error = shapeError(relative_, sim.offsetsW());
   } else {
-    if (spec_.controller.type == ControllerType::Potential) {
+    if (spec_.controller.formation == FormationKind::Places) {
       s.formation_error = formationError(p_WH, sim.leader().p_WVL, sim.offsetsW());
     } else {
       s.formation_error = edgeDistanceError(p_WH, spec_.formation.edges);
@@ -57,7 +57,7 @@ MetricsSample RunMetrics::sample(const Simulation& sim) {
     s.shape_error = shapeError(p_WH, sim.offsetsW());
   }
 
-  const bool potential = spec_.controller.type == ControllerType::Potential;
+  const bool potential = spec_.controller.formation == FormationKind::Places;
   const double radius = spec_.robot.params.radius;
   const double range = spec_.robot.sensor.range;
   const CellGrid& grid = sim.axleGrid();
@@ -176,7 +176,7 @@ json RunMetrics::toJson(const Simulation& sim, double wall_seconds, const std::s
   j["status"] = status;
   j["complete"] = status == "complete";
   if (!message.empty()) j["message"] = message;
-  j["controller"] = spec_.controller.type == ControllerType::Potential ? "potential" : "graph";
+  j["controller"] = spec_.controller.type;
   j["robots"] = spec_.count;
 
   json events = json::array();
@@ -195,10 +195,10 @@ json RunMetrics::toJson(const Simulation& sim, double wall_seconds, const std::s
 
   const double rms = samples_ > 0 ? std::sqrt(sum_sq_error_ / static_cast<double>(samples_)) : 0.0;
   j["formation_error"] = {{"final", final_error_}, {"max", max_error_}, {"max_time", max_error_time_}, {"rms", rms},
-                          {"definition", spec_.controller.type == ControllerType::Potential
+                          {"definition", spec_.controller.formation == FormationKind::Places
                                              ? "RMS over robots of |h_i - (q_VL + o_i)| [m]"
                                              : "RMS over edges of (|h_i - h_j| - d_ij) [m]"}};
-  if (spec_.controller.type == ControllerType::Potential) {
+  if (spec_.controller.formation == FormationKind::Places) {
     j["max_robot_error"] = {{"value", max_robot_error_}, {"robot", max_robot_error_robot_}, {"time", max_robot_error_time_}};
   }
   j["leader_pacing"] = spec_.pacing.enabled;
@@ -219,7 +219,7 @@ json RunMetrics::toJson(const Simulation& sim, double wall_seconds, const std::s
   j["final_offsets"] = offsets;
   j["final_leader"] = vec(p_WVL);
 
-  if (spec_.controller.type == ControllerType::Graph) {
+  if (spec_.controller.formation == FormationKind::Edges) {
     const PlacementFit fit = fitPlacement(sim.handlePositions(), spec_.formation.formation.offsets);
     j["placement"] = {{"centroid", vec(fit.centroid)}, {"orientation", fit.orientation}};
     j["max_relative_edge_error"] = maxRelativeEdgeError(sim.handlePositions(), spec_.formation.edges);

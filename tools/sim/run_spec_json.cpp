@@ -19,7 +19,7 @@ json runSpecJson(const ScenarioSpec& spec) {
   j["name"] = spec.name;
   j["seed"] = spec.seed;
   j["source"] = spec.source;
-  j["controller"] = spec.controller.type == ControllerType::Potential ? "potential" : "graph";
+  j["controller"] = spec.controller.type;
   j["count"] = spec.count;
   j["sim"] = {{"dt", spec.sim.dt}, {"duration", spec.sim.duration}};
   j["robot"] = {{"radius", spec.robot.params.radius}, {"handle_length", spec.robot.params.handle_length}};

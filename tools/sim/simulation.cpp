@@ -35,8 +35,8 @@ void checkGroups(const ScenarioSpec& spec) {
   }
   if (spec.robot_group.size() != static_cast<std::size_t>(spec.count))
     throw std::invalid_argument("Simulation: robot_group needs one entry per robot");
-  if (spec.controller.type != ControllerType::Potential)
-    throw std::invalid_argument("Simulation: groups need the potential controller");
+  if (spec.controller.formation != FormationKind::Places)
+    throw std::invalid_argument("Simulation: groups need a controller of offsets around a leader");
   if (spec.pacing.enabled) throw std::invalid_argument("Simulation: groups do not support leader pacing");
   const auto groups = static_cast<int>(spec.group_leaders.size());
   for (std::size_t i = 0; i < spec.robot_group.size(); ++i) {
@@ -51,10 +51,15 @@ double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_cloc
   return std::chrono::duration<double>(b - a).count();
 }
 
+std::shared_ptr<const Controller> lawOf(const ScenarioSpec& spec) {
+  if (!spec.controller.law) throw std::invalid_argument("Simulation: the spec has no control law (controller.law)");
+  return spec.controller.law;
+}
+
 }  // namespace
 
 Simulation::Simulation(const ScenarioSpec& spec)
-    : spec_(spec), world_(physicsConfig(spec), spec.obstacles, robotDefs(spec)) {
+    : spec_(spec), law_(lawOf(spec)), world_(physicsConfig(spec), spec.obstacles, robotDefs(spec)) {
   const auto n = static_cast<std::size_t>(spec.count);
   assert(spec.start.states.size() == n);
   checkGroups(spec);
@@ -66,14 +71,19 @@ Simulation::Simulation(const ScenarioSpec& spec)
   params_.reserve(n);
   for (int i = 0; i < spec.count; ++i) params_.push_back(world_.effectiveParams(i));
 
-  // Flatten the neighbour sets once: J_i for the potential controller, the edges i -> j for
-  // the graph controller (both one-way and fixed for the whole run, THESIS-NOTES §2–3).
+  // Flatten the neighbour sets once: J_i for laws of offsets around a leader, the edges
+  // i -> j for distance graphs (both one-way and fixed for the whole run, THESIS-NOTES §2–3).
   nbr_begin_.assign(n + 1, 0);
-  if (spec.controller.type == ControllerType::Potential) {
+  if (spec.controller.formation == FormationKind::Places) {
     const auto& neighbors = spec.formation.formation.neighbors;
+    const auto& offsets = spec.formation.formation.offsets;
     for (std::size_t i = 0; i < n; ++i) {
       nbr_begin_[i] = static_cast<int>(nbr_.size());
-      for (int j : neighbors[i]) nbr_.push_back(j);
+      if (i >= neighbors.size()) continue;
+      for (int j : neighbors[i]) {
+        nbr_.push_back(j);
+        nbr_distance_.push_back((offsets[static_cast<std::size_t>(j)] - offsets[i]).norm());
+      }
     }
   } else {
     std::vector<std::vector<std::pair<int, double>>> by_robot(n);
@@ -94,12 +104,15 @@ Simulation::Simulation(const ScenarioSpec& spec)
   v_WH_.resize(n);
   offset_W_.resize(n);
   sensed_.resize(n);
-  potential_terms_.resize(n);
+  states_.resize(n);
   inputs_.resize(n);
-  const double avoid_radius = spec.controller.type == ControllerType::Potential
-                                  ? spec.controller.potential.robot_avoid_radius
-                                  : spec.controller.graph.robot_avoid_radius;
-  grid_cell_ = std::max(1.0, avoid_radius + spec.robot.params.handle_length);
+  swarm_ = {states_, p_WH_, v_WH_, offset_W_};
+  if (law_->batch()) {
+    robot_scratch_.resize(n);
+    batch_obs_.resize(n);
+    batch_commands_.resize(n);
+  }
+  grid_cell_ = std::max(1.0, law_->nearbyRadius() + spec.robot.params.handle_length);
 }
 
 void Simulation::forEachChunk(const std::function<void(int, int, int)>& f) const {
@@ -152,10 +165,25 @@ void Simulation::senseAndControl() {
   const Clock::time_point t1 = timing_ ? Clock::now() : Clock::time_point{};
 
   // Phase 2: control, a const function of the snapshot for each robot.
-  forEachChunk([this](int c, int begin, int end) {
-    Scratch& scratch = scratch_[static_cast<std::size_t>(c)];
-    for (int i = begin; i < end; ++i) controlRobot(i, scratch);
-  });
+  if (!law_->batch()) {
+    forEachChunk([this](int c, int begin, int end) {
+      Scratch& scratch = scratch_[static_cast<std::size_t>(c)];
+      Observation obs;
+      for (int i = begin; i < end; ++i) {
+        observe(i, scratch, obs);
+        setCommand(i, law_->control(obs));
+      }
+    });
+  } else {
+    forEachChunk([this](int, int begin, int end) {
+      for (int i = begin; i < end; ++i)
+        observe(i, robot_scratch_[static_cast<std::size_t>(i)], batch_obs_[static_cast<std::size_t>(i)]);
+    });
+    law_->controlBatch(batch_obs_, batch_commands_);
+    forEachChunk([this](int, int begin, int end) {
+      for (int i = begin; i < end; ++i) setCommand(i, batch_commands_[static_cast<std::size_t>(i)]);
+    });
+  }
 
   sensed_step_ = step_;
   if (timing_) {
@@ -172,6 +200,7 @@ void Simulation::senseRobot(int i) {
   const Vec2& offset = spec_.formation.formation.offsets[k];
   RobotSnapshot& snap = snapshot_[k];
   snap.state = world_.robotState(i);
+  states_[k] = snap.state;
   snap.handle = handleState(snap.state, params_[k].handle_length);
   p_WA_[k] = snap.state.p_WA;
   p_WH_[k] = snap.handle.p_WH;
@@ -182,25 +211,29 @@ void Simulation::senseRobot(int i) {
   snap.sensed = static_cast<int>(sensed_[k].size());
 }
 
-void Simulation::controlRobot(int i, Scratch& scratch) {
+void Simulation::observe(int i, Scratch& scratch, Observation& obs) const {
   std::vector<Vec2>& points = scratch.points;
   std::vector<Vec2>& nearby = scratch.nearby;
   std::vector<int>& ids = scratch.ids;
+  std::vector<int>& nearby_ids = scratch.nearby_ids;
   const auto k = static_cast<std::size_t>(i);
-  const LeaderSample& leader = leaders_[static_cast<std::size_t>(group_[k])];
-  RobotSnapshot& snap = snapshot_[k];
+  const RobotSnapshot& snap = snapshot_[k];
   const auto begin = static_cast<std::size_t>(nbr_begin_[k]);
   const auto end = static_cast<std::size_t>(nbr_begin_[k + 1]);
+  const std::size_t m = end - begin;
 
-  // Neighbours' handle points (and offsets) gathered in J_i order.
+  // Neighbours' handle points, velocities and offsets gathered in J_i order, then the sensed
+  // obstacle points, all in one scratch vector.
   points.clear();
   for (std::size_t e = begin; e < end; ++e) points.push_back(p_WH_[static_cast<std::size_t>(nbr_[e])]);
+  for (std::size_t e = begin; e < end; ++e) points.push_back(v_WH_[static_cast<std::size_t>(nbr_[e])]);
+  for (std::size_t e = begin; e < end; ++e) points.push_back(offset_W_[static_cast<std::size_t>(nbr_[e])]);
+  for (const SensedObstacle& s : sensed_[k]) points.push_back(s.p_W);
 
-  // Dynamic neighbourhood (beyond the thesis): handle points of any robot within the radius.
-  const double avoid_radius = spec_.controller.type == ControllerType::Potential
-                                  ? spec_.controller.potential.robot_avoid_radius
-                                  : spec_.controller.graph.robot_avoid_radius;
+  // Dynamic neighbourhood (beyond the thesis): handle points of any robot within the law's radius.
+  const double avoid_radius = law_->nearbyRadius();
   nearby.clear();
+  nearby_ids.clear();
   if (avoid_radius > 0.0) {
     // The robots whose axle is within R + L of h (any robot whose handle is within R), as
     // PhysicsWorld::robotsNear would give them (same positions, same test, ascending), from
@@ -215,41 +248,43 @@ void Simulation::controlRobot(int i, Scratch& scratch) {
     for (int j : ids) {
       if (j == i) continue;
       const Vec2& h_j = p_WH_[static_cast<std::size_t>(j)];
-      if ((h_j - snap.handle.p_WH).norm() < avoid_radius) nearby.push_back(h_j);
+      if ((h_j - snap.handle.p_WH).norm() < avoid_radius) {
+        nearby.push_back(h_j);
+        nearby_ids.push_back(j);
+      }
     }
   }
 
-  if (spec_.controller.type == ControllerType::Potential) {
-    // The neighbours' offsets follow their handle points in the same scratch vector.
-    const std::size_t m = points.size();
-    for (std::size_t e = begin; e < end; ++e) points.push_back(offset_W_[static_cast<std::size_t>(nbr_[e])]);
-    const std::size_t obstacle_begin = points.size();
-    for (const SensedObstacle& s : sensed_[k]) points.push_back(s.p_W);
+  obs.id = i;
+  obs.group = group_[k];
+  obs.t = time();
+  obs.dt = spec_.sim.dt;
+  obs.state = snap.state;
+  obs.handle = snap.handle;
+  obs.params = params_[k];
+  obs.leader = leaders_[static_cast<std::size_t>(group_[k])];
+  obs.place_W = snap.place_W;
+  obs.offset_W = offset_W_[k];
+  obs.neighbor_id = std::span<const int>(nbr_.data() + begin, m);
+  obs.neighbor_p_WH = std::span<const Vec2>(points.data(), m);
+  obs.neighbor_v_WH = std::span<const Vec2>(points.data() + m, m);
+  obs.neighbor_offset_W = std::span<const Vec2>(points.data() + 2 * m, m);
+  obs.neighbor_distance = std::span<const double>(nbr_distance_.data() + begin, m);
+  obs.obstacle_points_W = std::span<const Vec2>(points.data() + 3 * m, points.size() - 3 * m);
+  obs.nearby_id = nearby_ids;
+  obs.nearby_p_WH = nearby;
+  obs.swarm = &swarm_;
+}
 
-    PotentialObservation obs;
-    obs.p_WH = snap.handle.p_WH;
-    obs.v_WH = snap.handle.v_WH;
-    obs.p_WVL = leader.p_WVL;
-    obs.v_WVL = leader.v_WVL;
-    obs.a_WVL = leader.a_WVL;
-    obs.offset_W = offset_W_[k];
-    obs.neighbor_p_WH = std::span<const Vec2>(points.data(), m);
-    obs.neighbor_offset_W = std::span<const Vec2>(points.data() + m, m);
-    obs.obstacle_points_W = std::span<const Vec2>(points.data() + obstacle_begin, points.size() - obstacle_begin);
-    obs.nearby_robot_p_WH = nearby;
-    potential_terms_[k] = potentialControl(obs, spec_.controller.potential);
-    snap.u = potential_terms_[k].u;
-  } else {
-    GraphObservation obs;
-    obs.p_WH = snap.handle.p_WH;
-    obs.v_WH = snap.handle.v_WH;
-    obs.neighbor_p_WH = points;
-    obs.desired_distance = std::span<const double>(nbr_distance_.data() + begin, end - begin);
-    obs.nearby_robot_p_WH = nearby;
-    snap.u = graphControl(obs, spec_.controller.graph).u;
-  }
-  // Eq. 2.5: the wheel input that makes the handle point a double integrator with ḧ = u.
-  snap.input = feedbackLinearize(snap.state, params_[k], snap.u);
+void Simulation::setCommand(int i, const Command& command) {
+  const auto k = static_cast<std::size_t>(i);
+  RobotSnapshot& snap = snapshot_[k];
+  snap.command = command;
+  // Eq. 2.5 for a handle acceleration (the wheel input that makes ḧ = u), else the command's
+  // own conversion (core/controller.hpp).
+  snap.input = wheelInputFor(command, snap.state, params_[k], spec_.sim.dt);
+  snap.u = command.kind == CommandKind::HandleAcceleration ? command.value
+                                                           : handleAccelerationOf(snap.state, params_[k], snap.input);
   inputs_[k] = snap.input;
 }
 

@@ -4,12 +4,18 @@
 // The step reads top to bottom (like Box2D v3's world step or ARGoS's tick):
 //   1. sense    every robot's state, handle point and range sensor are read from the same
 //               snapshot of the world (nothing is applied yet);
-//   2. control  every robot's command is computed from that snapshot by a const controller
-//               function (so results never depend on robot order: RVO2's two-phase step);
-//   3. apply    the commands become wheel inputs (feedback linearization, eq. 2.5);
+//   2. control  every robot's command is computed from that snapshot by the scenario's law, a
+//               const Controller (core/controller.hpp) given one Observation per robot (so
+//               results never depend on robot order: RVO2's two-phase step);
+//   3. apply    the commands become wheel inputs (wheelInputFor: feedback linearization,
+//               eq. 2.5, for handle accelerations; a velocity loop for (v, ω); (F, T) as given);
 //   4. step     Box2D steps, then the wheels' lateral constraint is enforced (physics/);
 //   5. drain    contacts that began in the step are collected; callbacks only recorded them.
 // The snapshot of step k (time t_k = k·dt) stays readable after the step for recording.
+//
+// Simulation knows no particular law: every law, built-in or a user's, goes through the same
+// Observation and Command. A law with batch() == true gets every robot's Observation in one
+// controlBatch call per step, on the calling thread.
 //
 // Phases 1 and 2 (and RunMetrics' sampling, through forEachChunk) run on spec.sim.threads
 // threads, each over a fixed contiguous block of robots and writing only those robots'
@@ -25,9 +31,8 @@
 #include <span>
 #include <vector>
 
+#include "core/controller.hpp"
 #include "core/leader_path.hpp"
-#include "core/potential_controller.hpp"
-#include "core/graph_controller.hpp"
 #include "physics/physics_world.hpp"
 #include "sim/cell_grid.hpp"
 #include "scenario/spec.hpp"
@@ -39,8 +44,11 @@ namespace formsim {
 struct RobotSnapshot {
   UnicycleState state;            ///< axle state read from the physics world
   HandleState handle;             ///< handle point h and ḣ (THESIS-NOTES §1)
-  Vec2 place_W = Vec2::Zero();    ///< q_VL + o_i in the world (potential controller)
-  Vec2 u = Vec2::Zero();          ///< commanded handle acceleration [m/s²]
+  Vec2 place_W = Vec2::Zero();    ///< q_VL + o_i in the world
+  Command command;                ///< what the law commanded
+  /// The handle acceleration [m/s²] the command asks for: the command itself for a handle
+  /// acceleration, else M(θ)[F/m, T/J] + c of its wheel inputs (before motor limits).
+  Vec2 u = Vec2::Zero();
   WheelInput input;               ///< (F, T) from feedback linearization, before motor limits
   int sensed = 0;                 ///< number of obstacles sensed
 };
@@ -104,20 +112,24 @@ class Simulation {
   std::span<const ContactEvent> newContacts() const { return world_.newContacts(); }
   /// The obstacle points robot i sensed at the current step (for drawing).
   std::span<const SensedObstacle> sensedBy(int i) const { return sensed_[static_cast<std::size_t>(i)]; }
-  /// Potential-field terms of robot i at the current step (potential controller only).
-  const PotentialTerms& potentialTerms(int i) const { return potential_terms_[static_cast<std::size_t>(i)]; }
+  /// The law the robots run (the spec's controller.law).
+  const Controller& controller() const { return *law_; }
 
  private:
   /// Per chunk, so the hot path does not allocate once warmed up; a cache line of its own
   /// (push_back writes the vectors' end pointers: two chunks must not share a line).
   struct alignas(64) Scratch {
     std::vector<Vec2> points, nearby;
-    std::vector<int> ids;
+    std::vector<int> ids, nearby_ids;
   };
   void senseRobot(int i);
-  void controlRobot(int i, Scratch& scratch);
+  /// Robot i's Observation of the current snapshot; its spans point into `scratch`.
+  void observe(int i, Scratch& scratch, Observation& obs) const;
+  /// Phase 3's conversion of robot i's command into wheel inputs (kept in the snapshot).
+  void setCommand(int i, const Command& command);
 
   const ScenarioSpec& spec_;
+  std::shared_ptr<const Controller> law_;
   PhysicsWorld world_;
   std::vector<RobotParams> params_;  ///< effective (body) parameters used by feedback linearization
   std::int64_t step_ = 0;
@@ -126,7 +138,7 @@ class Simulation {
 
   // Neighbour structure, flattened (CSR): robot i's neighbours are nbr_[nbr_begin_[i] .. nbr_begin_[i+1]).
   std::vector<int> nbr_begin_, nbr_;
-  std::vector<double> nbr_distance_;  ///< graph controller: d_ij per entry
+  std::vector<double> nbr_distance_;  ///< d_ij per entry (graph edges, or ‖o_j − o_i‖)
 
   std::vector<LeaderSample> leaders_;  ///< one per group (one without groups)
   std::vector<int> group_;             ///< robot -> group
@@ -140,8 +152,13 @@ class Simulation {
   CellGrid axle_grid_;
   double grid_cell_ = 1.0;  ///< [m]: the robot-avoidance search radius (>= 1 m)
   std::vector<std::vector<SensedObstacle>> sensed_;
-  std::vector<PotentialTerms> potential_terms_;
+  std::vector<UnicycleState> states_;
+  SwarmView swarm_;
   std::vector<WheelInput> inputs_;
+  // A batch law's step: every robot's Observation (with buffers of its own) and Command.
+  std::vector<Scratch> robot_scratch_;
+  std::vector<Observation> batch_obs_;
+  std::vector<Command> batch_commands_;
 };
 
 }  // namespace formsim

@@ -1,0 +1,36 @@
+#include "core/controller.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "core/robot_model.hpp"
+
+namespace formsim {
+
+WheelInput wheelInputFor(const Command& command, const UnicycleState& state, const RobotParams& params, double dt) {
+  switch (command.kind) {
+    case CommandKind::HandleAcceleration:
+      return feedbackLinearize(state, params, command.value);  // eq. 2.5
+    case CommandKind::UnicycleVelocity: {
+      const double tau = std::max(kVelocityLoopTau, 2.0 * dt);
+      return {params.mass * (command.value.x() - state.v) / tau, params.inertia * (command.value.y() - state.omega) / tau};
+    }
+    case CommandKind::WheelInput:
+      return {command.value.x(), command.value.y()};
+  }
+  assert(false && "unknown command kind");
+  return {};
+}
+
+Vec2 handleAccelerationOf(const UnicycleState& state, const RobotParams& params, const WheelInput& input) {
+  return decouplingMatrix(state.theta, params.handle_length) * Vec2(input.force / params.mass, input.torque / params.inertia) +
+         handleDrift(state, params.handle_length);
+}
+
+void Controller::controlBatch(std::span<const Observation> robots, std::span<Command> out) const {
+  assert(robots.size() == out.size());
+  for (std::size_t k = 0; k < robots.size(); ++k) out[k] = control(robots[k]);
+}
+
+}  // namespace formsim
