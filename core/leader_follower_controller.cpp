@@ -19,8 +19,9 @@ int leaderRobotOf(const Observation& obs) {
   return -1;
 }
 
-Vec2 lpsiControl(const UnicycleState& F, const UnicycleState& L, const Vec2& r_d, const LeaderFollowerGains& g) {
-  const Vec2 p_F = F.p_WA + g.d * Vec2(std::cos(F.theta), std::sin(F.theta));
+Vec2 lpsiControl(const UnicycleState& F, double d, const UnicycleState& L, const Vec2& r_d,
+                 const LeaderFollowerGains& g) {
+  const Vec2 p_F = F.p_WA + d * Vec2(std::cos(F.theta), std::sin(F.theta));
   const Vec2 r = p_F - L.p_WA;
   const double l = r.norm();
   const double phi = l > 0.0 ? std::atan2(r.y(), r.x()) : L.theta;
@@ -31,12 +32,12 @@ Vec2 lpsiControl(const UnicycleState& F, const UnicycleState& L, const Vec2& r_d
   const double A = g.alpha1 * (l_d - l) + L.v * std::cos(psi);
   const double B = l * (L.omega + g.alpha2 * wrap(psi_d - psi)) - L.v * std::sin(psi);
   const double v = A * std::cos(gamma) - B * std::sin(gamma);
-  const double w = (A * std::sin(gamma) + B * std::cos(gamma)) / g.d;
+  const double w = (A * std::sin(gamma) + B * std::cos(gamma)) / d;
   return {std::clamp(v, -g.v_max, g.v_max), std::clamp(w, -g.omega_max, g.omega_max)};
 }
 
 LeaderFollowerController::LeaderFollowerController(const LeaderFollowerGains& g) : gains_(g) {
-  for (double x : {g.alpha1, g.alpha2, g.d, g.v_max, g.omega_max})
+  for (double x : {g.alpha1, g.alpha2, g.v_max, g.omega_max})
     if (!(x > 0.0) || std::isinf(x)) throw std::invalid_argument("leader_follower gains must be finite and > 0");
 }
 
@@ -46,7 +47,9 @@ Command LeaderFollowerController::control(const Observation& o) const {
   Vec2 r_d;
   if (j >= 0) {
     leader = o.swarm->state[static_cast<std::size_t>(j)];
-    r_d = o.offset_W - o.swarm->offset_W[static_cast<std::size_t>(j)];
+    // The leader's handle point is L ahead of its axle (its own L: the robots share one body).
+    r_d = o.offset_W - o.swarm->offset_W[static_cast<std::size_t>(j)] +
+          o.params.handle_length * Vec2(std::cos(leader.theta), std::sin(leader.theta));
   } else {
     // The virtual leader as a unicycle: heading of its velocity (the path's heading at rest).
     const Vec2& v = o.leader.v_WVL;
@@ -57,7 +60,7 @@ Command LeaderFollowerController::control(const Observation& o) const {
     leader.omega = s > 0.0 ? (v.x() * o.leader.a_WVL.y() - v.y() * o.leader.a_WVL.x()) / (s * s) : 0.0;
     r_d = o.offset_W;
   }
-  return {CommandKind::UnicycleVelocity, lpsiControl(o.state, leader, r_d, gains_)};
+  return {CommandKind::UnicycleVelocity, lpsiControl(o.state, o.params.handle_length, leader, r_d, gains_)};
 }
 
 ControllerInfo leaderFollowerControllerInfo() {
@@ -71,7 +74,6 @@ ControllerInfo leaderFollowerControllerInfo() {
   info.params = {
       ParamDecl::number("alpha1", "1/s", d.alpha1, pos, "distance gain: l' = alpha1 (l_d - l)"),
       ParamDecl::number("alpha2", "1/s", d.alpha2, pos, "bearing gain: psi' = alpha2 (psi_d - psi)"),
-      ParamDecl::number("d", "m", d.d, pos, "the follower's off-axis point ahead of its axle"),
       ParamDecl::number("v_max", "m/s", d.v_max, pos, "bound on |v|"),
       ParamDecl::number("omega_max", "rad/s", d.omega_max, pos, "bound on |omega|"),
   };
@@ -79,7 +81,6 @@ ControllerInfo leaderFollowerControllerInfo() {
     LeaderFollowerGains g;
     g.alpha1 = v.number("alpha1");
     g.alpha2 = v.number("alpha2");
-    g.d = v.number("d");
     g.v_max = v.number("v_max");
     g.omega_max = v.number("omega_max");
     return std::make_shared<const LeaderFollowerController>(g);

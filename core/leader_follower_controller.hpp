@@ -5,7 +5,9 @@
 // point, no feedback linearization.
 //
 // Follower F keeps a distance l and bearing ψ to its leader robot L. With the follower's
-// off-axis point p_F = q_F + d (cos θ_F, sin θ_F) (d > 0, Desai's d), r = p_F − q_L,
+// off-axis point p_F = q_F + d (cos θ_F, sin θ_F) (Desai's d > 0; formsim takes d = L, the
+// robot's handle length, so that the formation error is measured at the controlled point),
+// and r = p_F − q_L from the leader's axle,
 //   l = ‖r‖,  φ = atan2(r),  ψ = φ − θ_L,  γ = φ − θ_F,
 // the kinematics are
 //   l̇   =  v_F cos γ + d ω_F sin γ − v_L cos ψ
@@ -17,8 +19,9 @@
 // then clipped to |v_F| ≤ v_max, |ω_F| ≤ omega_max. The speeds are tracked by the velocity loop
 // of core/controller.hpp (wheelInputFor).
 //
-// The desired (l_d, ψ_d) come from the formation's offsets: the follower's place relative to its
-// leader's is r_d = o_F − o_L (world frame), so l_d = ‖r_d‖ and ψ_d = atan2(r_d) − θ_L.
+// The desired (l_d, ψ_d) come from the formation's offsets: the follower's point belongs at its
+// place, the leader's handle at its own, so from the leader's axle r_d = o_F − o_L + L e(θ_L)
+// (world frame, e(θ) = (cos θ, sin θ)), and l_d = ‖r_d‖, ψ_d = atan2(r_d) − θ_L.
 // Leader robot of F: the first j ∈ J_i with j < i (so the leader graph is a tree, no cycle);
 // a robot without one follows the virtual leader (q_VL, heading of v_VL, speed ‖v_VL‖, turn
 // rate (v × a)/‖v‖²) with r_d = o_F.
@@ -31,7 +34,6 @@ namespace formsim {
 struct LeaderFollowerGains {
   double alpha1 = 1.0;     ///< distance gain [1/s], > 0
   double alpha2 = 1.0;     ///< bearing gain [1/s], > 0
-  double d = 0.3;          ///< off-axis point ahead of the follower's axle [m], > 0
   double v_max = 2.0;      ///< |v| bound [m/s], > 0
   double omega_max = 3.0;  ///< |ω| bound [rad/s], > 0
 };
@@ -39,9 +41,9 @@ struct LeaderFollowerGains {
 /// The leader robot of robot obs.id: an index into obs.swarm, or −1 for the virtual leader.
 int leaderRobotOf(const Observation& obs);
 
-/// The l–ψ law for a follower at `follower` with leader state (q_L, θ_L, v_L, ω_L) and desired
-/// relative place r_d (world frame); returns (v_F, ω_F), clipped.
-Vec2 lpsiControl(const UnicycleState& follower, const UnicycleState& leader, const Vec2& r_d,
+/// The l–ψ law for a follower at `follower` (off-axis point d ahead, d > 0) with leader state
+/// (q_L, θ_L, v_L, ω_L) and desired r_d (world frame); returns (v_F, ω_F), clipped.
+Vec2 lpsiControl(const UnicycleState& follower, double d, const UnicycleState& leader, const Vec2& r_d,
                  const LeaderFollowerGains& gains);
 
 class LeaderFollowerController final : public Controller {

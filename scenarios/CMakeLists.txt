@@ -73,11 +73,11 @@ if(FORMSIM_BUILD_TESTS)
   # A graph scenario's edges are not what the law uses: bad input (exit 2), nothing simulated.
   add_test(NAME scenarios.linear_damping.rejects_graph_scenario
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=${damp} -DEXPECT_EXIT=2
-      "-DARGS=validate;${PROJECT_SOURCE_DIR}/tests/scenarios_good/graph_v.yaml;${ld}" -P ${check})
+      "-DARGS=validate;${PROJECT_SOURCE_DIR}/tests/scenarios_good/graph_v.yaml;${ld}" -DJSON_FILE=${damp_out}/none.json -P ${check})
   # The thesis's damping key is not a key of this law: bad input, with the reason.
   add_test(NAME scenarios.linear_damping.rejects_k_f
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=${damp} -DEXPECT_EXIT=2
-      "-DARGS=validate;${step};${ld};--set;controller.k_f=1" -P ${check})
+      "-DARGS=validate;${step};${ld};--set;controller.k_f=1" -DJSON_FILE=${damp_out}/none.json -P ${check})
   # The whole CLI: the program lists its own law next to the built-ins.
   add_test(NAME scenarios.linear_damping.lists_its_law COMMAND ${damp} controllers)
   set_tests_properties(scenarios.linear_damping.lists_its_law PROPERTIES PASS_REGULAR_EXPRESSION "linear_damping: .*zeta")

@@ -58,3 +58,8 @@ add_test(NAME tools.layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOU
 # ---- golden motion of every scenario (owner: open control, issue 12) ----
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/golden ${CMAKE_BINARY_DIR}/tests/golden)
 # ---- end of golden motion ----
+
+# ---- the controller tables of docs/scenario-format.md (owner: open control) --------------
+add_test(NAME docs.controller_tables
+         COMMAND ${CMAKE_COMMAND} -DFORMSIM=$<TARGET_FILE:formsim> -DDOC=${PROJECT_SOURCE_DIR}/docs/scenario-format.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_controller_docs.cmake)
