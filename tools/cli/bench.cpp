@@ -292,6 +292,39 @@ int runBench(const BenchOptions& options) {
                                 {"ms_per_step_repeats", total}});
     }
   }
+  // The other built-in laws on the same workload (1,000 robots, the first thread count), with
+  // their default parameters: the cost of each law's control phase next to the thesis's.
+  if (!options.laws.empty()) {
+    std::printf("%-16s %5s %3s | %8s %7s %7s %7s %7s\n", "law", "robots", "thr", "ms/step", "sense", "control",
+                "physics", "record");
+    doc["laws"] = nlohmann::json::array();
+  }
+  for (const std::string& law : options.laws) {
+    if (law.empty()) continue;
+    BenchWorkloadDef def;
+    def.robots = 1000;
+    def.seed = options.seed;
+    def.duration = (options.warmup + options.steps + 10) * dt;
+    def.threads = options.threads.front();
+    def.controller = law;
+    const ScenarioSpec spec = benchScenario(def);
+    std::vector<double> total, sense, control, physics, record;
+    TempDir dir;
+    for (int r = 0; r < options.repeats; ++r) {
+      const PipelineTimes t = runPipeline(spec, options.warmup, options.steps, dir.path);
+      total.push_back(t.total);
+      sense.push_back(t.sense);
+      control.push_back(t.control);
+      physics.push_back(t.physics);
+      record.push_back(t.record);
+    }
+    std::printf("%-16s %5d %3d | %8.3f %7.3f %7.3f %7.3f %7.3f\n", law.c_str(), def.robots, def.threads,
+                1e3 * median(total), 1e3 * median(sense), 1e3 * median(control), 1e3 * median(physics),
+                1e3 * median(record));
+    std::fflush(stdout);
+    doc["laws"].push_back({{"controller", law}, {"robots", def.robots}, {"threads", def.threads},
+                           {"ms_per_step", 1e3 * median(total)}, {"control_ms", 1e3 * median(control)}});
+  }
   if (options.render) {
     const nlohmann::json r = renderBench(options);
     std::printf("render: %lld frames of 1,000 robots at 1280x720 rendered + PNG-encoded in %.3f s: %.1f frames/s\n",
@@ -329,6 +362,8 @@ Subcommand addBenchCommand(CLI::App& app) {
   bench->add_option("--repeats", o.repeats, "repeats per configuration (median reported)")->check(CLI::PositiveNumber)->capture_default_str();
   bench->add_option("--render-frames", o.render_frames, "frames of the render benchmark")->check(CLI::PositiveNumber)->capture_default_str();
   bench->add_option("--json", o.json_path, "also write the results to FILE as JSON");
+  bench->add_option("--laws", o.laws, "further laws timed at 1,000 robots, comma-separated (none: --laws '')")
+      ->delimiter(',')->capture_default_str();
   bench->add_flag("--no-render", a->no_render, "skip the render benchmark");
   bench->add_flag("--no-memory", a->no_memory, "skip the peak-memory child processes");
   return {bench, [a]() -> int {

@@ -23,6 +23,8 @@ struct BenchOptions {
   int render_frames = 120;///< frames rendered by it [-], >= 1
   std::string json_path;  ///< write the results here as JSON when not empty
   std::uint64_t seed = 6; ///< workload seed
+  /// Registered laws timed on the 1,000-robot workload after the main table (their defaults).
+  std::vector<std::string> laws{"consensus", "behavior", "leader_follower"};
 };
 
 /// Runs the benchmark; returns the process exit code (0, or 1 when a run failed).

@@ -63,6 +63,11 @@ ScenarioSpec benchScenario(const BenchWorkloadDef& def) {
   g.k_rr = 0.5;
   g.robot_avoid_radius = 1.2;
   spec.controller = makeControllerSpec("potential", FormationKind::Places, std::make_shared<const PotentialFieldController>(g));
+  if (def.controller != "potential") {
+    spec.controller = makeControllerSpec(def.controller);
+    if (spec.controller.formation != FormationKind::Places)
+      throw std::invalid_argument("bench: controller " + def.controller + " is not a law of offsets around a leader");
+  }
 
   const int groups = (def.robots + def.group_size - 1) / def.group_size;
   const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(groups))));

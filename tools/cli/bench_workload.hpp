@@ -11,6 +11,7 @@
 // through core/rng.hpp (counter-based), so the workload is the same on every machine.
 
 #include <cstdint>
+#include <string>
 
 #include "scenario/spec.hpp"
 
@@ -25,6 +26,9 @@ struct BenchWorkloadDef {
   double duration = 10.0;         ///< simulated time of the scenario [s], > 0 (runs may stop earlier)
   int threads = 1;                ///< sim.threads, 1..64
   std::uint64_t seed = 6;         ///< any value
+  /// The registered law the robots run, with its defaults; "potential" is the tuned thesis law
+  /// below. Must be a law of offsets around a leader (groups).
+  std::string controller = "potential";
 };
 
 /// The scenario (potential controller, groups, obstacles, starts on the places). Throws
