@@ -99,3 +99,48 @@ message("${out}${err}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "install_and_consume: the consumer's checks failed (exit ${rc})")
 endif()
+
+# 5. The program with its own law: `my_sim run` with the law selected by the scenario file
+#    writes the standard outputs and evaluates `expect:` (exit 0: the PD law forms); a key the
+#    law does not declare is bad input (exit 2) with a suggestion; `my_sim controllers` lists it.
+set(my_sim ${consumer_build}/my_sim)
+if(NOT EXISTS ${my_sim})
+  set(my_sim ${consumer_build}/${BUILD_TYPE}/my_sim)
+endif()
+file(WRITE ${WORK_DIR}/pd.yaml "name: pd
+sim: {dt: 0.01, duration: 8}
+robots:
+  count: 3
+  start: [[-1.2, 2, 0], [-1.2, -2, 0], [-3.2, 0, 0]]
+formation: {shape: triangle, spacing: 4}
+controller: {type: pd_place, k: 4}
+leader: {path: [[0, 0], [20, 0]], speed: 0.5}
+expect:
+  formation_error.final: {max: 0.01}
+")
+execute_process(COMMAND ${my_sim} run ${WORK_DIR}/pd.yaml --out ${run_dir}/pd --quiet
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "install_and_consume: my_sim run: exit ${rc} (0 expected: the PD law forms)")
+endif()
+foreach(f metrics.json trajectory.csv leader.csv series.csv)
+  if(NOT EXISTS ${run_dir}/pd/${f})
+    message(FATAL_ERROR "install_and_consume: my_sim run wrote no ${f}")
+  endif()
+endforeach()
+file(READ ${run_dir}/pd/metrics.json metrics)
+string(JSON law GET "${metrics}" controller)
+if(NOT law STREQUAL "pd_place")
+  message(FATAL_ERROR "install_and_consume: metrics.json names controller '${law}', not pd_place")
+endif()
+execute_process(COMMAND ${my_sim} validate ${WORK_DIR}/pd.yaml --set controller.kk=1
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "did you mean 'k'")
+  message(FATAL_ERROR "install_and_consume: my_sim validate with controller.kk: exit ${rc}, ${err}")
+endif()
+execute_process(COMMAND ${my_sim} controllers RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "pd_place: critically damped" OR NOT out MATCHES "potential: ")
+  message(FATAL_ERROR "install_and_consume: my_sim controllers: exit ${rc}\n${out}")
+endif()
+message(STATUS "my_sim: its own law ran with the standard outputs, expectations and errors")

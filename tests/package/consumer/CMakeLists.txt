@@ -13,3 +13,8 @@ find_package(formsim 0.1 REQUIRED)
 add_executable(formsim_consumer main.cpp)
 target_link_libraries(formsim_consumer PRIVATE formsim::sim formsim::scenario)
 target_compile_options(formsim_consumer PRIVATE -Wall -Wextra -Wpedantic -Werror)
+
+# A program with a control law of its own and the whole command line (formsim::cli).
+add_executable(my_sim my_law.cpp)
+target_link_libraries(my_sim PRIVATE formsim::cli)
+target_compile_options(my_sim PRIVATE -Wall -Wextra -Wpedantic -Werror)
