@@ -138,9 +138,16 @@ void readScenario(const std::string& path, RunInfo& info) {
   const json& r = f.root();
   info.name = f.string(f.get(r, "name", "name"), "name");
   info.controller = f.string(f.get(r, "controller", "controller"), "controller");
-  if (info.controller != "potential" && info.controller != "graph") {
-    f.fail("controller", "expected potential or graph, found '" + info.controller + "'");
+  // The formation's meaning: offsets around the leader ("places") or a distance graph
+  // ("edges"); folders written before formation_kind existed name only potential or graph.
+  std::string kind;
+  if (r.contains("formation_kind")) {
+    kind = f.string(r.at("formation_kind"), "formation_kind");
+  } else if (info.controller == "potential" || info.controller == "graph") {
+    kind = info.controller == "potential" ? "places" : "edges";
   }
+  if (kind != "places" && kind != "edges") f.fail("formation_kind", "expected places or edges, found '" + kind + "'");
+  info.places = kind == "places";
   info.count = f.integer(f.get(r, "count", "count"), "count");
   if (info.count < 1) f.fail("count", "expected at least 1 robot");
   const json& robot = f.get(r, "robot", "robot");
@@ -164,7 +171,7 @@ void readScenario(const std::string& path, RunInfo& info) {
     if (i < 0 || i >= info.count) f.fail(name, "robot index " + std::to_string(i) + " out of range 0.." + std::to_string(info.count - 1));
     return i;
   };
-  if (info.controller == "potential") {
+  if (info.places) {
     const json& neighbors = f.array(f.get(formation, "neighbors", "formation.neighbors"), "formation.neighbors");
     if (static_cast<int>(neighbors.size()) != info.count) {
       f.fail("formation.neighbors", "expected one list per robot (" + std::to_string(info.count) + "), found " +

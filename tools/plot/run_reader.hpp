@@ -19,7 +19,8 @@ namespace formsim {
 /// What the plots need from scenario.json and metrics.json.
 struct RunInfo {
   std::string name;                  ///< scenario name
-  std::string controller;            ///< "potential" or "graph"
+  std::string controller;            ///< the law's registered name ("potential", "graph", ...)
+  bool places = true;                ///< offsets around the leader (else a distance graph: edges)
   int count = 0;                     ///< robots, >= 1
   double robot_radius = 0;           ///< chassis radius r [m], > 0
   std::vector<Obstacle> obstacles;   ///< world frame [m]

@@ -135,7 +135,7 @@ std::string robotPoints(const TrajectorySample& ts, const char* what) {
 
 std::string linksDat(const RunData& data) {
   const TrajectorySample& last = data.trajectory.back();
-  std::string s = data.info.controller == "potential"
+  std::string s = data.info.places
                       ? "# Neighbour links of the final formation (formation.neighbors of scenario.json, each pair once).\n"
                       : "# Edges of the formation graph at the final positions (formation.edges of scenario.json).\n";
   s += "# One segment per link: x [m]  y [m], two rows, then a blank line.\n";
@@ -283,7 +283,7 @@ std::string trajectoryGp(const RunData& data, const PlotOptions& o) {
   items.push_back("keyentry with lines lw 1.5 lc rgb \"#707070\" title \"robot paths (handle points)\"");
   if (!info.links.empty()) {
     items.push_back(std::string("'links.dat' with lines lw 1.2 lc rgb \"#303030\" title \"") +
-                    (info.controller == "potential" ? "neighbour links" : "graph edges") + "\"");
+                    (info.places ? "neighbour links" : "graph edges") + "\"");
   }
   items.push_back("'starts.dat' using 1:2:3 with points pt 6 ps 1.6 lw 1.5 lc variable notitle");
   items.push_back("keyentry with points pt 6 ps 1.6 lw 1.5 lc rgb \"black\" title \"start\"");
@@ -408,7 +408,7 @@ std::string seriesGp(const RunData& data, const PlotOptions& o) {
   Panel panel = stacked(0, 3, kRight);
   s << "# ---- formation error\n" << margins(panel) << keyRightOf(panel)
     << "tolerance = " << num(info.convergence_tolerance) << "  # [m], metrics.json convergence_tolerance\n"
-    << "set title \"" << (info.controller == "potential" ? "formation error: RMS over robots of |h_i - (q_{VL} + o_i)|"
+    << "set title \"" << (info.places ? "formation error: RMS over robots of |h_i - (q_{VL} + o_i)|"
                                                          : "formation error: RMS over edges of (|h_i - h_j| - d_{ij})")
     << "\"\n"
     << "set ylabel \"error [m]\"\n"

@@ -20,6 +20,7 @@ json runSpecJson(const ScenarioSpec& spec) {
   j["seed"] = spec.seed;
   j["source"] = spec.source;
   j["controller"] = spec.controller.type;
+  j["formation_kind"] = spec.controller.formation == FormationKind::Places ? "places" : "edges";
   j["count"] = spec.count;
   j["sim"] = {{"dt", spec.sim.dt}, {"duration", spec.sim.duration}};
   j["robot"] = {{"radius", spec.robot.params.radius}, {"handle_length", spec.robot.params.handle_length}};
