@@ -88,7 +88,8 @@ std::unique_ptr<Application> makeApplication() {
 
   std::vector<Subcommand>& subcommands = a->subcommands;
   subcommands = {addRunCommand(app),       addPlotCommand(app),  addValidateCommand(app),
-                 addReproduceCommand(app), addSweepCommand(app), addBenchCommand(app)};
+                 addReproduceCommand(app), addSweepCommand(app), addBenchCommand(app),
+                 addControllersCommand(app)};
 
   // `formsim help [CMD]`.
   auto topic = std::make_shared<std::string>();

@@ -8,6 +8,7 @@
 
 #include "cli/subcommands.hpp"
 #include "scenario/loader.hpp"
+#include "scenario/printable.hpp"
 #include "sim/run.hpp"
 
 namespace formsim::cli {
@@ -20,7 +21,7 @@ constexpr std::size_t kStdinLimit = 16u << 20;  // 16 MiB
 struct ValidateArgs {
   std::vector<std::string> paths;
   std::vector<std::string> overrides;
-  std::optional<long long> seed;
+  std::optional<std::string> seed;  ///< --seed as given; parseSeed reads it
 };
 
 /// Reads all of standard input into `text`; false (with `error` set) when it is larger than
@@ -46,7 +47,7 @@ bool readStdin(std::string& text, std::string& error) {
 int validate(const ValidateArgs& a) {
   LoadOptions options;
   options.overrides = a.overrides;
-  if (a.seed) options.seed = static_cast<std::uint64_t>(*a.seed);
+  if (a.seed) options.seed = parseSeed(*a.seed);
   bool all_valid = true, stdin_used = false;
   for (const std::string& path : a.paths) {
     try {
@@ -69,8 +70,8 @@ int validate(const ValidateArgs& a) {
         spec = loadScenarioFile(path, options);
       }
       printWarnings(spec);
-      std::printf("%s: valid (%d robots, %s controller, %.6g s)\n", spec.source.c_str(), spec.count,
-                  spec.controller.type == ControllerType::Potential ? "potential" : "graph", spec.sim.duration);
+      std::printf("%s: valid (%d robots, %s controller, %.6g s)\n", printable(spec.source).c_str(), spec.count,
+                  spec.controller.type.c_str(), spec.sim.duration);
     } catch (const ScenarioError& e) {
       std::fprintf(stderr, "formsim: %s\n", e.what());
       all_valid = false;
@@ -89,7 +90,9 @@ Subcommand addValidateCommand(CLI::App& app) {
       ->required();
   validate_cmd->add_option("--set", a->overrides, "override a scenario key in every file: KEY=VALUE (dotted path, YAML value); repeatable")
       ->type_name("KEY=VALUE");
-  validate_cmd->add_option("--seed", a->seed, "replace the scenarios' seed (integer >= 0)")->check(CLI::NonNegativeNumber);
+  // Read as text and parsed by parseSeed: CLI11 would clamp or wrap values beyond 2^64 − 1.
+  validate_cmd->add_option("--seed", a->seed, "replace the scenarios' seed (integer in 0..18446744073709551615)")
+      ->type_name("SEED");
   return {validate_cmd, [a] { return validate(*a); }, "formsim validate my_scenario.yaml scenarios/fig5_6_passage.yaml"};
 }
 
