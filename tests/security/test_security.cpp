@@ -285,7 +285,8 @@ TEST(Lock, SecondRunIntoTheSameFolderFailsAtOnce) {
   EXPECT_LT(seconds, 5.0);  // at once, not after waiting for the first
   EXPECT_EQ(readFile(dir / "out/scenario.json"), before);  // the second touched nothing
   first.kill(SIGINT);
-  EXPECT_EQ(formsim::os::exitCode(first.wait()), 1);
+  // Interrupted: the files are written, then formsim re-raises SIGINT (128 + 2 for a shell).
+  EXPECT_EQ(formsim::os::exitCode(first.wait()), 128 + SIGINT);
   EXPECT_EQ(statusOf(dir / "out"), "interrupted");
   EXPECT_NE(readFile(dir / "out/scenario.json").find("\"long\""), std::string::npos);
 }
@@ -347,7 +348,8 @@ TEST(Signals, InterruptWhileFfmpegBlocks) {
   if (!status) run.kill(SIGKILL);
   ASSERT_TRUE(status) << "the run ignored SIGINT while ffmpeg did not read";
   EXPECT_LT(seconds, 10.0);
-  EXPECT_EQ(formsim::os::exitCode(*status), 1);
+  // Interrupted: the files are written, then formsim re-raises SIGINT (128 + 2 for a shell).
+  EXPECT_EQ(formsim::os::exitCode(*status), 128 + SIGINT);
   EXPECT_EQ(statusOf(dir / "out"), "interrupted");
 }
 
@@ -379,7 +381,8 @@ TEST(Signals, CtrlCToTheGroupLeavesAPlayableVideo) {
   while (::waitpid(pid, &status, WNOHANG) == 0 && std::chrono::steady_clock::now() - start < 30s)
     std::this_thread::sleep_for(50ms);
   EXPECT_LT(std::chrono::steady_clock::now() - start, 10s);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << status;
+  // Ended by the re-raised SIGINT once the files and the video were finished.
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) << status;
   EXPECT_EQ(statusOf(dir / "out"), "interrupted");
   const Result probe = sh("ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=codec_name,nb_read_frames "
                           "-of default=noprint_wrappers=1 out/video.mp4", dir);

@@ -24,7 +24,9 @@ gtest_discover_tests(test_csv_writer)
 # The ffmpeg pipe (tools/sim/video_encoder; it was render's before render stopped starting processes).
 add_executable(test_video_encoder test_video_encoder.cpp)
 target_link_libraries(test_video_encoder PRIVATE formsim_sim GTest::gtest_main formsim_warnings)
-gtest_discover_tests(test_video_encoder DISCOVERY_TIMEOUT 30)
+# Its frames come through the GL module of the build tree (render/gl_module.hpp).
+add_dependencies(test_video_encoder formsim_gl_osmesa)
+gtest_discover_tests(test_video_encoder DISCOVERY_TIMEOUT 30 PROPERTIES ENVIRONMENT "FORMSIM_GL_MODULE_DIR=${FORMSIM_GL_MODULE_BUILD_DIR}")
 # ---- end of run loop tests ---------------------------------------------------------------
 
 # ---- command-line tests (owner: runner) ---------------------------------------------------

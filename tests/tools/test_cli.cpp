@@ -243,7 +243,7 @@ TEST(CliNoAbort, SweepFailuresAreExitCodesWithMessages) {
                      (dir / "missing" / "jobs.txt").string());
   EXPECT_TRUE(r.code == 1 || r.code == 2) << r.output;
   EXPECT_EQ(r.output.find("terminate"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("formsim sweep: cannot write"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("formsim: sweep: cannot"), std::string::npos) << r.output;
   // --collect of a folder from elsewhere: a sweep.json and a metrics.json of odd types.
   fs::create_directories(dir / "runs" / "a");
   std::ofstream(dir / "sweep.json") << R"({"scenario": "x.yaml", "axes": [], "runs": [{"index": 0, "name": "a", "values": [], "seed": 1}]})";

@@ -66,7 +66,7 @@ Subcommand addControllersCommand(CLI::App& app) {
             }
             return 0;
           },
-          "formsim controllers"};
+          "formsim controllers --markdown"};
 }
 
 }  // namespace formsim::cli

@@ -296,9 +296,9 @@ int guarded(const std::function<int()>& body) {
   try {
     return body();
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "formsim sweep: out of memory\n");
+    std::fprintf(stderr, "formsim: sweep: out of memory\n");
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "formsim sweep: %s\n", printable(e.what()).c_str());
+    std::fprintf(stderr, "formsim: sweep: %s\n", printable(e.what()).c_str());
   }
   return kExitRunFailed;
 }
@@ -437,7 +437,7 @@ int collectSweepUnguarded(const std::string& dir_text, bool quiet) {
     const os::Dir locked = openOutputFolder(dir.string(), "formsim sweep");
     writeSummaries(dir, *plan, quiet);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "formsim sweep --collect: %s\n", e.what());
+    std::fprintf(stderr, "formsim: sweep --collect: %s\n", e.what());
     return 2;
   }
   return 0;

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "render/gl_module.hpp"
 #include "sim/video_encoder.hpp"
 
 namespace formsim {
@@ -44,6 +45,10 @@ void checkRunEnvironment(const ScenarioSpec& spec, const std::string& out_dir) {
   if (spec.output.video && !ffmpegAvailable())
     throw std::runtime_error("--video / output.video needs the ffmpeg program on PATH (Debian package ffmpeg); "
                              "nothing was run");
+  // Frames and video need the GL back end's module (loaded on first use, render/gl_module.hpp):
+  // a missing or broken module is bad input found here, not a failed run found later.
+  if (spec.output.frames || spec.output.video)
+    render::loadGlModule(render::parseGlBackend(spec.output.gl).value_or(render::GlBackend::OSMesa));
 
   struct stat st;
   if (statPath(out_dir, st)) {
