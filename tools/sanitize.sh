@@ -29,5 +29,12 @@ supp="$here/tests/sanitizer-suppressions"
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1"
 export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$supp:print_suppressions=0"
-ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" --timeout 1500
+# One test loads the OSMesa and the EGL module into the same process; at its exit both Mesa
+# drivers' llvmpipe threads are alive and LeakSanitizer's own tracer crashes while stopping
+# them (signal 11 inside LSan, not in formsim). It runs alone with ASan and UBSan on and only
+# the leak check off; every other test, the EGL and OSMesa ones included, keeps the leak check.
+lsan_unsafe='^GlBackends\.EglAndOsmesaDrawTheSameFramesInOneProcess$'
+ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" --timeout 1500 -E "$lsan_unsafe"
+ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" \
+  ctest --test-dir "$build_dir" --output-on-failure --timeout 1500 -R "$lsan_unsafe"
 echo "sanitize: whole suite clean under ASan+UBSan+LSan in $(( $(date +%s) - start )) s" >&2

@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
     ParamValues p = v;
     p.setNumber("k_f", 0.0);
     p.setWord("damping", "absolute");
-    const auto& law = dynamic_cast<const PotentialFieldController&>(*make_potential(p));
+    const auto made = make_potential(p);  // kept alive while its gains are read
+    const auto& law = dynamic_cast<const PotentialFieldController&>(*made);
     return std::make_shared<const LinearDamping>(law.gains(), v.number("zeta"));
   };
   registerController(info);
