@@ -17,6 +17,7 @@
 #include "os/dir.hpp"
 #include "os/process.hpp"
 #include "os/signals.hpp"
+#include "tests/common/run_files.hpp"
 
 namespace fs = std::filesystem;
 using namespace formsim::os;
@@ -31,12 +32,7 @@ fs::path freshDir() {
   return d;
 }
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using formsim::test::readFile;  // tests/common/run_files.hpp
 
 TEST(Spawn, FindProgramGivesAnAbsolutePathOrNothing) {
   const std::string sh = findProgram("sh");

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "os/process.hpp"
+#include "tests/common/run_files.hpp"
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
@@ -56,12 +57,7 @@ fs::path freshDir(const std::string& tag) {
   return d;
 }
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using formsim::test::readFile;  // tests/common/run_files.hpp
 
 void writeFile(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 

@@ -103,6 +103,28 @@ PipelineTimes runPipeline(const ScenarioSpec& spec, int warmup, int steps, const
   return {total / n, timing.sense / n, timing.control / n, timing.physics / n, record / n};
 }
 
+/// `repeats` runs of the pipeline: the median of each phase [ms/step], and every run's total
+/// [ms/step] in run order (for the JSON).
+struct PipelineMedians {
+  double total = 0, sense = 0, control = 0, physics = 0, record = 0;  ///< [ms/step]
+  std::vector<double> total_repeats;                                 ///< [ms/step]
+};
+PipelineMedians runPipelineRepeats(const ScenarioSpec& spec, const BenchOptions& options, const std::string& dir) {
+  std::vector<double> total, sense, control, physics, record;
+  for (int r = 0; r < options.repeats; ++r) {
+    const PipelineTimes t = runPipeline(spec, options.warmup, options.steps, dir);
+    total.push_back(t.total);
+    sense.push_back(t.sense);
+    control.push_back(t.control);
+    physics.push_back(t.physics);
+    record.push_back(t.record);
+  }
+  PipelineMedians m{1e3 * median(total), 1e3 * median(sense), 1e3 * median(control), 1e3 * median(physics),
+                    1e3 * median(record), total};
+  for (double& t : m.total_repeats) t *= 1e3;
+  return m;
+}
+
 /// The floor: the same world (bodies, obstacles, start poses) stepped by Box2D alone with a
 /// fixed input per robot and nothing else. Each robot starts at its group leader's speed
 /// along its heading and gets zero force and torque, so the bodies move as the formations
@@ -294,32 +316,23 @@ int runBench(const BenchOptions& options) {
     for (int threads : options.threads) {
       ScenarioSpec spec = base;
       spec.sim.threads = threads;
-      std::vector<double> total, sense, control, physics, record;
       TempDir dir;
-      for (int r = 0; r < options.repeats; ++r) {
-        const PipelineTimes t = runPipeline(spec, options.warmup, options.steps, dir.path);
-        total.push_back(t.total);
-        sense.push_back(t.sense);
-        control.push_back(t.control);
-        physics.push_back(t.physics);
-        record.push_back(t.record);
-      }
-      const double ms = 1e3 * median(total);
-      for (double& t : total) t *= 1e3;  // [ms] in the JSON
+      const PipelineMedians m = runPipelineRepeats(spec, options, dir.path);
+      const double ms = m.total;
       const double rtf = dt * 1e3 / ms;
       const double us_per_robot = 1e3 * ms / n;
       std::printf("%7d %3d | %8.3f %7.3f %7.3f %7.3f %7.3f | %8.3f %6.2f | %6.2f %8.3f %9.2f\n", n, threads, ms,
-                  1e3 * median(sense), 1e3 * median(control), 1e3 * median(physics), 1e3 * median(record), floor_ms,
+                  m.sense, m.control, m.physics, m.record, floor_ms,
                   ms / floor_ms, rtf, us_per_robot, kib);
       std::fflush(stdout);
       doc["results"].push_back({{"robots", n}, {"threads", threads}, {"ms_per_step", ms},
-                                {"sense_ms", 1e3 * median(sense)}, {"control_ms", 1e3 * median(control)},
-                                {"physics_ms", 1e3 * median(physics)}, {"record_ms", 1e3 * median(record)},
+                                {"sense_ms", m.sense}, {"control_ms", m.control},
+                                {"physics_ms", m.physics}, {"record_ms", m.record},
                                 {"floor_ms", floor_ms}, {"ratio_to_floor", ms / floor_ms}, {"real_time_factor", rtf},
                                 {"us_per_robot", us_per_robot}, {"obstacles", base.obstacles.size()},
                                 {"obstacle_coverage", obstacleCoverage(base, def)},
                                 {"peak_rss_growth_kib_per_robot", kib < 0 ? nlohmann::json(nullptr) : nlohmann::json(kib)},
-                                {"ms_per_step_repeats", total}});
+                                {"ms_per_step_repeats", m.total_repeats}});
     }
   }
   // The other built-in laws on the same workload (1,000 robots, the first thread count), with
@@ -338,22 +351,13 @@ int runBench(const BenchOptions& options) {
     def.threads = options.threads.front();
     def.controller = law;
     const ScenarioSpec spec = benchScenario(def);
-    std::vector<double> total, sense, control, physics, record;
     TempDir dir;
-    for (int r = 0; r < options.repeats; ++r) {
-      const PipelineTimes t = runPipeline(spec, options.warmup, options.steps, dir.path);
-      total.push_back(t.total);
-      sense.push_back(t.sense);
-      control.push_back(t.control);
-      physics.push_back(t.physics);
-      record.push_back(t.record);
-    }
-    std::printf("%-16s %5d %3d | %8.3f %7.3f %7.3f %7.3f %7.3f\n", law.c_str(), def.robots, def.threads,
-                1e3 * median(total), 1e3 * median(sense), 1e3 * median(control), 1e3 * median(physics),
-                1e3 * median(record));
+    const PipelineMedians m = runPipelineRepeats(spec, options, dir.path);
+    std::printf("%-16s %5d %3d | %8.3f %7.3f %7.3f %7.3f %7.3f\n", law.c_str(), def.robots, def.threads, m.total,
+                m.sense, m.control, m.physics, m.record);
     std::fflush(stdout);
     doc["laws"].push_back({{"controller", law}, {"robots", def.robots}, {"threads", def.threads},
-                           {"ms_per_step", 1e3 * median(total)}, {"control_ms", 1e3 * median(control)}});
+                           {"ms_per_step", m.total}, {"control_ms", m.control}});
   }
   if (options.render) {
     const nlohmann::json r = renderBench(options);
