@@ -96,7 +96,7 @@ if(FORMSIM_BUILD_TESTS AND TARGET formsim)
             ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_VERSION})
   # Measured 58 s in Release on the team machine (most of it the reproduce run and its plots); the
   # bound is for a sanitizer build.
-  set_tests_properties(package.deb PROPERTIES LABELS package TIMEOUT 1500)
+  set_tests_properties(package.deb PROPERTIES LABELS package TIMEOUT 1500 RESOURCE_LOCK formsim_install)
   add_test(NAME package.citation_version
     COMMAND ${CMAKE_COMMAND} -DCITATION=${CMAKE_CURRENT_SOURCE_DIR}/CITATION.cff -DVERSION=${PROJECT_VERSION}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/package/check_citation.cmake)
@@ -105,8 +105,13 @@ endif()
 
 # ---- test: every command of docs/tutorial.md ---------------------------------------------
 if(FORMSIM_BUILD_TESTS AND TARGET formsim)
+  # The tutorial's own control law is built against an installed formsim (find_package), so
+  # the test installs this build into a scratch prefix and builds the law with the same
+  # compiler and flags (a sanitizer build's libraries need -fsanitize at the law's link).
   add_test(NAME docs.tutorial
     COMMAND ${FORMSIM_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/tests/package/tutorial_test.sh
-            $<TARGET_FILE:formsim> ${CMAKE_CURRENT_SOURCE_DIR}/docs/tutorial.md)
-  set_tests_properties(docs.tutorial PROPERTIES LABELS docs TIMEOUT 300)
+            $<TARGET_FILE:formsim> ${CMAKE_CURRENT_SOURCE_DIR}/docs/tutorial.md ${CMAKE_BINARY_DIR}
+            ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}")
+  # Installs of one build tree rewrite its install_manifest.txt: one at a time.
+  set_tests_properties(docs.tutorial PROPERTIES LABELS docs TIMEOUT 600 RESOURCE_LOCK formsim_install)
 endif()

@@ -19,6 +19,7 @@ add_test(NAME package.install_and_consume
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties(package.install_and_consume PROPERTIES
   LABELS package
+  RESOURCE_LOCK formsim_install  # installs of one build tree rewrite its install_manifest.txt
   # Measured 6-10 s on the team machine (2 shared cores, Release); the bound is for a busy
   # machine or a sanitizer build.
   TIMEOUT 180)

@@ -1,15 +1,21 @@
 #!/usr/bin/env bash
 # docs.tutorial: every ```sh block of docs/tutorial.md, in order, in one bash with `set -e`,
-# in a fresh folder outside the source tree, with the built formsim first on PATH.
-#   tutorial_test.sh FORMSIM TUTORIAL_MD
+# in a fresh folder outside the source tree, with the built formsim first on PATH, and this
+# build installed into a scratch prefix that CMAKE_PREFIX_PATH names (for the tutorial's own
+# control law, built with find_package(formsim) by the compiler and flags formsim was built with).
+#   tutorial_test.sh FORMSIM TUTORIAL_MD BUILD_DIR CXX_COMPILER CXX_FLAGS EXE_LINKER_FLAGS
 # A command that fails fails the test; so does a tutorial with no blocks, and the files the
 # tutorial says it makes are checked at the end.
 set -euo pipefail
-formsim=$1 tutorial=$2
+formsim=$1 tutorial=$2 build_dir=$3 cxx=$4 cxx_flags=${5:-} ld_flags=${6:-}
 work=$(mktemp -d "${TMPDIR:-/tmp}/formsim-tutorial.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 mkdir "$work/bin"
 ln -s "$formsim" "$work/bin/formsim"
+cmake --install "$build_dir" --prefix "$work/prefix" > "$work/install.log" 2>&1 ||
+  { tail -20 "$work/install.log" >&2; echo "docs.tutorial: cmake --install failed" >&2; exit 1; }
+# What a user's CMake reads from the environment at the first configure.
+export CMAKE_PREFIX_PATH="$work/prefix" CXX="$cxx" CXXFLAGS="$cxx_flags" LDFLAGS="$ld_flags"
 # The blocks: lines between "```sh" and the next "```".
 awk '/^```sh$/ {inside = 1; n++; print "# ---- block " n; next} /^```/ {inside = 0; next} inside' "$tutorial" > "$work/tutorial.sh"
 blocks=$(grep -c '^# ---- block ' "$work/tutorial.sh" || true)
@@ -18,7 +24,7 @@ cd "$work"
 mkdir run && cd run
 PATH="$work/bin:$PATH" bash -euo pipefail -x "$work/tutorial.sh" > "$work/out.log" 2>&1 ||
   { tail -40 "$work/out.log" >&2; echo "docs.tutorial: a command of the tutorial failed (above)" >&2; exit 1; }
-for f in my_corner.yaml out/corner/metrics.json out/corner/plots/trajectory.png out/no_rotation/plots/series.png \
+for f in my_corner.yaml my_law/build/my_sim out/my_law/metrics.json out/corner/metrics.json out/corner/plots/trajectory.png out/no_rotation/plots/series.png \
          out/sweep/summary.csv out/sweep/summary_by_value.csv out/sweep/summary.png; do
   [[ -s $f ]] || { echo "docs.tutorial: the tutorial did not make $f" >&2; exit 1; }
 done
@@ -29,4 +35,10 @@ grep -q '"robot_obstacle": 0,' out/corner/metrics.json || { echo "docs.tutorial:
 if grep -q '"robot_obstacle": 0,' out/no_rotation/metrics.json; then
   echo "docs.tutorial: without rotation no robot touched the wall, as the tutorial says one does" >&2; exit 1
 fi
+# What the tutorial says of its own law: through the corner with no contact and formed.
+grep -q '"status": "complete"' out/my_law/metrics.json
+grep -q '"robot_robot": 0$' out/my_law/metrics.json && grep -q '"robot_obstacle": 0,' out/my_law/metrics.json ||
+  { echo "docs.tutorial: the tutorial's own law touched something" >&2; exit 1; }
+grep -q '"converged_time": null' out/my_law/metrics.json &&
+  { echo "docs.tutorial: the tutorial's own law did not form at the corner" >&2; exit 1; }
 echo "docs.tutorial: $blocks blocks ran"
