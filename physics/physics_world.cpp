@@ -71,11 +71,11 @@ void validateRobot(const RobotBodyDef& r, std::size_t i) {
 }
 
 void validateConfig(const PhysicsConfig& c) {
-  if (c.velocity_iterations < 1) throw std::invalid_argument("PhysicsWorld: velocity_iterations must be >= 1");
-  if (c.position_iterations < 1) throw std::invalid_argument("PhysicsWorld: position_iterations must be >= 1");
-  if (!(c.friction >= 0.0) || !std::isfinite(c.friction)) throw std::invalid_argument("PhysicsWorld: friction must be >= 0");
+  if (c.velocity_iterations < 1) throw std::invalid_argument("physics: velocity_iterations must be >= 1");
+  if (c.position_iterations < 1) throw std::invalid_argument("physics: position_iterations must be >= 1");
+  if (!(c.friction >= 0.0) || !std::isfinite(c.friction)) throw std::invalid_argument("physics: friction must be >= 0");
   if (!(c.restitution >= 0.0 && c.restitution <= 1.0))
-    throw std::invalid_argument("PhysicsWorld: restitution must be in [0, 1]");
+    throw std::invalid_argument("physics: restitution must be in [0, 1]");
 }
 
 // Heading and left normal of a body, from the rotation Box2D itself uses.
@@ -177,7 +177,7 @@ struct PhysicsWorld::Impl {
 
   const RobotBody& robot(int i) const {
     if (i < 0 || i >= static_cast<int>(robots.size()))
-      throw std::out_of_range("PhysicsWorld: robot index " + std::to_string(i) + " out of range");
+      throw std::out_of_range("physics: robot index " + std::to_string(i) + " out of range");
     return robots[static_cast<std::size_t>(i)];
   }
   RobotBody& robot(int i) { return const_cast<RobotBody&>(std::as_const(*this).robot(i)); }
@@ -343,7 +343,7 @@ void PhysicsWorld::senseRays(int i, std::vector<Vec2>& ray_ends_W) const {
 
 void PhysicsWorld::robotsNear(const Vec2& p_W, double radius, std::vector<int>& out) const {
   out.clear();
-  if (!(radius >= 0.0)) throw std::invalid_argument("PhysicsWorld::robotsNear: radius must be >= 0");
+  if (!(radius >= 0.0)) throw std::invalid_argument("physics: the radius of a search for robots must be >= 0");
   RobotCollector collector(out);
   // Box2D's boxes are fattened and in float: the box query gives candidates, the distance
   // check (in double, from the float positions) decides.
@@ -355,7 +355,7 @@ void PhysicsWorld::robotsNear(const Vec2& p_W, double radius, std::vector<int>& 
 
 void PhysicsWorld::obstaclesNear(const Vec2& p_W, double radius, std::vector<int>& out) const {
   out.clear();
-  if (!(radius >= 0.0)) throw std::invalid_argument("PhysicsWorld::obstaclesNear: radius must be >= 0");
+  if (!(radius >= 0.0)) throw std::invalid_argument("physics: the radius of a search for obstacles must be >= 0");
   thread_local std::vector<const detail::ObstacleChild*> candidates;
   impl_->obstacle_index->query(squareAround(p_W, radius + 1e-3), candidates);
   for (const detail::ObstacleChild* c : candidates) out.push_back(c->obstacle);
@@ -367,12 +367,12 @@ void PhysicsWorld::obstaclesNear(const Vec2& p_W, double radius, std::vector<int
 
 void PhysicsWorld::applyInputs(std::span<const WheelInput> inputs) {
   if (inputs.size() != impl_->robots.size())
-    throw std::invalid_argument("PhysicsWorld::applyInputs: got " + std::to_string(inputs.size()) + " inputs for " +
+    throw std::invalid_argument("physics: got " + std::to_string(inputs.size()) + " inputs for " +
                                 std::to_string(impl_->robots.size()) + " robots");
   // All checked before any is applied: a refused call leaves the world untouched.
   for (std::size_t i = 0; i < inputs.size(); ++i)
     if (!std::isfinite(inputs[i].force) || !std::isfinite(inputs[i].torque))
-      throw std::invalid_argument("PhysicsWorld::applyInputs: non-finite input for robot " + std::to_string(i));
+      throw std::invalid_argument("physics: non-finite wheel input for robot " + std::to_string(i));
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     RobotBody& r = impl_->robots[i];
     // Motor limits (clamping, not scaling: F and T come from separate motors' sum and difference).
@@ -385,7 +385,7 @@ void PhysicsWorld::applyInputs(std::span<const WheelInput> inputs) {
 
 void PhysicsWorld::applyExternalForce(int i, const Vec2& f_W) {
   if (!std::isfinite(f_W.x()) || !std::isfinite(f_W.y()))
-    throw std::invalid_argument("PhysicsWorld::applyExternalForce: non-finite force");
+    throw std::invalid_argument("physics: non-finite external force");
   RobotBody& r = impl_->robot(i);
   r.external_force += f_W;
   impl_->any_external_force = true;
@@ -393,7 +393,7 @@ void PhysicsWorld::applyExternalForce(int i, const Vec2& f_W) {
 }
 
 void PhysicsWorld::step(double dt) {
-  if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("PhysicsWorld::step: dt must be > 0 and finite");
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("physics: the step dt must be > 0 and finite");
   Impl& w = *impl_;
 
   // 1. Wheel friction against known sideways pushes, from the same per-step budget as the

@@ -122,20 +122,20 @@ struct FontFace::Impl {
 
 FontFace::FontFace(const std::string& path, int pixel_size) : impl_(std::make_unique<Impl>()) {
   if (pixel_size < 4 || pixel_size > 512) {
-    throw std::invalid_argument("FontFace: pixel_size must be in [4, 512] (got " +
+    throw std::invalid_argument("font: pixel_size must be in [4, 512] (got " +
                                 std::to_string(pixel_size) + ")");
   }
   if (FT_Init_FreeType(&impl_->library) != 0) {
-    throw std::runtime_error("FontFace: FreeType failed to initialise");
+    throw std::runtime_error("font: FreeType failed to initialise");
   }
   if (FT_New_Face(impl_->library, path.c_str(), 0, &impl_->face) != 0) {
     FT_Done_FreeType(impl_->library);
-    throw std::runtime_error("FontFace: FreeType cannot open font file " + path);
+    throw std::runtime_error("font: FreeType cannot open font file " + path);
   }
   if (FT_Set_Pixel_Sizes(impl_->face, 0, static_cast<FT_UInt>(pixel_size)) != 0) {
     FT_Done_Face(impl_->face);
     FT_Done_FreeType(impl_->library);
-    throw std::runtime_error("FontFace: font " + path + " cannot be scaled to " +
+    throw std::runtime_error("font: font " + path + " cannot be scaled to " +
                              std::to_string(pixel_size) + " px");
   }
   impl_->pixel_size = pixel_size;

@@ -75,6 +75,7 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/tests/beyond ${CMAKE_BINARY_DIR}/tests/be
 
 # ---- folder layering (owner: architecture, issue 17) ----
 add_test(NAME tools.layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+add_test(NAME tools.messages COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_messages.cmake)
 # ---- end of folder layering ----
 
 # ---- golden motion of every scenario (owner: open control, issue 12) ----

@@ -24,7 +24,7 @@ class Decimator {
  public:
   /// max_samples: most samples finish() returns, >= 2 (the first and the last).
   explicit Decimator(std::size_t max_samples) : max_(max_samples) {
-    if (max_samples < 2) throw std::invalid_argument("Decimator: max_samples must be >= 2 (the first and the last sample)");
+    if (max_samples < 2) throw std::invalid_argument("plot: at most max_samples points, which must be >= 2 (the first and the last sample)");
     kept_.reserve(max_samples);
   }
 

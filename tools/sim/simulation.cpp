@@ -30,19 +30,19 @@ std::vector<RobotBodyDef> robotDefs(const ScenarioSpec& spec) {
 
 void checkGroups(const ScenarioSpec& spec) {
   if (spec.robot_group.empty()) {
-    if (!spec.group_leaders.empty()) throw std::invalid_argument("Simulation: group_leaders given without robot_group");
+    if (!spec.group_leaders.empty()) throw std::invalid_argument("group_leaders given without robot_group");
     return;
   }
   if (spec.robot_group.size() != static_cast<std::size_t>(spec.count))
-    throw std::invalid_argument("Simulation: robot_group needs one entry per robot");
+    throw std::invalid_argument("robot_group needs one entry per robot");
   if (spec.controller.formation != FormationKind::Places)
-    throw std::invalid_argument("Simulation: groups need a controller of offsets around a leader");
-  if (spec.pacing.enabled) throw std::invalid_argument("Simulation: groups do not support leader pacing");
+    throw std::invalid_argument("groups need a controller of offsets around a leader");
+  if (spec.pacing.enabled) throw std::invalid_argument("groups do not support leader pacing");
   const auto groups = static_cast<int>(spec.group_leaders.size());
   for (std::size_t i = 0; i < spec.robot_group.size(); ++i) {
     const int g = spec.robot_group[i];
     if (g < 0 || g >= groups)
-      throw std::invalid_argument("Simulation: robot " + std::to_string(i) + " has group " + std::to_string(g) +
+      throw std::invalid_argument("robot " + std::to_string(i) + " has group " + std::to_string(g) +
                                   " but there are " + std::to_string(groups) + " group leaders");
   }
 }
@@ -52,7 +52,7 @@ double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_cloc
 }
 
 std::shared_ptr<const Controller> lawOf(const ScenarioSpec& spec) {
-  if (!spec.controller.law) throw std::invalid_argument("Simulation: the spec has no control law (controller.law)");
+  if (!spec.controller.law) throw std::invalid_argument("the spec has no control law (controller.law)");
   return spec.controller.law;
 }
 

@@ -5,7 +5,7 @@
 namespace formsim {
 
 WorkerPool::WorkerPool(int threads) {
-  if (threads < 1 || threads > 64) throw std::invalid_argument("WorkerPool: threads must be in 1..64");
+  if (threads < 1 || threads > 64) throw std::invalid_argument("sim.threads must be in 1..64");
   errors_.resize(static_cast<std::size_t>(threads));
   workers_.reserve(static_cast<std::size_t>(threads - 1));
   for (int c = 1; c < threads; ++c) workers_.emplace_back([this, c] { loop(c); });
