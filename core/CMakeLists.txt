@@ -14,6 +14,7 @@ add_library(formsim_core STATIC
   leader_path.cpp
   leader_pacing.cpp
   metrics.cpp
+  procrustes.cpp
   path_planner.cpp
   potential_controller.cpp
   rigidity.cpp

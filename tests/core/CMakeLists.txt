@@ -9,6 +9,7 @@ add_executable(formsim_core_tests
   test_metrics.cpp
   test_path_planner.cpp
   test_potential_controller.cpp
+  test_procrustes.cpp
   test_rng.cpp
   test_robot_model.cpp
   test_saturation.cpp

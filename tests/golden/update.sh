@@ -16,7 +16,7 @@ trap 'rm -rf "$tmp"' EXIT
   for scenario in scenarios/*.yaml scenarios/beyond/*.yaml scenarios/programs/*.yaml; do
     name=$(echo "${scenario#scenarios/}" | sed 's#/#.#g; s#\.yaml$##')
     cmake -DFORMSIM="$formsim" -DSCENARIO="$here/$scenario" -DNAME="$name" -DOUT="$tmp/$name" \
-          -DHASHES=/dev/null -DUPDATE=ON -P tests/golden/check_golden.cmake 2>&1
+          -DHASHES=/dev/null -DSERIES_COLUMNS="$here/tests/golden/series_columns.txt" -DUPDATE=ON -P tests/golden/check_golden.cmake 2>&1
   done
 } > "$here/tests/golden/hashes.txt.new"
 mv "$here/tests/golden/hashes.txt.new" "$here/tests/golden/hashes.txt"

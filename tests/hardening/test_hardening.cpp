@@ -136,7 +136,7 @@ TEST(Hardening, RunawaySpeedFailsNamingRobotTimeAndQuantityAndKeepsTheRowsBefore
   EXPECT_EQ(traj.rows, 2 * steps);
   EXPECT_NEAR(traj.last_t, t_fail - 0.001, 1e-9);
   EXPECT_EQ(checkCsv(dir / "leader.csv", 5).rows, steps);
-  EXPECT_EQ(checkCsv(dir / "series.csv", 5).rows, steps);
+  EXPECT_EQ(checkCsv(dir / "series.csv", 8).rows, steps);
 }
 
 TEST(Hardening, InfiniteForceFailsAtTheFirstStep) {
@@ -218,7 +218,7 @@ void interruptedBy(int sig, const char* name) {
   const auto steps = static_cast<std::size_t>(std::lround(t_stop / 0.01)) + 1;
   EXPECT_EQ(traj.rows, 6 * steps);
   EXPECT_EQ(checkCsv(dir / "leader.csv", 5).rows, steps);
-  EXPECT_EQ(checkCsv(dir / "series.csv", 5).rows, steps);
+  EXPECT_EQ(checkCsv(dir / "series.csv", 8).rows, steps);
   EXPECT_NEAR(m["sim_seconds"].get<double>(), t_stop, 1e-6);
 }
 
@@ -300,7 +300,7 @@ void killedWhen(const std::string& name, const std::function<bool(const fs::path
   EXPECT_NE(m["message"].get<std::string>().find("was killed"), std::string::npos);
   expectWholeRows(dir / "trajectory.csv", 11);
   expectWholeRows(dir / "leader.csv", 5);
-  expectWholeRows(dir / "series.csv", 5);
+  expectWholeRows(dir / "series.csv", 8);
 }
 
 std::uintmax_t sizeOf(const fs::path& path) {

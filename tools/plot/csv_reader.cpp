@@ -1,5 +1,6 @@
 #include "plot/csv_reader.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -46,7 +47,7 @@ bool readLine(std::ifstream& in, std::string& text) {
 
 }  // namespace
 
-PlotCsvReader::PlotCsvReader(std::string path, const std::vector<std::string>& header)
+PlotCsvReader::PlotCsvReader(std::string path, const std::vector<std::string>& header, std::size_t min_columns)
     : path_(std::move(path)), header_(header) {
   std::error_code ec;
   // A run folder from a stranger: read its own files, not what a planted link points to.
@@ -59,6 +60,13 @@ PlotCsvReader::PlotCsvReader(std::string path, const std::vector<std::string>& h
   if (!in_) throw RunReadError(path_ + ": cannot open the file (missing or unreadable)");
   if (!readLine(in_, text_)) throw RunReadError(path_ + ":1: the file is empty (expected the header '" + joined(header_) + "')");
   line_ = 1;
+  // An older file: the header's first n names, n >= min_columns (the longest that matches).
+  const std::size_t least = min_columns == 0 ? header.size() : std::min(min_columns, header.size());
+  for (std::size_t n = header.size(); n-- > least;) {
+    if (text_ == joined(header_)) break;
+    header_.resize(n);
+  }
+  if (text_ != joined(header_)) header_ = header;
   if (text_ != joined(header_)) fail("expected the header '" + joined(header_) + "', found '" + shown(text_) + "'");
 }
 

@@ -18,8 +18,13 @@ class PlotCsvReader {
  public:
   /// Opens `path` (shown as given in messages) and checks its first line against `header`
   /// (the exact column names, comma-separated). Throws RunReadError for a missing or
-  /// unreadable file, an empty file or another header.
-  PlotCsvReader(std::string path, const std::vector<std::string>& header);
+  /// unreadable file, an empty file or another header. With `min_columns` < header.size(),
+  /// the file's header may also be the first min_columns.. names of `header` (an older
+  /// formsim's file: columns are only ever appended); columns() says how many it has.
+  PlotCsvReader(std::string path, const std::vector<std::string>& header, std::size_t min_columns = 0);
+
+  /// Number of columns of this file's header (rows have exactly as many fields).
+  std::size_t columns() const { return header_.size(); }
 
   /// Reads the next data row; false at the end of the file. Throws RunReadError
   /// ("PATH:LINE: expected 11 fields, found 9") for a row with another field count.

@@ -295,8 +295,12 @@ void readTrajectory(const std::string& dir, std::size_t max_samples, RunData& da
 }
 
 void readSeries(const std::string& dir, std::size_t max_samples, RunData& data) {
+  // The Procrustes columns (issue 14) are not plotted; a folder of an older formsim, without
+  // them, reads as well.
   PlotCsvReader csv((fs::path(dir) / "series.csv").string(),
-                    {"t", "formation_error", "shape_error", "min_robot_distance", "min_obstacle_clearance"});
+                    {"t", "formation_error", "shape_error", "min_robot_distance", "min_obstacle_clearance",
+                     "procrustes_error", "procrustes_error_mirrored", "procrustes_scale"},
+                    5);
   Decimator<SeriesSample> decimator(max_samples);
   bool any = false;
   double prev_t = 0;

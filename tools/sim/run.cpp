@@ -175,7 +175,8 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     leader = std::make_unique<CsvWriter>(out, "leader.csv", std::vector<std::string>{"t", "x", "y", "vx", "vy"});
     series = std::make_unique<CsvWriter>(
         out, "series.csv",
-        std::vector<std::string>{"t", "formation_error", "shape_error", "min_robot_distance", "min_obstacle_clearance"});
+        std::vector<std::string>{"t", "formation_error", "shape_error", "min_robot_distance", "min_obstacle_clearance",
+                                 "procrustes_error", "procrustes_error_mirrored", "procrustes_scale"});
   } catch (const std::exception& e) {
     // Passed the pre-flight, failed on the disk (full, or changed under us): a failed run.
     std::fprintf(stderr, "formsim: run failed: %s\n", printable(e.what()).c_str());
@@ -218,6 +219,7 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
         series->field(t).field(sample.formation_error).field(sample.shape_error);
         sample.min_robot_distance ? series->field(*sample.min_robot_distance) : series->empty();
         sample.min_obstacle_clearance ? series->field(*sample.min_obstacle_clearance) : series->empty();
+        series->field(sample.procrustes_error).field(sample.procrustes_error_mirrored).field(sample.procrustes_scale);
         series->endRow();
       }
       if (frames) frames->onStep(sim);

@@ -7,10 +7,19 @@
 
 #include "core/geometry.hpp"
 #include "core/metrics.hpp"
+#include "core/procrustes.hpp"
 
 namespace formsim {
 
 using nlohmann::json;
+
+namespace {
+void setProcrustes(MetricsSample& s, const ProcrustesFit& fit) {
+  s.procrustes_error = fit.error;
+  s.procrustes_error_mirrored = fit.error_mirrored;
+  s.procrustes_scale = fit.scale;
+}
+}  // namespace
 
 RunMetrics::RunMetrics(const ScenarioSpec& spec) : spec_(spec) {
   // Two robots farther apart than a few chassis diameters are of no interest to a
@@ -48,6 +57,7 @@ MetricsSample RunMetrics::sample(const Simulation& sim) {
     }
     s.formation_error = snap.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(snap.size()));
     s.shape_error = shapeError(relative_, sim.offsetsW());
+    setProcrustes(s, procrustesFit(relative_, sim.offsetsW()));
   } else {
     if (spec_.controller.formation == FormationKind::Places) {
       s.formation_error = formationError(p_WH, sim.leader().p_WVL, sim.offsetsW());
@@ -55,6 +65,7 @@ MetricsSample RunMetrics::sample(const Simulation& sim) {
       s.formation_error = edgeDistanceError(p_WH, spec_.formation.edges);
     }
     s.shape_error = shapeError(p_WH, sim.offsetsW());
+    setProcrustes(s, procrustesFit(p_WH, sim.offsetsW()));
   }
 
   const bool potential = spec_.controller.formation == FormationKind::Places;
@@ -137,6 +148,10 @@ MetricsSample RunMetrics::sample(const Simulation& sim) {
   max_shape_error_ = std::max(max_shape_error_, s.shape_error);
   final_error_ = s.formation_error;
   final_shape_error_ = s.shape_error;
+  max_procrustes_ = std::max(max_procrustes_, s.procrustes_error);
+  final_procrustes_ = s.procrustes_error;
+  final_procrustes_mirrored_ = s.procrustes_error_mirrored;
+  final_procrustes_scale_ = s.procrustes_scale;
   if (s.formation_error >= spec_.output.convergence_tolerance) last_violation_time_ = s.t;
   last_time_ = s.t;
   any_sample_ = true;
@@ -206,8 +221,14 @@ json RunMetrics::toJson(const Simulation& sim, double wall_seconds, const std::s
   }
   j["leader_pacing"] = spec_.pacing.enabled;
   j["shape_error"] = {{"final", final_shape_error_}, {"max", max_shape_error_}};
+  j["procrustes_error"] = {{"final", final_procrustes_}, {"max", max_procrustes_}};
+  j["procrustes_error_mirrored"] = {{"final", final_procrustes_mirrored_}};
+  j["procrustes_scale"] = {{"final", final_procrustes_scale_}};
+  j["reformed"] = any_sample_ && final_procrustes_ < spec_.output.convergence_tolerance;
   j["convergence_tolerance"] = spec_.output.convergence_tolerance;
-  if (!any_sample_ || final_error_ >= spec_.output.convergence_tolerance) {
+  // A formation whose final shape is wrong has not converged, however small its errors
+  // (shapeConverged: the graph law's folded shapes).
+  if (!any_sample_ || final_error_ >= spec_.output.convergence_tolerance || !shapeConverged(final_procrustes_mirrored_)) {
     j["converged_time"] = nullptr;
   } else {
     // First sample after the last violation; 0 if it never violated.

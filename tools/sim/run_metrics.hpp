@@ -4,8 +4,18 @@
 //  - formation error: potential controller: RMS over robots of ‖h_i − (q_VL + o_i)‖ [m];
 //    graph controller: RMS over edges of (‖h_i − h_j‖ − d_ij) [m];
 //  - shape error: the potential formation error after removing the common translation [m];
+//  - Procrustes error: RMS over robots of the residual of the handle points after the best
+//    proper rotation and translation of the offsets onto them (no scaling) [m]; the mirrored
+//    one also allows a reflection; the scale is the size ratio of the best similarity fit
+//    (core/procrustes.hpp);
 //  - converged_time: the first sample time after which the formation error stays below
-//    output.convergence_tolerance until the end, or null if it is above it at the end;
+//    output.convergence_tolerance until the end, or null if it is above it at the end. For
+//    the graph controller it is also null when the final mirrored Procrustes error is not
+//    below the tolerance: its edge error alone is small for a folded shape (a V with an arm
+//    folded over keeps every edge length). The time stays the edge error's: for a rigid
+//    graph a fold cannot come or go without edges changing length, which resets the time;
+//  - reformed: the final (proper, not mirrored) Procrustes error is below the tolerance, for
+//    any controller: the robots stand in the offsets' shape, the right way round;
 //  - min_robot_distance: smallest axle-to-axle distance of two robots [m], searched among
 //    pairs within `robot_distance_horizon` (null if no two robots ever came that close);
 //  - min_obstacle_clearance: smallest distance from a robot's chassis (a disk of its radius)
@@ -35,6 +45,9 @@ struct MetricsSample {
   double t = 0;
   double formation_error = 0;
   double shape_error = 0;
+  double procrustes_error = 0;           ///< core/procrustes.hpp: proper rotation + translation [m]
+  double procrustes_error_mirrored = 0;  ///< the same allowing a reflection [m]
+  double procrustes_scale = 1;           ///< size ratio of the best similarity fit [-]
   std::optional<double> min_robot_distance;
   std::optional<double> min_obstacle_clearance;
 };
@@ -55,6 +68,16 @@ class RunMetrics {
   double robotDistanceHorizon() const { return horizon_; }
 
  private:
+  /// Whether the final shape lets the formation count as converged: always for the potential
+  /// controller (its formation error already sees rotation and translation); for the graph
+  /// controller when the mirrored Procrustes error is under the tolerance, i.e. the robots are
+  /// congruent to the offsets. A law that controls distances only has every mirror image of
+  /// the shape among its equilibria (each edge keeps its length) and cannot tell them apart,
+  /// but a folded shape (part of it flipped over, edges kept) is not congruent and fails here.
+  bool shapeConverged(double procrustes_error_mirrored) const {
+    return spec_.controller.formation == FormationKind::Places ||
+           procrustes_error_mirrored < spec_.output.convergence_tolerance;
+  }
   const ScenarioSpec& spec_;
   double horizon_;
   struct alignas(64) ChunkResult {  ///< per chunk of robots: its minima and maxima (own cache line)
@@ -71,6 +94,7 @@ class RunMetrics {
   std::int64_t robot_robot_ = 0, robot_obstacle_ = 0;
   std::int64_t samples_ = 0;
   double sum_sq_error_ = 0, max_error_ = 0, final_error_ = 0, final_shape_error_ = 0, max_shape_error_ = 0;
+  double final_procrustes_ = 0, max_procrustes_ = 0, final_procrustes_mirrored_ = 0, final_procrustes_scale_ = 1;
   double max_error_time_ = 0;
   double max_robot_error_ = 0;  ///< max over robots and time of ‖h_i − (q_VL + o_i)‖ [m]
   int max_robot_error_robot_ = 0;
