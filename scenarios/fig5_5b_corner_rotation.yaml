@@ -2,7 +2,7 @@
 # obstacle force rotated toward the leader (eq. 3.10-3.14) every vehicle follows in formation.
 # Fig. 5.5 (a) is the same run with the rotation off (fig5_5a_corner_no_rotation.yaml).
 name: fig5_5b_corner_rotation
-seed: 1
+# No seed: the starts are explicit and the sensors exact, so nothing is random (a seed would be warned about).
 # 50 Hz resolves the fastest motion here (sliding along the wall at ~1-2 m/s moves 2-4 cm a
 # step, far below the 3 m sensing range); 300 s = the 78 m path at 0.4 m/s plus 100 s to settle.
 sim: {dt: 0.02, duration: 300}

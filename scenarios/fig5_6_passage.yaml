@@ -3,7 +3,7 @@
 # obstacles beforehand: each senses them with its range rays. The circle narrows and deforms
 # in the passage, turns the corner after it, and re-forms when the leader stops.
 name: fig5_6_passage
-seed: 1
+# No seed: the starts are explicit and the sensors exact, so nothing is random (a seed would be warned about).
 # 50 Hz; 280 s = the 79 m path at 0.4 m/s (198 s) plus 80 s for the circle to settle.
 sim: {dt: 0.02, duration: 280}
 robot:

@@ -3,7 +3,7 @@
 # on. leader.pacing is off here, as in the thesis; tests/beyond runs it with pacing off and
 # on and compares the largest formation error and the largest single robot's error.
 name: passage_paced
-seed: 1
+# No seed: the starts are explicit and the sensors exact, so nothing is random (a seed would be warned about).
 # 50 Hz; the 79 m path at 0.4 m/s takes 198 s unpaced; 400 s leaves room for waiting.
 sim: {dt: 0.02, duration: 400}   # room for a leader that waits
 robot:

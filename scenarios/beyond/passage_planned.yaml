@@ -5,7 +5,7 @@
 # closing the way around (passage_planned_squeeze.yaml) force it through the passage at the
 # widest clearance there is, 5 m, with a warning that the formation must squeeze.
 name: passage_planned
-seed: 1
+# No seed: the starts are explicit and the sensors exact, so nothing is random (a seed would be warned about).
 # 50 Hz; 330 s: the planned path (about 95 m) at 0.4 m/s plus time for the circle to settle.
 sim: {dt: 0.02, duration: 330}
 robot:

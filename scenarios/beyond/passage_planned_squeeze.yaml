@@ -4,7 +4,7 @@
 # planner takes the widest that can, 5 m (half the passage), and the loader warns that the
 # formation must squeeze.
 name: passage_planned_squeeze
-seed: 1
+# No seed: the starts are explicit and the sensors exact, so nothing is random (a seed would be warned about).
 # 50 Hz; 280 s: the planned path (about 78 m) at 0.4 m/s plus 80 s for the circle to settle.
 sim: {dt: 0.02, duration: 280}
 robot:

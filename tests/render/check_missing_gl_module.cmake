@@ -22,6 +22,8 @@ foreach(backend IN ITEMS osmesa egl)
     if(NOT rc EQUAL 2)
       message(FATAL_ERROR "${kind} --gl ${backend} without the module: expected exit 2, got ${rc}: ${err}")
     endif()
+    # The 2 s run ends long before the leader's path does: the loader's warning comes first.
+    string(REGEX REPLACE "formsim: warning: [^\n]*\n" "" err "${err}")
     if(NOT err MATCHES "^formsim: cannot load the ${backend} renderer module"
        OR NOT err MATCHES "libformsim-gl-${backend}\\.so"
        OR NOT err MATCHES "${WORK}/empty/libformsim-gl-${backend}\\.so: not there")

@@ -4,6 +4,10 @@ target_link_libraries(test_scenario_loader PRIVATE formsim_scenario GTest::gtest
 # The test reads tests/scenarios_bad and tests/scenarios_good from the source tree.
 target_compile_definitions(test_scenario_loader PRIVATE FORMSIM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests")
 gtest_discover_tests(test_scenario_loader)
+# The loader's warnings of issue 14 (a useless seed, a run shorter than the leader's path).
+add_executable(test_scenario_warnings test_scenario_warnings.cpp)
+target_link_libraries(test_scenario_warnings PRIVATE formsim_scenario GTest::gtest_main formsim_warnings)
+gtest_discover_tests(test_scenario_warnings)
 # ---- end of scenario loader tests --------------------------------------------------------
 
 # ---- run loop tests (owner: runner) -------------------------------------------------------

@@ -268,3 +268,61 @@ TEST(CliExact, FpsAndSpeedupReachTheScenarioUnrounded) {
   EXPECT_NE(s.str().find("\"speedup\": 1.234e-07"), std::string::npos) << s.str();
   fs::remove_all(dir);
 }
+
+// ---- issue 14: expect: names a metric that exists; warnings on stderr and in metrics.json --
+
+TEST(CliUntouched, ExpectNamingAnUnknownMetricIsRefusedBeforeTheRun) {
+  const std::string bad = (fs::path(FORMSIM_TEST_DATA_DIR) / "scenarios_bad" / "expect_unknown_metric.yaml").string();
+  refusedAndUntouched("expect_file", "run " + bad + " --quiet --out OUT",
+                      "expect_unknown_metric.yaml:10:25: expect.formation_eror.final: no metric 'formation_eror.final' "
+                      "in metrics.json; did you mean 'formation_error.final'?");
+  // From an override too: the check is the loader's, whatever brought the key.
+  refusedAndUntouched("expect_set", "run " + kMinimal + " --quiet --out OUT --set 'expect={min_robot_distanse: {min: 1}}'",
+                      "no metric 'min_robot_distanse' in metrics.json; did you mean 'min_robot_distance'?");
+  const Result v = formsim("validate " + kMinimal + " --set 'expect={procrustes_eror.final: {max: 0.1}}'");
+  EXPECT_EQ(v.code, 2) << v.output;
+  EXPECT_NE(v.output.find("did you mean 'procrustes_error.final'?"), std::string::npos) << v.output;
+  EXPECT_EQ(v.output.find("valid ("), std::string::npos) << v.output;
+}
+
+TEST(Cli, ExpectOnABooleanMetricComparesOneOrZero) {
+  const fs::path dir = fs::temp_directory_path() / "formsim_cli_expect_boolean";
+  fs::remove_all(dir);
+  // Six robots already around a fixed leader form in the 60 s: complete is 1.
+  const Result ok = formsim("run " + kMinimal + " --out " + dir.string() + " --set 'expect={complete: 1}'");
+  EXPECT_EQ(ok.code, 0) << ok.output;
+  EXPECT_NE(ok.output.find("pass  complete = 1  (measured true)"), std::string::npos) << ok.output;
+  const Result no = formsim("run " + kMinimal + " --out " + dir.string() + " --set 'expect={complete: 0}'");
+  EXPECT_EQ(no.code, 3) << no.output;
+  fs::remove_all(dir);
+}
+
+TEST(Cli, WarningsGoToStderrAndIntoMetricsJson) {
+  const fs::path dir = fs::temp_directory_path() / "formsim_cli_warnings";
+  fs::remove_all(dir);
+  const std::string yaml = (fs::temp_directory_path() / "formsim_cli_warnings.yaml").string();
+  {
+    std::ofstream f(yaml);
+    f << "name: warned\nseed: 7\nsim: {duration: 2}\nrobots:\n  count: 2\n  start: [[0, 0, 0], [0, 3, 0]]\n"
+      << "formation: {shape: line, spacing: 3}\ncontroller: {type: potential}\n"
+      << "leader: {path: [[0, 0], [10, 0]], speed: 1}\n";
+  }
+  const std::string seed = "seed 7 cannot change anything: the starts are explicit and robot.sensor.noise is 0, so every "
+                           "seed gives the same run";
+  const std::string duration = "sim.duration 2 s ends before the leader reaches the end of its path (at 10 s: start_time "
+                               "0 s + 10 m at 1 m/s); it stops 8 m short";
+  const Result v = formsim("validate " + yaml);
+  EXPECT_EQ(v.code, 0) << v.output;  // warnings, not errors
+  EXPECT_NE(v.output.find("formsim: warning: " + yaml + ": " + seed), std::string::npos) << v.output;
+  EXPECT_NE(v.output.find("formsim: warning: " + yaml + ": " + duration), std::string::npos) << v.output;
+  const Result r = formsim("run " + yaml + " --quiet --out " + dir.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("formsim: warning: " + yaml + ": " + seed), std::string::npos) << r.output;
+  std::ifstream in(dir / "metrics.json");
+  std::stringstream s;
+  s << in.rdbuf();
+  EXPECT_NE(s.str().find("\"warnings\": [\n    \"" + seed + "\",\n    \"" + duration + "\"\n  ]"), std::string::npos)
+      << s.str();
+  fs::remove_all(dir);
+  fs::remove(yaml);
+}

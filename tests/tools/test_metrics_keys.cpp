@@ -6,6 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <utility>
+#include <vector>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -14,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenario/loader.hpp"
+#include "scenario/metric_names.hpp"
 #include "sim/run.hpp"
 
 namespace fs = std::filesystem;
@@ -110,6 +114,56 @@ TEST(MetricsKeys, EveryKeyIsDocumentedAndEveryDocumentedKeyIsWritten) {
   const std::set<std::string> documented = documentedKeys();
   for (const std::string& k : written) EXPECT_TRUE(documented.count(k)) << "metrics.json key '" << k << "' is not in docs/outputs.md";
   for (const std::string& k : documented) EXPECT_TRUE(written.count(k)) << "docs/outputs.md lists '" << k << "', which no run wrote";
+}
+
+/// Every leaf of a document: dotted path with list indices, and its kind (null is a number
+/// that was not measured: converged_time, min_robot_distance).
+void collectLeaves(const json& j, const std::string& prefix, std::vector<std::pair<std::string, MetricKind>>& out) {
+  auto join = [&](const std::string& k) { return prefix.empty() ? k : prefix + "." + k; };
+  if (j.is_object()) {
+    for (const auto& [k, v] : j.items()) collectLeaves(v, join(k), out);
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i) collectLeaves(j[i], join(std::to_string(i)), out);
+  } else {
+    out.emplace_back(prefix, j.is_boolean() ? MetricKind::Boolean : j.is_string() ? MetricKind::Text : MetricKind::Number);
+  }
+}
+
+// The loader's catalogue of metrics.json (scenario/metric_names.hpp, which `expect:` is
+// checked against before a run) and the documents real runs write name the same leaves:
+// every leaf written is in the catalogue of its scenario with its kind, and every entry of
+// the catalogues is written by some run.
+TEST(MetricNames, EveryWrittenLeafIsKnownAndEveryKnownNameIsWritten) {
+  const std::string scenarios = std::string(FORMSIM_SOURCE_DIR) + "/scenarios/";
+  const std::string tests = std::string(FORMSIM_SOURCE_DIR) + "/tests/";
+  LoadOptions corner;
+  corner.overrides = {"controller.rotate_obstacle_force=false", "sim.duration=60"};
+  corner.seed = 1;
+  std::vector<std::pair<ScenarioSpec, int>> runs;
+  runs.emplace_back(loadScenarioFile(scenarios + "fig5_5a_corner_no_rotation.yaml"), kExitOk);
+  runs.emplace_back(loadScenarioFile(scenarios + "beyond/corner_random.yaml", corner), kExitOk);
+  runs.emplace_back(loadScenarioFile(tests + "scenarios_good/graph_v.yaml"), kExitOk);
+  runs.emplace_back(loadScenarioString(kRunaway, "runaway.yaml"), kExitRunFailed);
+  std::map<std::string, bool> covered;  // catalogue pattern -> written by some run
+  int k = 0;
+  for (const auto& [spec, code] : runs) {
+    const json doc = runMetrics("names" + std::to_string(k++), spec, code);
+    const std::vector<MetricName> names = metricNames(spec);
+    for (const MetricName& n : names) covered.emplace(n.pattern, false);
+    std::vector<std::pair<std::string, MetricKind>> leaves;
+    collectLeaves(doc, "", leaves);
+    for (const auto& [path, kind] : leaves) {
+      const auto found = findMetric(names, path);
+      if (!found) {
+        ADD_FAILURE() << spec.name << ": metrics.json writes '" << path << "', which scenario/metric_names.cpp does not know";
+        continue;
+      }
+      EXPECT_EQ(static_cast<int>(found->kind), static_cast<int>(kind)) << spec.name << ": " << path;
+      covered[found->pattern] = true;
+    }
+  }
+  for (const auto& [pattern, written] : covered)
+    EXPECT_TRUE(written) << "scenario/metric_names.cpp lists '" << pattern << "', which no run of this test wrote";
 }
 
 }  // namespace

@@ -180,7 +180,11 @@ TEST(ScenarioLoader, FullScenarioLoadsEveryValueAsGiven) {
   EXPECT_EQ(s.expect[1].max, 0.5);
   EXPECT_EQ(s.expect[2].min, 0.0);
   EXPECT_EQ(s.expect[2].max, 0.25);
-  EXPECT_TRUE(s.warnings.empty());
+  // The leader's 60 m at 0.4 m/s from t = 5 s end at 155 s, after the 90 s run (issue 14).
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_EQ(s.warnings[0],
+            "sim.duration 90 s ends before the leader reaches the end of its path (at 155 s: start_time 5 s + 60 m "
+            "at 0.4 m/s); it stops 26 m short");
 }
 
 TEST(ScenarioLoader, DefaultsWhenOmitted) {
@@ -682,12 +686,14 @@ TEST(ScenarioDuplicateKeys, LargeMapsAreCheckedWhole) {
   std::string text(kBase);
   text += "expect:\n";
   constexpr int kKeys = 100000;
-  for (int k = 0; k < kKeys; ++k) text += "  m" + std::to_string(k) + ": {min: 0}\n";
+  // Names of metrics that exist (expect: checks them): a contact event's time, any index.
+  for (int k = 0; k < kKeys; ++k) text += "  collisions.events." + std::to_string(k) + ".time: {min: 0}\n";
   const ScenarioSpec spec = loadScenarioString(text, "t.yaml");
   EXPECT_EQ(spec.expect.size(), static_cast<std::size_t>(kKeys));
   const int line = 20 + kKeys + 1;  // kBase is 19 lines, then "expect:" and the keys
-  text += "  m0: 1\n";
-  EXPECT_EQ(errorOf(text), "t.yaml:" + std::to_string(line) + ":3: expect.m0: duplicate key 'm0'");
+  text += "  collisions.events.0.time: 1\n";
+  EXPECT_EQ(errorOf(text), "t.yaml:" + std::to_string(line) + ":3: expect.collisions.events.0.time: duplicate key "
+                           "'collisions.events.0.time'");
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/path_planner.hpp"
+#include "scenario/metric_names.hpp"
 #include "scenario/overrides.hpp"
 #include "scenario/sections.hpp"
 #include "scenario/yaml_scan.hpp"
@@ -206,8 +207,13 @@ OutputSpec readOutput(const Value& section, const SimSpec& sim) {
   return out;
 }
 
-std::vector<Expectation> readExpect(const Value& section) {
+std::vector<Expectation> readExpect(const Value& section, const ScenarioSpec& spec) {
   std::vector<Expectation> checks;
+  const std::vector<MetricName> names = metricNames(spec);
+  const auto problemOf = [&](const std::string& metric) {
+    std::string problem = expectProblem(names, metric);
+    return problem.rfind("no metric", 0) == 0 ? expectProblem(spec, metric) : problem;
+  };
   for (const auto& [metric, value] : section.entries()) {
     // A dotted path of metrics.json: identifiers joined by dots.
     bool valid = !metric.empty() && metric.front() != '.' && metric.back() != '.' &&
@@ -227,6 +233,9 @@ std::vector<Expectation> readExpect(const Value& section) {
                    "'");
       begin = dot + 1;
     }
+    // A metric no run of this scenario writes would fail only after the whole run: say so
+    // now, before anything runs (scenario/metric_names.hpp).
+    if (const std::string problem = problemOf(metric); !problem.empty()) value.fail(problem);
     Expectation check;
     check.metric = metric;
     check.where = section.source().where(value.path(), value.mark());
@@ -254,6 +263,37 @@ const std::vector<std::string> kTopKeys = {"name",       "seed",   "sim",     "r
 Value sectionOrAbsent(const MapReader& map, const std::string& key) {
   if (auto value = map.find(key)) return *value;
   return absent(map.self().source(), key, map.self().mark());
+}
+
+// Warnings for settings that cannot do what they seem to (issue 14): a seed with nothing
+// random to seed, and a run that ends before its leader has gone its way.
+void warnUseless(ScenarioSpec& spec, bool seed_given) {
+  // Every use of the seed: random starts (robots.start.random, its headings included) and
+  // the sensor's range noise (robot.sensor.noise, drawn from the seed per step, robot, ray).
+  const bool random = spec.start.random || spec.robot.sensor.noise_stddev > 0.0;
+  if (seed_given && !random)
+    spec.warnings.push_back("seed " + std::to_string(spec.seed) +
+                            " cannot change anything: the starts are explicit and robot.sensor.noise is 0, so every "
+                            "seed gives the same run");
+  // The graph controller does not follow the leader: its path is not the run's.
+  if (spec.controller.formation != FormationKind::Places) return;
+  const double length = pathLength(spec.leader);
+  if (!(length > 0.0)) return;
+  if (!(spec.leader.speed > 0.0)) {
+    spec.warnings.push_back("leader.speed is 0: the leader stays at the first waypoint and never goes along its " +
+                            numberText(length) + " m path");
+    return;
+  }
+  const double arrival = spec.leader.start_time + length / spec.leader.speed;
+  if (arrival > spec.sim.duration) {
+    const double short_by = length - spec.leader.speed * std::max(0.0, spec.sim.duration - spec.leader.start_time);
+    spec.warnings.push_back("sim.duration " + numberText(spec.sim.duration) +
+                            " s ends before the leader reaches the end of its path (at " + numberText(arrival) +
+                            " s: start_time " + numberText(spec.leader.start_time) + " s + " + numberText(length) +
+                            " m at " + numberText(spec.leader.speed) + " m/s" +
+                            (spec.pacing.enabled ? ", later when leader.pacing slows it" : "") + "); it stops " +
+                            numberText(short_by) + " m short");
+  }
 }
 
 ScenarioSpec readScenario(const Value& top, const LoadOptions& options) {
@@ -294,7 +334,8 @@ ScenarioSpec readScenario(const Value& top, const LoadOptions& options) {
   if (plan) planLeader(*plan, spec);
   spec.start = readStart(robots.require("start"), spec.count, spec.robot, spec.obstacles, spec.seed);
   spec.output = readOutput(sectionOrAbsent(map, "output"), spec.sim);
-  spec.expect = readExpect(sectionOrAbsent(map, "expect"));
+  spec.expect = readExpect(sectionOrAbsent(map, "expect"), spec);
+  warnUseless(spec, map.has("seed") || options.seed.has_value());
   return spec;
 }
 

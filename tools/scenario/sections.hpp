@@ -39,7 +39,9 @@ StartSpec readStart(const Value& start, int count, const RobotBodyDef& robot,
 
 OutputSpec readOutput(const Value& section, const SimSpec& sim);
 
-std::vector<Expectation> readExpect(const Value& section);
+/// `expect:` checks; each metric must be one a run of `spec` (read up to here: controller,
+/// count) writes, else a ScenarioError with the nearest names (scenario/metric_names.hpp).
+std::vector<Expectation> readExpect(const Value& section, const ScenarioSpec& spec);
 
 /// A Value standing for an absent section: a null node at `path`, positioned at `mark`.
 Value absent(const Source& source, const std::string& path, const YAML::Mark& mark);

@@ -137,8 +137,9 @@ bool checkExpectations(const ScenarioSpec& spec, const std::string& metrics_json
     if (e.max) want << (want.tellp() > 0 ? ", " : "") << "<= " << *e.max;
     bool ok = false;
     std::string found = "missing";
-    if (value && value->is_number()) {
-      const double v = value->get<double>();
+    if (value && (value->is_number() || value->is_boolean())) {
+      // A boolean (complete, reformed) compares as 1 or 0.
+      const double v = value->is_boolean() ? (value->get<bool>() ? 1.0 : 0.0) : value->get<double>();
       found = value->dump();
       ok = (!e.equals || v == *e.equals) && (!e.min || v >= *e.min) && (!e.max || v <= *e.max);
     } else if (value) {
