@@ -23,7 +23,7 @@ set(FORMSIM_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/formsim" CACHE STRIN
 set(formsim_exported_targets)
 foreach(pair IN ITEMS "formsim_core:core" "formsim_physics:physics" "formsim_render:render"
                       "formsim_os:os" "formsim_scenario:scenario" "formsim_sim:sim"
-                      "formsim_plot:plot" "formsim_cli:cli")
+                      "formsim_plot:plot" "formsim_view:view" "formsim_cli:cli")
   string(REPLACE ":" ";" pair "${pair}")
   list(GET pair 0 target)
   list(GET pair 1 export_name)
@@ -35,7 +35,7 @@ foreach(pair IN ITEMS "formsim_core:core" "formsim_physics:physics" "formsim_ren
     set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
   elseif(NOT current STREQUAL export_name)
     message(FATAL_ERROR "formsim_install: ${target} has EXPORT_NAME '${current}', expected '${export_name}' "
-                        "(the package's targets are formsim::core, ::physics, ::render, ::os, ::scenario, ::sim, ::plot, ::cli)")
+                        "(the package's targets are formsim::core, ::physics, ::render, ::os, ::scenario, ::sim, ::plot, ::view, ::cli)")
   endif()
   list(APPEND formsim_exported_targets ${export_name})
 endforeach()
@@ -45,7 +45,7 @@ endforeach()
 # nothing of the package so that `cmake --install` of a partial build does not produce a
 # config whose targets refer to targets that were never exported.
 set(formsim_package_complete TRUE)
-foreach(name IN ITEMS core physics render os scenario sim plot cli)
+foreach(name IN ITEMS core physics render os scenario sim plot view cli)
   if(NOT name IN_LIST formsim_exported_targets)
     set(formsim_package_complete FALSE)
   endif()

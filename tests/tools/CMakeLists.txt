@@ -73,6 +73,10 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/tests/perf ${CMAKE_BINARY_DIR}/tests/perf
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/beyond ${CMAKE_BINARY_DIR}/tests/beyond)
 # ---- end of beyond the thesis ----
 
+# ---- the replay page, formsim view (owner: view, issue 15) ----
+add_subdirectory(${PROJECT_SOURCE_DIR}/tests/view ${CMAKE_BINARY_DIR}/tests/view)
+# ---- end of the replay page ----
+
 # ---- folder layering (owner: architecture, issue 17) ----
 add_test(NAME tools.layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 # ---- end of folder layering ----

@@ -89,7 +89,7 @@ std::unique_ptr<Application> makeApplication() {
   std::vector<Subcommand>& subcommands = a->subcommands;
   subcommands = {addRunCommand(app),       addPlotCommand(app),  addValidateCommand(app),
                  addReproduceCommand(app), addSweepCommand(app), addBenchCommand(app),
-                 addControllersCommand(app)};
+                 addControllersCommand(app), addViewCommand(app)};
 
   // `formsim help [CMD]`.
   auto topic = std::make_shared<std::string>();
@@ -113,7 +113,11 @@ std::unique_ptr<Application> makeApplication() {
                          },
                          "formsim help run"});
 
-  for (const Subcommand& s : subcommands) s.app->footer(commandFooter(s));
+  // A command's own footer (e.g. view's layers) comes before the example and the exit codes.
+  for (const Subcommand& s : subcommands) {
+    const std::string own = s.app->get_footer();
+    s.app->footer((own.empty() ? "" : own + "\n") + commandFooter(s));
+  }
   app.footer(mainFooter(subcommands));
   app.require_subcommand(1);
   return a;

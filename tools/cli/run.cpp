@@ -10,6 +10,7 @@
 #include "scenario/printable.hpp"
 #include "sim/preflight.hpp"
 #include "sim/run.hpp"
+#include "view/view.hpp"
 
 namespace formsim::cli {
 
@@ -34,7 +35,7 @@ void preflight(const ScenarioSpec& spec, const std::string& out_dir) {
 struct RunArgs {
   ScenarioArgs scenario;
   std::string out_dir;
-  bool quiet = false, frames = false, video = false, follow = false, rays = false, plots = false;
+  bool quiet = false, frames = false, video = false, follow = false, rays = false, plots = false, view = false;
   std::optional<double> fps, speedup;
   std::string size;
   std::optional<int> threads;
@@ -85,6 +86,11 @@ int runCommand(const RunArgs& a) {
       const int plot_code = plotRun(a.out_dir, po);
       if (plot_code != 0) return kExitRunFailed;
     }
+    if (a.view && (code == kExitOk || code == kExitExpectationFailed)) {
+      view::ViewOptions vo;
+      vo.quiet = a.quiet;
+      if (view::viewRun(a.out_dir, vo) != 0) return kExitRunFailed;
+    }
     return code;
   } catch (const std::exception& e) {
     // Unusable output directory, missing ffmpeg: nothing was simulated.
@@ -109,6 +115,7 @@ Subcommand addRunCommand(CLI::App& app) {
   run->add_option("--speedup", a->speedup, "simulated seconds per video second (> 0)");
   run->add_option("--size", a->size, "frame size WIDTHxHEIGHT in pixels, even numbers, e.g. 1280x720");
   run->add_flag("--plots", a->plots, "make DIR/plots/*.png at the end (gnuplot), as formsim plot DIR");
+  run->add_flag("--view", a->view, "write DIR/view.html at the end, as formsim view DIR (a replay page for a browser)");
   run->add_option("--gl", a->gl, "OpenGL back end of frames and video: osmesa (default) or egl (same as --set output.gl=...)")
       ->check(CLI::IsMember({"osmesa", "egl"}));
   run->add_option("--threads", a->threads, "threads for sensing, control and metrics (1..64; outputs do not depend on it)")

@@ -230,37 +230,43 @@ std::string shortNumber(double v) {
   return s.str();
 }
 
+}  // namespace
+
 // trajectory.csv and leader.csv in lock-step: each complete time step of the trajectory is
-// matched with the next leader row, then offered to the decimator.
-void readTrajectory(const std::string& dir, std::size_t max_samples, RunData& data) {
-  const int n = data.info.count;
+// matched with the next leader row, then handed to `step`.
+std::int64_t forEachTrajectoryStep(const std::string& dir, int n, const std::function<void(TrajectoryStep&)>& step) {
   PlotCsvReader traj((fs::path(dir) / "trajectory.csv").string(),
                      {"t", "robot", "x", "y", "theta", "v", "omega", "hx", "hy", "F", "T"});
   PlotCsvReader lead((fs::path(dir) / "leader.csv").string(), {"t", "x", "y", "vx", "vy"});
-  Decimator<TrajectorySample> decimator(max_samples);
-  TrajectorySample cur;
-  cur.p_WH.resize(static_cast<std::size_t>(n));
+  TrajectoryStep cur;
+  cur.robots.resize(static_cast<std::size_t>(n));
   int expected = 0;  // robot index the next row must have
-  bool any = false;
+  std::int64_t steps = 0;
   double prev_t = 0;
   while (traj.next()) {
     const double t = traj.number(0);
     const long long robot = traj.integer(1);
-    for (std::size_t i = 2; i < 11; ++i) (void)traj.number(i);  // every field must be a number
     if (robot != expected) {
       traj.fail("expected robot " + std::to_string(expected) + ", found robot " + std::to_string(robot) +
                 " (the rows of one time are robots 0.." + std::to_string(n - 1) + " in order; scenario.json has count " +
                 std::to_string(n) + ")");
     }
     if (expected == 0) {
-      if (any && !(t > prev_t)) {
+      if (steps > 0 && !(t > prev_t)) {
         traj.fail("time " + shortNumber(t) + " s does not increase (the previous time step is at " + shortNumber(prev_t) + " s)");
       }
       cur.t = t;
     } else if (t != cur.t) {
       traj.fail("time " + shortNumber(t) + " s differs from " + shortNumber(cur.t) + " s of robot 0 of this time step");
     }
-    cur.p_WH[static_cast<std::size_t>(robot)] = Vec2(traj.number(7), traj.number(8));
+    TrajectoryRow& row = cur.robots[static_cast<std::size_t>(robot)];  // every field must be a number
+    row.p_WA = Vec2(traj.number(2), traj.number(3));
+    row.theta = traj.number(4);
+    row.v = traj.number(5);
+    row.omega = traj.number(6);
+    row.p_WH = Vec2(traj.number(7), traj.number(8));
+    row.F = traj.number(9);
+    row.T = traj.number(10);
     if (++expected < n) continue;
 
     // A complete time step: the leader's row of the same time.
@@ -269,32 +275,46 @@ void readTrajectory(const std::string& dir, std::size_t max_samples, RunData& da
                 std::to_string(traj.line()) + ")");
     }
     const double lt = lead.number(0);
-    for (std::size_t i = 1; i < 5; ++i) (void)lead.number(i);
     if (std::abs(lt - cur.t) > 1e-9 * std::max(1.0, std::abs(cur.t))) {
       lead.fail("time " + shortNumber(lt) + " s does not match the time step t = " + shortNumber(cur.t) +
                 " s of trajectory.csv (line " + std::to_string(traj.line()) + ")");
     }
     cur.p_WVL = Vec2(lead.number(1), lead.number(2));
+    cur.v_WVL = Vec2(lead.number(3), lead.number(4));
     prev_t = cur.t;
-    any = true;
+    ++steps;
     expected = 0;
-    std::optional<TrajectorySample> reuse = decimator.push(std::move(cur));
-    cur = reuse ? std::move(*reuse) : TrajectorySample{};
-    cur.p_WH.resize(static_cast<std::size_t>(n));
+    step(cur);
+    cur.robots.resize(static_cast<std::size_t>(n));  // it may have been moved from
   }
   if (expected != 0) {
     traj.fail("the file ends inside the time step t = " + shortNumber(cur.t) + " s: rows for robots 0.." +
               std::to_string(expected - 1) + " of " + std::to_string(n) + " (robots 0.." + std::to_string(n - 1) + ")");
   }
-  if (!any) traj.fail("no data rows after the header");
-  if (lead.next()) {
-    lead.fail("more rows than trajectory.csv has time steps (" + std::to_string(decimator.count()) + ")");
-  }
-  data.trajectory_steps = decimator.count();
+  if (steps == 0) traj.fail("no data rows after the header");
+  if (lead.next()) lead.fail("more rows than trajectory.csv has time steps (" + std::to_string(steps) + ")");
+  return steps;
+}
+
+namespace {
+
+void readTrajectory(const std::string& dir, std::size_t max_samples, RunData& data) {
+  const int n = data.info.count;
+  Decimator<TrajectorySample> decimator(max_samples);
+  data.trajectory_steps = forEachTrajectoryStep(dir, n, [&](TrajectoryStep& step) {
+    TrajectorySample s;
+    s.t = step.t;
+    s.p_WVL = step.p_WVL;
+    s.p_WH.reserve(step.robots.size());
+    for (const TrajectoryRow& r : step.robots) s.p_WH.push_back(r.p_WH);
+    decimator.push(std::move(s));
+  });
   data.trajectory = std::move(decimator).finish();
 }
 
-void readSeries(const std::string& dir, std::size_t max_samples, RunData& data) {
+}  // namespace
+
+std::vector<SeriesSample> readSeries(const std::string& dir, std::size_t max_samples, std::int64_t& rows) {
   PlotCsvReader csv((fs::path(dir) / "series.csv").string(),
                     {"t", "formation_error", "shape_error", "min_robot_distance", "min_obstacle_clearance"});
   Decimator<SeriesSample> decimator(max_samples);
@@ -315,23 +335,35 @@ void readSeries(const std::string& dir, std::size_t max_samples, RunData& data) 
     decimator.push(std::move(s));
   }
   if (!any) csv.fail("no data rows after the header");
-  data.series_rows = decimator.count();
-  data.series = std::move(decimator).finish();
+  rows = decimator.count();
+  return std::move(decimator).finish();
+}
+
+namespace {
+
+void checkFolder(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) throw RunReadError(dir + ": no such run folder");
+  if (!fs::is_directory(dir, ec)) throw RunReadError(dir + ": not a folder (expected a run folder written by formsim run)");
 }
 
 }  // namespace
 
+RunInfo readRunInfo(const std::string& dir) {
+  checkFolder(dir);
+  RunInfo info;
+  readScenario((fs::path(dir) / "scenario.json").string(), info);
+  readMetrics((fs::path(dir) / "metrics.json").string(), info);
+  return info;
+}
+
 RunData readRun(const std::string& dir, std::size_t max_samples) {
   if (max_samples < 2) throw std::invalid_argument("readRun: max_samples must be >= 2 (the first and the last sample)");
-  std::error_code ec;
-  if (!fs::exists(dir, ec)) throw RunReadError(dir + ": no such run folder");
-  if (!fs::is_directory(dir, ec)) throw RunReadError(dir + ": not a folder (expected a run folder written by formsim run)");
   RunData data;
   data.dir = dir;
-  readScenario((fs::path(dir) / "scenario.json").string(), data.info);
-  readMetrics((fs::path(dir) / "metrics.json").string(), data.info);
+  data.info = readRunInfo(dir);
   readTrajectory(dir, max_samples, data);
-  readSeries(dir, max_samples, data);
+  data.series = readSeries(dir, max_samples, data.series_rows);
   return data;
 }
 

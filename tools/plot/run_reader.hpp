@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -66,6 +67,37 @@ struct RunData {
   std::vector<SeriesSample> series;   ///< decimated like trajectory
   std::int64_t series_rows = 0;       ///< rows in series.csv before decimation
 };
+
+/// One robot's row of trajectory.csv (every column but t and robot).
+struct TrajectoryRow {
+  Vec2 p_WA = Vec2::Zero();  ///< axle centre (x, y) [m]
+  double theta = 0;          ///< heading [rad], not wrapped
+  double v = 0;              ///< forward speed [m/s]
+  double omega = 0;          ///< turn rate [rad/s]
+  Vec2 p_WH = Vec2::Zero();  ///< handle point (hx, hy) [m]
+  double F = 0, T = 0;       ///< commanded force [N] and torque [N·m]
+};
+
+/// One complete time step of trajectory.csv (rows of robots 0..count−1) with leader.csv's row.
+struct TrajectoryStep {
+  double t = 0;                  ///< [s]
+  Vec2 p_WVL = Vec2::Zero();     ///< virtual leader position [m]
+  Vec2 v_WVL = Vec2::Zero();     ///< virtual leader velocity [m/s]
+  std::vector<TrajectoryRow> robots;  ///< index = robot
+};
+
+/// scenario.json and metrics.json of the run folder `dir`, checked as readRun checks them.
+/// Throws RunReadError.
+RunInfo readRunInfo(const std::string& dir);
+
+/// Streams trajectory.csv and leader.csv of `dir` (robots 0..count−1 per time step), with
+/// readRun's checks, calling `step` once per complete time step in order; the step passed
+/// may be moved from. Returns the number of time steps. Throws RunReadError.
+std::int64_t forEachTrajectoryStep(const std::string& dir, int count, const std::function<void(TrajectoryStep&)>& step);
+
+/// series.csv of `dir`, decimated to at most max_samples rows (>= 2), with readRun's checks;
+/// `rows` gets the row count before decimation. Throws RunReadError.
+std::vector<SeriesSample> readSeries(const std::string& dir, std::size_t max_samples, std::int64_t& rows);
 
 /// Reads and checks the run folder `dir`. max_samples >= 2: the most time steps kept of
 /// trajectory.csv (so points per robot) and rows of series.csv.

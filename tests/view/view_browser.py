@@ -1,0 +1,222 @@
+#!/usr/bin/python3
+"""The replay page (formsim view) in a real browser: headless Chromium through Selenium.
+
+    view_browser.py RUN_DIR [--screenshot PNG] [--measure]
+
+RUN_DIR is a run folder with view.html (formsim run ... --view). Checks, each a failure
+when it does not hold:
+  - the file names no network address and has a Content-Security-Policy that forbids fetches;
+  - the page loads with the network switched off, requests no resource, and logs no error;
+  - every robot is drawn where trajectory.csv puts it at a chosen time: the screenshot's pixel
+    at the page's world->pixel transform of (x, y) has the robots' colour;
+  - scrubbing (a real click on the timeline) changes the time and the drawing, and a click on
+    a robot shows its id;
+  - with --layers: the sensed points of sensed.csv are drawn where the file puts them.
+--measure prints the page's size and its load-to-playable time (navigation start to the
+first frame drawn), and checks nothing else.
+Needs Debian's chromium, chromium-driver, python3-selenium and python3-pil
+(tools/debian-packages.txt). Runs as root with --no-sandbox.
+"""
+import argparse
+import csv
+import io
+import os
+import re
+import sys
+import tempfile
+import time
+
+try:
+    from PIL import Image
+    from selenium import webdriver
+    from selenium.webdriver.chrome.options import Options
+    from selenium.webdriver.chrome.service import Service
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.by import By
+except ImportError as e:  # a missing package is a failure with the fix, not a skip
+    sys.exit(f"view_browser: {e}: install chromium chromium-driver python3-selenium python3-pil "
+             "(tools/debian-packages.txt)")
+
+ROBOT_FILL = (0x4E, 0x79, 0xA7)  # render/palette.hpp group 0, as view.css/view.js draw it
+SENSED = (0xE8, 0x59, 0x0C)
+failures = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+
+def near(rgb, ref, tol=28):
+    return all(abs(a - b) <= tol for a, b in zip(rgb[:3], ref))
+
+
+def browser(width, height):
+    opts = Options()
+    for path in ("/usr/bin/chromium", "/usr/lib/chromium/chromium"):
+        if os.path.exists(path):
+            opts.binary_location = path
+            break
+    profile = tempfile.mkdtemp(prefix="formsim-view-chromium-")
+    for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+              f"--window-size={width},{height}", "--force-device-scale-factor=1",
+              f"--user-data-dir={profile}", "--no-first-run", "--disable-extensions",
+              "--disable-background-networking", "--disable-component-update",
+              # Any host the page might name resolves to nothing: offline in fact, not only by policy.
+              "--host-resolver-rules=MAP * ~NOTFOUND", "--proxy-server=127.0.0.1:9"):
+        opts.add_argument(a)
+    opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=opts)
+    # Errors and CSP violations from the first line of the page on.
+    driver.execute_cdp_cmd("Page.addScriptToEvaluateOnNewDocument", {"source": """
+        window.__errors = []; window.__violations = [];
+        window.addEventListener('error', e => window.__errors.push(String(e.message)));
+        window.addEventListener('unhandledrejection', e => window.__errors.push(String(e.reason)));
+        document.addEventListener('securitypolicyviolation', e => window.__violations.push(e.blockedURI + ' ' + e.violatedDirective));
+    """})
+    driver.execute_cdp_cmd("Network.enable", {})
+    driver.execute_cdp_cmd("Network.emulateNetworkConditions",
+                           {"offline": True, "latency": 0, "downloadThroughput": 0, "uploadThroughput": 0})
+    return driver
+
+
+def load(driver, page):
+    driver.get("file://" + os.path.abspath(page))
+    deadline = time.time() + 20
+    while time.time() < deadline:
+        if driver.execute_script("return !!(window.formsimView && window.formsimView.ready)"):
+            return True
+        if driver.execute_script("return (window.__errors || []).length"):
+            break
+        time.sleep(0.05)
+    return False
+
+
+def screenshot(driver):
+    return Image.open(io.BytesIO(driver.get_screenshot_as_png())).convert("RGB")
+
+
+def trajectory_at(run_dir, t_index):
+    """The recorded rows (x, y per robot) of the t_index-th time of trajectory.csv."""
+    rows, times = {}, []
+    with open(os.path.join(run_dir, "trajectory.csv"), newline="") as f:
+        for r in csv.DictReader(f):
+            t = float(r["t"])
+            if not times or times[-1] != t:
+                times.append(t)
+                if len(times) > t_index + 1:
+                    break
+            if len(times) == t_index + 1:
+                rows[int(r["robot"])] = (float(r["x"]), float(r["y"]))
+    return times[t_index], rows
+
+
+def robot_pixels(driver, img, rows):
+    hits, points = 0, []
+    for i, (x, y) in sorted(rows.items()):
+        px, py = driver.execute_script("return formsimView.worldToClient(arguments[0], arguments[1])", x, y)
+        points.append((px, py))
+        if 0 <= px < img.width and 0 <= py < img.height and near(img.getpixel((int(px), int(py))), ROBOT_FILL):
+            hits += 1
+    return hits, points
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("run_dir")
+    ap.add_argument("--screenshot", help="keep a screenshot of the page here")
+    ap.add_argument("--size", default="1600x1000", help="browser window WxH")
+    ap.add_argument("--measure", action="store_true")
+    ap.add_argument("--layers", action="store_true", help="the run folder has sensed.csv: check its points")
+    a = ap.parse_args()
+    page = os.path.join(a.run_dir, "view.html")
+    width, height = (int(v) for v in a.size.split("x"))
+    started = time.time()
+
+    html = open(page, encoding="utf-8").read()
+    if not a.measure:
+        check(not re.search(r"\b(?:https?|wss?|ftp)://", html), "the page names no network address")
+        check(not re.search(r"<(?:link|img|iframe|object|embed)\b|\ssrc=", html), "the page loads no other file")
+        check("default-src 'none'" in html and "connect-src 'none'" in html, "its Content-Security-Policy forbids fetches")
+
+    driver = browser(width, height)
+    try:
+        ready = load(driver, page)
+        errors = driver.execute_script("return window.__errors || []")
+        check(ready, "the page becomes ready (window.formsimView.ready)" + (f": {errors}" if errors else ""))
+        if not ready:
+            return
+        if a.measure:
+            ms = driver.execute_script("return formsimView.readyMs")
+            decode = driver.execute_script("return formsimView.decodeMs")
+            print(f"view: {page}: {os.path.getsize(page) / 1e6:.2f} MB, playable {ms:.0f} ms after navigation start "
+                  f"(script: decode + first frame {decode:.0f} ms)")
+            return
+
+        # A time in the middle of the recording: robots drawn where trajectory.csv says.
+        meta = driver.execute_script("return formsimView.meta")
+        kept = meta["kept_steps"]
+        check(kept == meta["recorded_steps"], f"every recorded step is in the page ({kept})")
+        t, rows = trajectory_at(a.run_dir, kept // 2)
+        check(len(rows) == meta["count"], f"trajectory.csv has {meta['count']} robots at t = {t}")
+        driver.execute_script("formsimView.setTime(arguments[0])", t)
+        img = screenshot(driver)
+        hits, points = robot_pixels(driver, img, rows)
+        check(hits == len(rows), f"at t = {t} s every robot is drawn at its trajectory.csv position ({hits} of {len(rows)})")
+        # Control: the same pixels shifted by 4 robot radii (in no robot) are not robot-coloured.
+        r_px = meta["radius"] * (points[1][0] - points[0][0]) / (rows[1][0] - rows[0][0]) if rows[1][0] != rows[0][0] else 0
+        misses = sum(1 for (px, py) in points if 0 <= py + 4 * abs(r_px) + 6 < img.height and
+                     near(img.getpixel((int(px), int(py + 4 * abs(r_px) + 6))), ROBOT_FILL))
+        check(misses < len(points) / 2, f"the control pixels beside the robots are mostly not robot-coloured ({misses})")
+        if a.screenshot:
+            img.save(a.screenshot)
+
+        # Scrub: a real click at 20 % of the timeline.
+        timeline = driver.find_element(By.ID, "timeline")
+        w = timeline.size["width"]
+        ActionChains(driver).move_to_element_with_offset(timeline, int(-w / 2 + 64 + 0.2 * (w - 82)), 0).click().perform()
+        t2 = driver.execute_script("return formsimView.time()")
+        check(abs(t2 - t) > 1e-6, f"a click on the timeline moves the time ({t} s -> {t2:.3f} s)")
+        img2 = screenshot(driver)
+        hits2, _ = robot_pixels(driver, img2, rows)
+        changed = sum(1 for p in points if img.getpixel((int(p[0]), int(p[1]))) != img2.getpixel((int(p[0]), int(p[1]))))
+        check(changed > 0 and hits2 < hits, f"scrubbing changes the drawing ({changed} of the robots' pixels changed)")
+
+        # Click robot 0 at the chosen time: its id in the panel.
+        driver.execute_script("formsimView.setTime(arguments[0])", t)
+        world = driver.find_element(By.ID, "world")
+        rect = driver.execute_script("return document.getElementById('world').getBoundingClientRect().toJSON()")
+        px, py = points[0]
+        ActionChains(driver).move_to_element_with_offset(world, int(px - rect["left"] - rect["width"] / 2),
+                                                         int(py - rect["top"] - rect["height"] / 2)).click().perform()
+        info = driver.find_element(By.ID, "robot-info").text
+        check("robot 0" in info and "speed v" in info, "a click on robot 0 shows its id and state")
+
+        if a.layers:
+            with open(os.path.join(a.run_dir, "sensed.csv"), newline="") as f:
+                pts = [(float(r["x"]), float(r["y"])) for r in csv.DictReader(f) if float(r["t"]) == t]
+            driver.execute_script("formsimView.select(-1); formsimView.setTime(arguments[0])", t)
+            img3 = screenshot(driver)
+            on = 0
+            for x, y in pts:
+                px, py = driver.execute_script("return formsimView.worldToClient(arguments[0], arguments[1])", x, y)
+                on += near(img3.getpixel((int(px), int(py))), SENSED, 40)
+            check(pts and on == len(pts), f"the sensed points of sensed.csv are drawn ({on} of {len(pts)})")
+
+        errors = driver.execute_script("return window.__errors")
+        violations = driver.execute_script("return window.__violations")
+        logs = [e for e in driver.get_log("browser") if e["level"] in ("SEVERE", "ERROR")]
+        resources = driver.execute_script("return performance.getEntriesByType('resource').map(e => e.name)")
+        check(not errors and not logs, f"no errors in the console ({errors + [l['message'] for l in logs]})")
+        check(not violations, f"no Content-Security-Policy violations ({violations})")
+        check(not resources, f"the page requested no resource, with the network off ({resources})")
+    finally:
+        driver.quit()
+        print(f"view_browser: {time.time() - started:.1f} s")
+    if failures:
+        sys.exit(f"view_browser: {len(failures)} check(s) failed")
+
+
+if __name__ == "__main__":
+    main()
