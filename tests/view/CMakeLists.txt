@@ -18,5 +18,8 @@ set_tests_properties(view.browser_run PROPERTIES FIXTURES_SETUP formsim_view_run
 add_test(NAME view.browser
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/view_browser.py ${formsim_view_run}
                  --screenshot ${CMAKE_CURRENT_BINARY_DIR}/view_browser.png)
-set_tests_properties(view.browser PROPERTIES FIXTURES_REQUIRED formsim_view_run LABELS browser TIMEOUT 90
-                     ENVIRONMENT "ASAN_OPTIONS=;LSAN_OPTIONS=;UBSAN_OPTIONS=")
+set_tests_properties(view.browser PROPERTIES FIXTURES_REQUIRED formsim_view_run LABELS browser TIMEOUT 90)
+# The sensed-points and rays layers, on a copy of that run with sensed.csv and rays.csv added.
+add_test(NAME view.browser_layers
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/view_browser.py ${formsim_view_run} --layers $<TARGET_FILE:formsim>)
+set_tests_properties(view.browser_layers PROPERTIES FIXTURES_REQUIRED formsim_view_run LABELS browser TIMEOUT 90)

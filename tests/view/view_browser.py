@@ -18,7 +18,9 @@ Needs Debian's chromium, chromium-driver, python3-selenium and python3-pil
 (tools/debian-packages.txt). Runs as root with --no-sandbox.
 """
 import argparse
+import atexit
 import csv
+import shutil
 import io
 import os
 import re
@@ -59,6 +61,7 @@ def browser(width, height):
             opts.binary_location = path
             break
     profile = tempfile.mkdtemp(prefix="formsim-view-chromium-")
+    atexit.register(shutil.rmtree, profile, True)
     for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
               f"--window-size={width},{height}", "--force-device-scale-factor=1",
               f"--user-data-dir={profile}", "--no-first-run", "--disable-extensions",
@@ -122,14 +125,41 @@ def robot_pixels(driver, img, rows):
     return hits, points
 
 
+def with_sensing(run_dir, formsim):
+    """A copy of run_dir with sensed.csv and rays.csv in the format of output.sensing, and its page."""
+    import subprocess
+    copy = tempfile.mkdtemp(prefix="formsim-view-layers-")
+    atexit.register(shutil.rmtree, copy, True)
+    for name in ("scenario.json", "metrics.json", "trajectory.csv", "leader.csv", "series.csv"):
+        shutil.copy(os.path.join(run_dir, name), copy)
+    with open(os.path.join(run_dir, "trajectory.csv"), newline="") as f, \
+         open(os.path.join(copy, "sensed.csv"), "w") as s, open(os.path.join(copy, "rays.csv"), "w") as r:
+        s.write("t,robot,x,y\n")
+        r.write("t,robot,x,y\n")
+        import math
+        for row in csv.DictReader(f):
+            x, y, th = float(row["x"]), float(row["y"]), float(row["theta"])
+            line = f"{row['t']},{row['robot']},{x + 1.5 * math.cos(th)!r},{y + 1.5 * math.sin(th)!r}\n"
+            s.write(line)
+            r.write(line)
+    out = subprocess.run([formsim, "view", copy], capture_output=True, text=True)
+    check(out.returncode == 0 and "no sensed points" not in out.stderr and "no rays" not in out.stderr,
+          f"formsim view of the folder with sensed.csv and rays.csv: {out.stderr.strip()}")
+    return copy
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("run_dir")
     ap.add_argument("--screenshot", help="keep a screenshot of the page here")
     ap.add_argument("--size", default="1600x1000", help="browser window WxH")
     ap.add_argument("--measure", action="store_true")
-    ap.add_argument("--layers", action="store_true", help="the run folder has sensed.csv: check its points")
+    ap.add_argument("--layers", metavar="FORMSIM",
+                    help="copy the run folder, add sensed.csv and rays.csv (a point 1.5 m ahead of each robot at "
+                         "each recorded time), write its page with this formsim program and check the sensed points")
     a = ap.parse_args()
+    if a.layers:
+        a.run_dir = with_sensing(a.run_dir, a.layers)
     page = os.path.join(a.run_dir, "view.html")
     width, height = (int(v) for v in a.size.split("x"))
     started = time.time()
@@ -149,9 +179,10 @@ def main():
             return
         if a.measure:
             ms = driver.execute_script("return formsimView.readyMs")
-            decode = driver.execute_script("return formsimView.decodeMs")
+            tm = driver.execute_script("return formsimView.timing")
             print(f"view: {page}: {os.path.getsize(page) / 1e6:.2f} MB, playable {ms:.0f} ms after navigation start "
-                  f"(script: decode + first frame {decode:.0f} ms)")
+                  f"(HTML read and parsed by {tm['scriptStart']:.0f} ms, arrays decoded by {tm['decoded']:.0f} ms, "
+                  f"first frame by {tm['firstFrame']:.0f} ms)")
             return
 
         # A time in the middle of the recording: robots drawn where trajectory.csv says.
@@ -163,6 +194,10 @@ def main():
         driver.execute_script("formsimView.setTime(arguments[0])", t)
         img = screenshot(driver)
         hits, points = robot_pixels(driver, img, rows)
+        if not a.layers:
+            notes = driver.find_element(By.ID, "layer-notes").text
+            check("not recorded" in notes and "output.sensing: true" in notes,
+                  f"the page says that sensed points and rays were not recorded ({notes!r})")
         check(hits == len(rows), f"at t = {t} s every robot is drawn at its trajectory.csv position ({hits} of {len(rows)})")
         # Control: the same pixels shifted by 4 robot radii (in no robot) are not robot-coloured.
         r_px = meta["radius"] * (points[1][0] - points[0][0]) / (rows[1][0] - rows[0][0]) if rows[1][0] != rows[0][0] else 0
@@ -196,6 +231,11 @@ def main():
         if a.layers:
             with open(os.path.join(a.run_dir, "sensed.csv"), newline="") as f:
                 pts = [(float(r["x"]), float(r["y"])) for r in csv.DictReader(f) if float(r["t"]) == t]
+            notes = driver.find_element(By.ID, "layer-notes").text
+            check(not notes, f"no layer is marked as not recorded ({notes!r})")
+            driver.find_element(By.ID, "layer-rays").click()  # the rays layer starts off: a real click
+            check(driver.execute_script("return formsimView.layers.rays && formsimView.layers.sensed"),
+                  "the sensed and rays layers are on")
             driver.execute_script("formsimView.select(-1); formsimView.setTime(arguments[0])", t)
             img3 = screenshot(driver)
             on = 0

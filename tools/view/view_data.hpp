@@ -27,9 +27,9 @@ namespace formsim::view {
 
 struct ViewLimits {
   /// Most robot poses kept (kept time steps × robots), >= 2 · robots: 10 bytes each.
-  std::size_t max_poses = 360000;
+  std::size_t max_poses = 200000;
   /// Most rows of series.csv kept, >= 2: 20 bytes each.
-  std::size_t max_series = 20000;
+  std::size_t max_series = 5000;
   /// Most points of each of sensed.csv and rays.csv kept, >= 1: 6 bytes each.
   std::size_t max_points = 300000;
 };

@@ -36,6 +36,7 @@
   }
   const sensed = pointLayer("sensed");
   const rays = pointLayer("rays");
+  const tDecoded = performance.now();
   const T0 = times[0], T1 = times[S - 1];
   const R = meta.radius, L = meta.handle_length;
   const trailSeconds = meta.trail_seconds > 0 ? meta.trail_seconds : 10;
@@ -427,8 +428,11 @@
       const toCy = (v) => y1 - ((v - c.lo) / (c.hi - c.lo)) * rh;
       ctx.fillStyle = "#f7f8f5"; ctx.fillRect(PAD_L, y0, CW - PAD_L - PAD_R, rh);
       // contacts
-      ctx.fillStyle = "rgba(224,49,49,0.18)";
-      for (const k of contacts) ctx.fillRect(Math.round(timeToX(k.t, CW)), y0, 1, rh);
+      // contacts as faint bands (too many would hide the curves: then only on the timeline)
+      if (contacts.length <= 200) {
+        ctx.fillStyle = "rgba(224,49,49,0.18)";
+        for (const k of contacts) ctx.fillRect(Math.round(timeToX(k.t, CW)), y0, 1, rh);
+      }
       // reference line
       if (c.line !== null && !c.empty) {
         ctx.strokeStyle = "rgba(71,85,105,0.6)"; ctx.setLineDash([4, 4]); ctx.lineWidth = 1;
@@ -767,7 +771,8 @@
   window.formsimView = {
     ready: true,
     readyMs: performance.now(),       // from navigation start to the first frame drawn
-    decodeMs: performance.now() - t0, // this script: decoding and the first frame
+    // [ms] from navigation start: this script starts (the HTML is parsed), the arrays are decoded, the first frame is drawn
+    timing: { scriptStart: t0, decoded: tDecoded, firstFrame: performance.now() },
     meta,
     time: () => state.t,
     setTime: (t) => { state.playing = false; state.t = Math.min(T1, Math.max(T0, t)); render(); },
