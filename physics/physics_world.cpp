@@ -392,6 +392,17 @@ void PhysicsWorld::applyExternalForce(int i, const Vec2& f_W) {
   r.body->ApplyForceToCenter(toB2(f_W), true);
 }
 
+void PhysicsWorld::setRobotState(int i, const UnicycleState& s) {
+  if (!std::isfinite(s.p_WA.x()) || !std::isfinite(s.p_WA.y()) || !std::isfinite(s.theta) || !std::isfinite(s.v) ||
+      !std::isfinite(s.omega))
+    throw std::invalid_argument("PhysicsWorld::setRobotState: non-finite state");
+  b2Body& b = *impl_->robot(i).body;
+  b.SetTransform(toB2(s.p_WA), static_cast<float>(s.theta));
+  b.SetLinearVelocity(toB2(s.v * Vec2(std::cos(s.theta), std::sin(s.theta))));  // along the heading: no slip
+  b.SetAngularVelocity(static_cast<float>(s.omega));
+  b.SetAwake(true);
+}
+
 void PhysicsWorld::step(double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("PhysicsWorld::step: dt must be > 0 and finite");
   Impl& w = *impl_;

@@ -153,6 +153,11 @@ class PhysicsWorld {
   /// e.g. a sideways shove). Its sideways part is resisted by the wheels, see step().
   void applyExternalForce(int i, const Vec2& f_W);
 
+  /// Moves robot i to `state` at once (position, heading, and the velocity v along the new
+  /// heading, ω), for experiments (pose resets). All fields finite, else std::invalid_argument
+  /// and nothing changes. Box2D keeps floats, so the state read back is rounded to float.
+  void setRobotState(int i, const UnicycleState& state);
+
   /// Advances the world by dt [s] (> 0 and finite, else std::invalid_argument); see the top
   /// of this file for the order of what happens. Box2D caps a body's motion per step at 2 m
   /// and π/2 rad (b2_maxTranslation, b2_maxRotation): keep speed·dt well below that.

@@ -8,6 +8,7 @@
 #   sim/       Simulation (the step loop), metrics, outputs, frames        core, physics, render, os, scenario/spec.hpp
 #   plot/      gnuplot plots of a finished run folder                      core, os
 #   cli/       the formsim command: main and one file per subcommand       all of the above
+#   python/    the `formsim` Python module (pybind11; FORMSIM_PYTHON)       scenario, sim, plot, os; nobody includes it
 #
 # tests/tools/test_layering checks the include directions.
 find_package(yaml-cpp REQUIRED)
@@ -24,6 +25,11 @@ add_subdirectory(scenario)
 add_subdirectory(sim)
 add_subdirectory(plot)
 add_subdirectory(cli)
+# The Python module (docs/python.md): needs pybind11-dev, python3-dev and python3-numpy.
+option(FORMSIM_PYTHON "Build the formsim Python module (tools/python)" ON)
+if(FORMSIM_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # ---- install (owner: package, cmake/formsim_install.cmake) --------------------------------
 # Imported as formsim::os, formsim::scenario, formsim::sim, formsim::plot and formsim::cli. (formsim_warnings is wrapped

@@ -34,7 +34,7 @@ flags="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DFORMSIM_FUZZ=ON >/dev/null
+  -DFORMSIM_FUZZ=ON -DFORMSIM_PYTHON=OFF >/dev/null  # the fuzz targets need no Python module
 cmake --build "$build_dir" -j"$(nproc)" --target fuzz_scenario fuzz_cli
 
 # Seeds: every scenario file in the repo, copied fresh each time (build-fuzz/seeds); what the

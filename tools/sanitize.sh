@@ -3,7 +3,8 @@
 # Configures build-asan (RelWithDebInfo, GCC's -fsanitize=address,undefined), builds it and
 # runs every CTest test in it. Any sanitizer finding is fatal: ASan aborts on the first
 # error, UBSan does not recover (-fno-sanitize-recover=undefined), LeakSanitizer is on.
-# Nothing is excluded. Leaks inside Mesa/LLVM (OSMesa's llvmpipe) are suppressed by library
+# Nothing of formsim's C++ is excluded (the Python module is not built here: see below).
+# Leaks inside Mesa/LLVM (OSMesa's llvmpipe) are suppressed by library
 # name only, in tests/sanitizer-suppressions; formsim's own leaks still fail.
 # Usage: bash tools/sanitize.sh            (build dir: $FORMSIM_ASAN_BUILD_DIR or build-asan)
 set -euo pipefail
@@ -14,12 +15,18 @@ jobs=$(nproc)
 flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
 
 start=$(date +%s)
+# -DFORMSIM_PYTHON=OFF: the Python module's tests run Debian's python3, which is not built
+# with ASan; an instrumented extension in it needs libasan preloaded into the interpreter and
+# LeakSanitizer off for the whole process (CPython keeps its objects alive at exit by design),
+# so the stage would check less than it claims. The module's C++ is the formsim code those
+# tests call (scenario, sim, the same step loop), and that code is covered here by every other
+# test; the module's own files are covered by the normal build's pytest suite.
 # FORMSIM_WERROR=OFF: instrumented code at -O2 gives GCC 12 false -Wmaybe-uninitialized
 # warnings inside libstdc++ (std::regex in tests/plot); the normal build keeps -Werror.
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DFORMSIM_WERROR=OFF >/dev/null
+  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DFORMSIM_WERROR=OFF -DFORMSIM_PYTHON=OFF >/dev/null
 cmake --build "$build_dir" -j"$jobs"
 
 supp="$here/tests/sanitizer-suppressions"

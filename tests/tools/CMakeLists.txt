@@ -85,3 +85,8 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/tests/golden ${CMAKE_BINARY_DIR}/tests/go
 add_test(NAME docs.controller_tables
          COMMAND ${CMAKE_COMMAND} -DFORMSIM=$<TARGET_FILE:formsim> -DDOC=${PROJECT_SOURCE_DIR}/docs/scenario-format.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_controller_docs.cmake)
+
+# The Python module's pytest suite (tools/python; label `python`).
+if(TARGET formsim_python)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/python ${CMAKE_BINARY_DIR}/tests/python)
+endif()

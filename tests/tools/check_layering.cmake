@@ -11,11 +11,13 @@ set(allowed_tools/scenario "core;physics;scenario")
 set(allowed_tools/plot "core;os;plot")
 set(allowed_tools/sim "core;physics;render;os;scenario;sim")
 set(allowed_tools/cli "core;physics;render;os;scenario;sim;plot;cli")
+# The Python module may use every room but cli; no list names python, so nothing includes it.
+set(allowed_tools/python "core;physics;render;os;scenario;sim;plot;python")
 # sim/ uses the scenario room's plain data (and its printable() for messages) only, never the YAML loader.
 set(only_tools/sim_scenario "scenario/spec.hpp;scenario/printable.hpp")
 
 set(errors "")
-foreach(folder core physics render tools/os tools/scenario tools/plot tools/sim tools/cli)
+foreach(folder core physics render tools/os tools/scenario tools/plot tools/sim tools/cli tools/python)
   file(GLOB_RECURSE sources "${SOURCE_DIR}/${folder}/*.cpp" "${SOURCE_DIR}/${folder}/*.hpp")
   foreach(source IN LISTS sources)
     file(STRINGS "${source}" lines)

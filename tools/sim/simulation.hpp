@@ -115,6 +115,16 @@ class Simulation {
   /// The law the robots run (the spec's controller.law).
   const Controller& controller() const { return *law_; }
 
+  /// Experiments (the Python module's apply_force and set_pose): a world-frame push f_W [N] on
+  /// robot i's axle during the next advance() only, and an immediate pose reset. Both throw
+  /// std::invalid_argument for non-finite values and std::out_of_range for a bad index. A reset
+  /// makes the current step's snapshot stale: it is sensed again before the next control.
+  void applyExternalForce(int i, const Vec2& f_W) { world_.applyExternalForce(i, f_W); }
+  void setRobotState(int i, const UnicycleState& state) {
+    world_.setRobotState(i, state);
+    sensed_step_ = -1;
+  }
+
  private:
   /// Per chunk, so the hot path does not allocate once warmed up; a cache line of its own
   /// (push_back writes the vectors' end pointers: two chunks must not share a line).

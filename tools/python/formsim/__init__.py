@@ -1,0 +1,220 @@
+"""formsim from Python: load scenarios, run them, step them, and write control laws in numpy.
+
+    import formsim
+    spec = formsim.load("scenarios/fig5_6_passage.yaml", set={"controller.k_vl": 0.2}, seed=3)
+    result = formsim.run(spec, out="out/p", frames=True)
+    print(result.metrics["formation_error"]["final"])
+
+A control law is a callable law(step) -> (N, 2) array (handle accelerations) or (kind, array),
+called once per step with every robot's observation as numpy arrays (formsim.Step). Pass it as
+run(spec, controller=law) or Simulation(spec, controller=law), or register it under a name for a
+scenario file's `controller.type` with register_controller. docs/python.md has the details.
+"""
+
+import csv as _csv
+import json as _json
+import os as _os
+import signal as _signal
+
+import numpy as _np
+
+from . import _paths
+from . import _yaml
+from ._formsim import RunError, ScenarioError, Spec, Step, controllers, csv_number
+from . import _formsim
+
+__all__ = ["load", "run", "Simulation", "register_controller", "Spec", "Step", "RunResult", "ScenarioError",
+           "RunError", "controllers", "csv_number", "COMMAND_KINDS", "STATE_COLUMNS"]
+
+#: What a law may return: (kind, array) with one of these kinds (an array alone: the first).
+COMMAND_KINDS = ("handle_acceleration", "unicycle_velocity", "wheel_input")
+#: The columns of Simulation.state() (trajectory.csv's, without t and robot).
+STATE_COLUMNS = ("x", "y", "theta", "v", "omega", "hx", "hy", "F", "T")
+
+# The GL modules (frames, video) are found next to the formsim program, which Python is not.
+if not _os.environ.get("FORMSIM_GL_MODULE_DIR"):
+    _gl = _paths.GL_MODULE_DIR
+    if _paths.GL_MODULE_DIR_RELATIVE:
+        _gl = _os.path.normpath(_os.path.join(_os.path.dirname(_os.path.abspath(__file__)), _gl))
+    if _os.path.isdir(_gl):
+        _os.environ["FORMSIM_GL_MODULE_DIR"] = _gl
+
+
+def _overrides(set):
+    """{"KEY": value} or ["KEY=VALUE", ...] as --set strings (values written as YAML)."""
+    if set is None:
+        return []
+    if isinstance(set, dict):
+        return [f"{k}={_yaml.scalar(v)}" for k, v in set.items()]
+    if isinstance(set, str):
+        return [set]
+    return [str(s) for s in set]
+
+
+def load(scenario, set=None, seed=None, name="<dict>"):
+    """A validated scenario from a file path or a dict with the scenario file's keys.
+
+    set: {"controller.k_vl": 0.2} or ["controller.k_vl=0.2"] (--set); seed: replaces the
+    scenario's seed. Raises ScenarioError (the CLI's message, with .file, .line, .column, .key).
+    A dict is validated exactly as a file is; `name` stands for its file name in messages.
+    """
+    if isinstance(scenario, Spec):
+        if seed is not None:
+            raise ValueError("formsim: load(spec, seed=...): give the seed when loading the file or dict")
+        return scenario.with_overrides(_overrides(set))
+    if isinstance(scenario, dict):
+        return _formsim._load_string(_yaml.dumps(scenario), name, _overrides(set), seed)
+    return _formsim._load_file(_os.fspath(scenario), _overrides(set), seed)
+
+
+def _as_spec(spec):
+    return spec if isinstance(spec, Spec) else load(spec)
+
+
+def _law_name(controller, name):
+    if name:
+        return name
+    return getattr(controller, "__name__", type(controller).__name__)
+
+
+def register_controller(name, law, params=(), formation="places", nearby_radius=0.0, summary=""):
+    """Registers `law` as `controller.type: name` for scenario files (and dicts).
+
+    params: declarations, each a dict {"name", "default", "unit", "min", "max", "doc"} (a bool
+    default makes a boolean, "words" a keyword); the loader validates the scenario's
+    `controller:` keys against them and the law reads the values as step.params[name].
+    formation: "places" (offsets around a leader) or "edges" (a distance graph).
+    nearby_radius [m]: the law sees other robots' handle points within it (step.nearby_*).
+    """
+    _formsim._register_controller(name, law, [dict(p) for p in params], formation, float(nearby_radius), summary)
+    return law
+
+
+class RunResult:
+    """What run() returns: exit code and status, metrics.json as a dict, the output paths, the
+    expectations' report, and the trajectory (dict of arrays) when asked for."""
+
+    def __init__(self, code, status, metrics, outputs, expectations_ok, expectations, trajectory):
+        self.code = code
+        self.status = status
+        self.metrics = metrics
+        self.outputs = outputs
+        self.expectations_ok = expectations_ok
+        self.expectations = expectations
+        self.trajectory = trajectory
+
+    @property
+    def ok(self):
+        return self.code == 0
+
+    def __repr__(self):
+        return f"<formsim.RunResult {self.status}, exit code {self.code}, outputs in {self.outputs.get('dir')}>"
+
+
+def read_trajectory(path):
+    """trajectory.csv as {"t": (T,), "x": (T, N), ..., "T": (T, N)} numpy arrays."""
+    with open(path, newline="") as f:
+        header = next(_csv.reader(f))
+    data = _np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    robots = int(data[:, 1].max()) + 1 if len(data) else 0
+    rows = len(data) // robots if robots else 0
+    out = {"t": data[::robots, 0] if robots else _np.empty(0)}
+    for c, name in enumerate(header[2:], start=2):
+        out[name] = data[:, c].reshape(rows, robots)
+    return out
+
+
+def run(spec, out, frames=False, video=False, plots=False, controller=None, name=None, nearby_radius=0.0,
+        trajectory=False, quiet=True, set=None):
+    """Runs the scenario as `formsim run SPEC --out OUT [--frames] [--video] [--plots]` does, with
+    the same files. controller: a Python law for this run (else the scenario's controller.type).
+    Returns a RunResult. A failed run (diverged physics) returns status "failed"; an exception
+    in the law marks the run failed, flushes its outputs and is raised again here. Raises
+    RunError when the run is refused before it starts (folder unusable, ffmpeg missing).
+    The GIL is released while the simulation runs.
+    """
+    spec = _as_spec(spec)
+    extra = _overrides(set)
+    if frames:
+        extra.append("output.frames=true")
+    if video:
+        extra.append("output.video=true")
+    if plots:
+        extra.append("output.plots=true")
+    spec = spec.with_overrides(extra)
+    out = _os.fspath(out)
+    code, sig, plot_code = _formsim._run(spec, out, quiet, controller, _law_name(controller, name) if controller else "",
+                                         float(nearby_radius))
+    if sig == _signal.SIGINT:
+        raise KeyboardInterrupt
+    metrics_path = _os.path.join(out, "metrics.json")
+    with open(metrics_path) as f:
+        text = f.read()
+    metrics = _json.loads(text)
+    outputs = {"dir": out}
+    for key, file in (("metrics", "metrics.json"), ("scenario", "scenario.json"), ("trajectory", "trajectory.csv"),
+                      ("leader", "leader.csv"), ("series", "series.csv"), ("video", "video.mp4"),
+                      ("frames", "frames"), ("plots", "plots")):
+        p = _os.path.join(out, file)
+        if _os.path.exists(p):
+            outputs[key] = p
+    ok, report = (True, "")
+    if metrics.get("status") == "complete":
+        ok, report = _formsim._check_expectations(spec, text)
+    if plot_code != 0 and code == 0:
+        code = 1
+    traj = read_trajectory(outputs["trajectory"]) if trajectory and "trajectory" in outputs else None
+    return RunResult(code, metrics.get("status"), metrics, outputs, ok, report, traj)
+
+
+class Simulation:
+    """A scenario stepped from Python.
+
+    sim = Simulation(spec, controller=None); sim.step(n=1); sim.time [s]; sim.done;
+    sim.state() -> (N, 9) array of STATE_COLUMNS; sim.leader(); sim.new_contacts();
+    sim.sensed(i); sim.metrics(); sim.apply_force(i, (fx, fy)); sim.set_pose(i, x, y, theta).
+    The GIL is released while C++ steps.
+    """
+
+    def __init__(self, spec, controller=None, name=None, nearby_radius=0.0):
+        self.spec = _as_spec(spec)
+        self._sim = _formsim._Simulation(self.spec, controller, _law_name(controller, name) if controller else "",
+                                         float(nearby_radius))
+
+    def step(self, n=1):
+        """Advances up to n steps (fewer at the end); returns how many were made."""
+        return self._sim.step(int(n))
+
+    def state(self):
+        """(N, 9): x, y, theta, v, omega, hx, hy, F, T of the current step (SI units)."""
+        return self._sim.state()
+
+    def leader(self):
+        """The virtual leader now: {"p", "v", "a": arrays (2,), "heading" [rad], "s" [m]}."""
+        return self._sim.leader()
+
+    def new_contacts(self):
+        """Contacts that began in the last step: [(time, "robot_robot" | "robot_obstacle", a, b)]."""
+        return self._sim.new_contacts()
+
+    def sensed(self, i):
+        """Robot i's sensed obstacle points now: {"points": (M, 2), "obstacle": (M,), "distance": (M,)}."""
+        return self._sim.sensed(int(i))
+
+    def metrics(self):
+        """metrics.json's document for the steps so far (status "running" until done)."""
+        return self._sim.metrics()
+
+    def apply_force(self, i, f):
+        """A world-frame push f = (fx, fy) [N] on robot i's axle during the next step only."""
+        self._sim.apply_force(int(i), f)
+
+    def set_pose(self, i, x, y, theta, v=0.0, omega=0.0):
+        """Moves robot i at once to (x, y) [m], heading theta [rad], speeds v [m/s], omega [rad/s]."""
+        self._sim.set_pose(int(i), float(x), float(y), float(theta), float(v), float(omega))
+
+    time = property(lambda self: self._sim.time, doc="simulated time [s]")
+    done = property(lambda self: self._sim.done, doc="True once every step of the scenario is made")
+    step_index = property(lambda self: self._sim.step_index, doc="steps made")
+    steps = property(lambda self: self._sim.steps, doc="steps of the whole scenario")
+    n = property(lambda self: self._sim.n, doc="number of robots")
