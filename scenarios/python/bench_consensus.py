@@ -6,8 +6,8 @@ built-in C++ consensus law, on the same swarm, ms per whole step (sense, control
 
 The swarm: N robots in a square grid formation (2 m spacing, lattice neighbours) starting on
 their places, a leader moving at 0.5 m/s, random boxes ahead (sensed by 16 rays of 3 m), one
-thread. Median of --repeats timings of --steps steps after --warmup steps. docs/performance.md
-has the table.
+thread. Median of --repeats timings of --steps steps after --warmup steps, wall and CPU time
+of the stepping thread (the laws take turns, see ms_per_step). docs/performance.md has the table.
 """
 import argparse
 import math
@@ -45,15 +45,23 @@ def swarm(n, seed=1):
     }
 
 
-def ms_per_step(spec, controller, warmup, steps, repeats):
-    sim = formsim.Simulation(spec, controller=controller)
-    sim.step(warmup)
-    times = []
+def ms_per_step(spec, laws, warmup, steps, repeats):
+    """{law: (wall ms/step, CPU ms/step)}, medians over `repeats`. The laws take turns within
+    each repeat, so a load that comes and goes on a shared machine falls on all of them alike;
+    the CPU time (of this thread, which steps: sim.threads is 1) leaves out the time the
+    thread waited for a core."""
+    sims = {name: formsim.Simulation(spec, controller=law) for name, law in laws.items()}
+    for sim in sims.values():
+        sim.step(warmup)
+    wall = {name: [] for name in laws}
+    cpu = {name: [] for name in laws}
     for _ in range(repeats):
-        t0 = time.perf_counter()
-        sim.step(steps)
-        times.append((time.perf_counter() - t0) / steps * 1e3)
-    return statistics.median(times)
+        for name, sim in sims.items():
+            w0, c0 = time.perf_counter(), time.thread_time()
+            sim.step(steps)
+            cpu[name].append((time.thread_time() - c0) / steps * 1e3)
+            wall[name].append((time.perf_counter() - w0) / steps * 1e3)
+    return {name: (statistics.median(wall[name]), statistics.median(cpu[name])) for name in laws}
 
 
 def main():
@@ -63,14 +71,14 @@ def main():
     p.add_argument("--warmup", type=int, default=20)
     p.add_argument("--repeats", type=int, default=3)
     a = p.parse_args()
-    print("| robots | C++ consensus ms/step | numpy consensus ms/step | ratio | Python part ms/step |")
-    print("| ---: | ---: | ---: | ---: | ---: |")
+    print("| robots | C++ consensus ms/step | numpy consensus ms/step | ratio | Python part ms/step "
+          "| CPU: C++ | CPU: numpy | CPU ratio |")
+    print("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
     for n in (int(s) for s in a.robots.split(",")):
         spec = formsim.load(swarm(n), name=f"bench_{n}")
-        cpp = ms_per_step(spec, None, a.warmup, a.steps, a.repeats)
-        py = ms_per_step(spec, consensus, a.warmup, a.steps, a.repeats)
-        print(f"| {n:,} | {cpp:.3f} | {py:.3f} | {py / cpp:.2f} | {py - cpp:.3f} |")
-
+        r = ms_per_step(spec, {"cpp": None, "numpy": consensus}, a.warmup, a.steps, a.repeats)
+        (cw, cc), (pw, pc) = r["cpp"], r["numpy"]
+        print(f"| {n:,} | {cw:.3f} | {pw:.3f} | {pw / cw:.2f} | {pw - cw:.3f} | {cc:.3f} | {pc:.3f} | {pc / cc:.2f} |")
 
 if __name__ == "__main__":
     main()

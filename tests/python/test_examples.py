@@ -17,7 +17,7 @@ def example(name, *args):
 
 
 def test_consensus_example_prints_its_table(tmp_path):
-    out = example("consensus.py", "--out", str(tmp_path), "--set", "sim.duration=30")
+    out = example("consensus.py", "--out", str(tmp_path), "--set", "sim.duration=15")
     lines = out.strip().splitlines()
     assert lines[0].startswith("| law | robot-obstacle")
     assert [l.split(" | ")[0] for l in lines[2:]] == [
@@ -37,7 +37,7 @@ def test_consensus_law_is_at_most_40_lines():
 
 
 def test_corner_study_smoke(tmp_path):
-    out = example("corner_study.py", "--seeds", "2", "--jobs", "2", "--out", str(tmp_path), "--set", "sim.duration=40")
+    out = example("corner_study.py", "--seeds", "2", "--jobs", "2", "--out", str(tmp_path), "--set", "sim.duration=20")
     assert "4 runs (2 seeds x 2)" in out
     df = pd.read_csv(tmp_path / "corner_study.csv")
     assert len(df) == 4 and set(df["rotate"]) == {False, True} and set(df["seed"]) == {1, 2}

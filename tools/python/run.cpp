@@ -24,8 +24,15 @@ namespace {
 /// (exit code, interrupting signal or 0). The GIL is released during the run.
 py::tuple run(const py::module_& m, const Spec& spec, const std::string& out_dir, bool quiet, py::object controller,
               const std::string& name, double nearby_radius) {
-  const std::shared_ptr<const ScenarioSpec> s =
+  std::shared_ptr<const ScenarioSpec> s =
       controller.is_none() ? spec.spec : withPythonLaw(*spec.spec, controller, name, nearby_radius);
+  // The `expect:` checks are evaluated by formsim.run on metrics.json (checkExpectations, the
+  // same function), which returns their report instead of printing failed checks on stderr.
+  if (!s->expect.empty()) {
+    auto copy = std::make_shared<ScenarioSpec>(*s);
+    copy->expect.clear();
+    s = copy;
+  }
   // As `formsim run` does before anything is written (a refused run leaves the disk as it was).
   try {
     if (s->output.plots && findGnuplot(PlotOptions{}.gnuplot).empty())

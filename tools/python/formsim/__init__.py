@@ -15,6 +15,7 @@ import csv as _csv
 import json as _json
 import os as _os
 import signal as _signal
+import sys as _sys
 
 import numpy as _np
 
@@ -128,7 +129,8 @@ def run(spec, out, frames=False, video=False, plots=False, controller=None, name
         trajectory=False, quiet=True, set=None):
     """Runs the scenario as `formsim run SPEC --out OUT [--frames] [--video] [--plots]` does, with
     the same files. controller: a Python law for this run (else the scenario's controller.type).
-    Returns a RunResult. A failed run (diverged physics) returns status "failed"; an exception
+    Returns a RunResult (the expect: checks' report in .expectations, not printed unless
+    quiet=False). A failed run (diverged physics) returns status "failed"; an exception
     in the law marks the run failed, flushes its outputs and is raised again here. Raises
     RunError when the run is refused before it starts (folder unusable, ffmpeg missing).
     The GIL is released while the simulation runs.
@@ -161,6 +163,10 @@ def run(spec, out, frames=False, video=False, plots=False, controller=None, name
     ok, report = (True, "")
     if metrics.get("status") == "complete":
         ok, report = _formsim._check_expectations(spec, text)
+        if not ok and code == 0:
+            code = 3  # as `formsim run`: an expect: check failed
+        if report and not quiet:
+            _sys.stderr.write(f"formsim: expectations of {spec.name}:\n{report}")
     if plot_code != 0 and code == 0:
         code = 1
     traj = read_trajectory(outputs["trajectory"]) if trajectory and "trajectory" in outputs else None
