@@ -59,7 +59,7 @@ if(FORMSIM_BUILD_TESTS)
   set(ld --set controller.type=linear_damping)
   add_test(NAME scenarios.linear_damping.critical_matches_analytic
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=${damp} -DEXPECT_EXIT=0
-      "-DARGS=run;${step};${ld};--out;${damp_out}/critical" -DJSON_FILE=${damp_out}/critical/metrics.json
+      "-DARGS=run;${step};${ld};--force;--out;${damp_out}/critical" -DJSON_FILE=${damp_out}/critical/metrics.json
       "-DBOUNDS=formation_error.final;0.0792;0.0825;formation_error.max_time;0;0;collisions.robot_robot;0;0"
       -P ${check})
   # ζ = 0.3 overshoots (by e^(-πζ/√(1-ζ²)) ≈ 37 % of 2 m) and at 5 s is still outside 0.1 m
@@ -67,7 +67,7 @@ if(FORMSIM_BUILD_TESTS)
   # oscillating solution is in this band.
   add_test(NAME scenarios.linear_damping.underdamped_overshoots
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=${damp} -DEXPECT_EXIT=0
-      "-DARGS=run;${step};${ld};--set;controller.zeta=0.3;--out;${damp_out}/under" -DJSON_FILE=${damp_out}/under/metrics.json
+      "-DARGS=run;${step};${ld};--set;controller.zeta=0.3;--force;--out;${damp_out}/under" -DJSON_FILE=${damp_out}/under/metrics.json
       "-DBOUNDS=formation_error.final;0.1;0.12"
       -P ${check})
   # A graph scenario's edges are not what the law uses: bad input (exit 2), nothing simulated.

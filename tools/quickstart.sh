@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # formsim quick start: installs what is missing, configures, builds, then
-#   run   runs the obstacle-passage scenario (thesis Fig. 5.6) with frames and video
+#   run   runs the obstacle-passage scenario (thesis Fig. 5.6) with frames and video into
+#         out/passage, replacing the run there (--force)
 #   test  runs the whole test suite with CTest
 #   build only builds
 # Usage: bash tools/quickstart.sh {run|test|build} [extra args for formsim run]
@@ -39,7 +40,9 @@ case "$mode" in
     ;;
   run)
     install_packages; build
-    "$build_dir/tools/formsim" run scenarios/fig5_6_passage.yaml --out out/passage --frames --video "$@"
+    # --force: out/passage is the demo's own folder, replaced on every call (only formsim's
+    # files in it are removed; docs/outputs.md, "One run per folder").
+    "$build_dir/tools/formsim" run scenarios/fig5_6_passage.yaml --out out/passage --force --frames --video "$@"
     echo "quickstart: frames in out/passage/frames, video in out/passage/video.mp4" >&2
     ;;
   *) echo "usage: bash tools/quickstart.sh {run|test|build}" >&2; exit 2 ;;

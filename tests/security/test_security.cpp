@@ -165,8 +165,9 @@ TEST(Ffmpeg, DashOutputIsAFolderName) {
 // ---- planted links ----------------------------------------------------------------------
 
 // A link under every name formsim writes (and the old temporary names) points at a victim
-// file; frames -> a folder with a PNG in it. After the run every victim is as it was, and
-// the run folder holds real files.
+// file; frames -> a folder with a PNG in it. Those names make the folder a run folder, so the
+// run needs --force, which removes the links themselves (never their targets). After the run
+// every victim is as it was, and the run folder holds real files.
 TEST(Links, PlantedLinksAreReplacedNeverFollowed) {
   const fs::path dir = freshDir("d");
   writeFile(dir / "s.yaml", scenario("s", 0.5));
@@ -184,8 +185,8 @@ TEST(Links, PlantedLinksAreReplacedNeverFollowed) {
     fs::create_symlink(victims / n, out / n);
   }
   fs::create_symlink(elsewhere, out / "frames");
-  const Result r = sh("\"$FORMSIM\" run s.yaml --quiet --frames --size 64x64 " + std::string(video ? "--video " : "") +
-                      "--out out", dir);
+  const Result r = sh("\"$FORMSIM\" run s.yaml --quiet --force --frames --size 64x64 " +
+                      std::string(video ? "--video " : "") + "--out out", dir);
   ASSERT_EQ(r.code, 0) << r.output;
   for (const std::string& n : names) EXPECT_EQ(readFile(victims / n), "victim " + n) << n;
   EXPECT_EQ(readFile(elsewhere / "frame_000000.png"), "not a frame: keep");

@@ -4,6 +4,11 @@ target_link_libraries(test_scenario_loader PRIVATE formsim_scenario GTest::gtest
 # The test reads tests/scenarios_bad and tests/scenarios_good from the source tree.
 target_compile_definitions(test_scenario_loader PRIVATE FORMSIM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests")
 gtest_discover_tests(test_scenario_loader)
+# The resolved scenario of a run (resolved.yaml, issue 15): every scenario round-trips exactly.
+add_executable(test_resolved_scenario test_resolved_scenario.cpp)
+target_link_libraries(test_resolved_scenario PRIVATE formsim_scenario GTest::gtest_main formsim_warnings)
+target_compile_definitions(test_resolved_scenario PRIVATE FORMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_resolved_scenario)
 # ---- end of scenario loader tests --------------------------------------------------------
 
 # ---- run loop tests (owner: runner) -------------------------------------------------------
@@ -43,6 +48,29 @@ gtest_discover_tests(test_cli)
 # help, unknown commands, message prefixes, exit codes in --help, validate of several files and
 # stdin, SIGTERM re-raised (owner: package, issue 17).
 add_test(NAME tools.cli_conventions COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_conventions.sh $<TARGET_FILE:formsim> ${PROJECT_SOURCE_DIR}/tests)
+# A run folder re-runs to the same bytes (issue 15): explicit and random starts, sensor noise,
+# the graph law, a planned leader path that warns, a box chassis with avoidance, --seed.
+# Each case: NAME|SCENARIO|ARG^ARG^... (^ separates the formsim arguments).
+set(FORMSIM_RERUN_CASES
+  "diamond|${PROJECT_SOURCE_DIR}/scenarios/fig5_1_diamond.yaml|--set^sim.duration=6"
+  "v_random_noise_seed|${PROJECT_SOURCE_DIR}/scenarios/fig5_7_v.yaml|--seed^5^--set^robot.sensor.noise=0.05^--set^sim.duration=6"
+  "graph|${PROJECT_SOURCE_DIR}/scenarios/fig4_2_graph_a.yaml|--set^sim.duration=6"
+  "planned_squeeze|${PROJECT_SOURCE_DIR}/scenarios/beyond/passage_planned_squeeze.yaml|--set^sim.duration=6"
+  "box_avoid|${PROJECT_SOURCE_DIR}/scenarios/beyond/crossing_potential.yaml|--set^robot={chassis: box, box_size: [0.7, 0.5]}^--set^controller.avoid_robots.enabled=true^--set^sim.duration=6"
+  "line_random_every3_threads|${PROJECT_SOURCE_DIR}/scenarios/fig5_9_line_b.yaml|--set^output.trajectory_every=3^--set^sim.threads=2^--set^sim.duration=6")
+foreach(case IN LISTS FORMSIM_RERUN_CASES)
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 scenario)
+  list(GET parts 2 args)
+  add_test(NAME tools.rerun_same_bytes.${name}
+           COMMAND ${CMAKE_COMMAND} -DFORMSIM=$<TARGET_FILE:formsim> -DSCENARIO=${scenario}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rerun/${name} "-DARGS=${args}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_rerun.cmake)
+endforeach()
+# The output-folder policy (issue 15): refused without --force, stale frames removed with it,
+# a user's files kept, the input never replaced, for run, rerun, sweep and reproduce.
+add_test(NAME tools.run_folder_policy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_run_folder.sh $<TARGET_FILE:formsim> ${PROJECT_SOURCE_DIR})
 # ---- end of command-line tests -----------------------------------------------------------
 
 # ---- the thesis's claims (owner: reproduce) ----------------------------------------------
@@ -53,10 +81,10 @@ file(GLOB FORMSIM_THESIS_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scena
 foreach(scenario IN LISTS FORMSIM_THESIS_SCENARIOS)
   get_filename_component(name ${scenario} NAME_WE)
   add_test(NAME thesis.${name}
-           COMMAND formsim run ${scenario} --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/thesis/${name})
+           COMMAND formsim run ${scenario} --quiet --force --out ${CMAKE_CURRENT_BINARY_DIR}/thesis/${name})
 endforeach()
 add_test(NAME thesis.reproduce_report
-         COMMAND formsim reproduce --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce)
+         COMMAND formsim reproduce --quiet --force --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce)
 # ---- end of the thesis's claims ----------------------------------------------------------
 
 # ---- hardening tests (owner: hardening) ----

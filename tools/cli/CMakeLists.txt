@@ -1,7 +1,7 @@
 # cli/: the formsim command. app.cpp builds the application from one file per subcommand
 # (run, validate, plot, reproduce, sweep, bench); main.cpp only calls runCli.
 add_library(formsim_cli STATIC
-  app.cpp command_names.cpp completion.cpp data_dir.cpp version.cpp scenario_args.cpp run.cpp validate.cpp plot.cpp
+  app.cpp command_names.cpp completion.cpp data_dir.cpp version.cpp provenance.cpp scenario_args.cpp run.cpp rerun.cpp validate.cpp plot.cpp
   reproduce.cpp sweep.cpp sweep_plan.cpp bench.cpp bench_workload.cpp controllers.cpp)
 add_library(formsim::cli ALIAS formsim_cli)
 target_include_directories(formsim_cli PUBLIC ${FORMSIM_TOOLS_INCLUDES})

@@ -19,6 +19,7 @@
 
 #include "cli/application.hpp"
 #include "cli/command_names.hpp"
+#include "cli/provenance.hpp"
 #include "cli/subcommands.hpp"
 #include "cli/version.hpp"
 #include "scenario/error.hpp"
@@ -87,7 +88,7 @@ std::unique_ptr<Application> makeApplication() {
   app.set_version_flag("--version", versionText(), "print the version of formsim and of its libraries");
 
   std::vector<Subcommand>& subcommands = a->subcommands;
-  subcommands = {addRunCommand(app),       addPlotCommand(app),  addValidateCommand(app),
+  subcommands = {addRunCommand(app),       addRerunCommand(app), addPlotCommand(app),  addValidateCommand(app),
                  addReproduceCommand(app), addSweepCommand(app), addBenchCommand(app),
                  addControllersCommand(app)};
 
@@ -122,6 +123,7 @@ std::unique_ptr<Application> makeApplication() {
 }  // namespace cli
 
 int runCli(int argc, char** argv) {
+  cli::setCommandLine(argc, argv);  // run.json's "command"
   const std::unique_ptr<cli::Application> application = cli::makeApplication();
   CLI::App& app = application->app;
   const std::vector<cli::Subcommand>& subcommands = application->subcommands;

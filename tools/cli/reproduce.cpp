@@ -15,8 +15,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/provenance.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/run.hpp"
+#include "sim/run_folder.hpp"
 #include "scenario/loader.hpp"
 #include "cli/data_dir.hpp"
 #include "cli/subcommands.hpp"
@@ -244,12 +246,27 @@ int reproduce(const ReproduceOptions& options) {
   }
 
   std::vector<ScenarioSpec> specs;
+  std::vector<std::vector<std::pair<std::string, std::string>>> provenance;
   for (const RunEntry& r : runs) {
     LoadOptions lo;
     lo.overrides = r.overrides;
     lo.seed = r.seed;
-    specs.push_back(loadScenarioFile(options.scenario_dir + "/" + r.file, lo));
+    cli::RunInput input;
+    input.path = options.scenario_dir + "/" + r.file;
+    input.bytes = readScenarioFile(input.path);
+    input.set = r.overrides;
+    input.seed = r.seed;
+    specs.push_back(loadScenarioString(*input.bytes, input.path, lo));
+    provenance.push_back(cli::provenanceFiles(specs.back(), input));
   }
+  // The folder policy for every run folder before any run starts: a refused one stops the
+  // reproduction with nothing written (each run then claims its folder itself).
+  if (!options.force && out.exists("REPORT.md"))
+    throw RunFolderError(options.out_dir + " holds an earlier reproduction (REPORT.md): use --force to replace it, "
+                         "or another output folder");
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    checkRunFolder(options.out_dir + "/" + runs[i].folder, options.force,
+                   {options.scenario_dir + "/" + runs[i].file});
   std::atomic<std::size_t> next{0};
   std::mutex print;
   auto worker = [&] {
@@ -258,7 +275,19 @@ int reproduce(const ReproduceOptions& options) {
       RunOptions ro;
       ro.out_dir = options.out_dir + "/" + r.folder;
       ro.quiet = true;
-      r.code = runScenario(specs[i], ro);
+      ro.force = options.force;
+      ro.inputs = {options.scenario_dir + "/" + r.file};
+      ro.files = provenance[i];
+      try {
+        r.code = runScenario(specs[i], ro);
+      } catch (const std::exception& e) {
+        // The folder changed since it was checked: this run did not happen.
+        std::lock_guard<std::mutex> lock(print);
+        std::fprintf(stderr, "formsim: reproduce: %s: %s\n", r.folder.c_str(), e.what());
+        r.code = kExitBadInput;
+        r.metrics = json::object();
+        continue;
+      }
       const std::string doc = [&] {
         std::ifstream in(ro.out_dir + "/metrics.json");
         std::stringstream s;
@@ -282,7 +311,7 @@ int reproduce(const ReproduceOptions& options) {
   std::map<std::string, const RunEntry*> by_file;
   for (std::size_t i = 0; i < thesis_runs; ++i) by_file[runs[i].file] = &runs[i];
   bool all = true, failed_run = false;
-  for (const RunEntry& r : runs) failed_run = failed_run || r.code == kExitRunFailed;
+  for (const RunEntry& r : runs) failed_run = failed_run || r.code == kExitRunFailed || r.code == kExitBadInput;
 
   std::ostringstream md;
   md << "# formsim reproduces the thesis\n\n"
@@ -338,6 +367,7 @@ Subcommand addReproduceCommand(CLI::App& app) {
                   "beside this program, or the source tree's scenarios/ in the build tree)");
   cmd->add_option("--jobs", repro->jobs, "runs at once (1..64)")->check(CLI::Range(1, 64))->capture_default_str();
   cmd->add_flag("--quiet", repro->quiet, "no progress on stderr");
+  cmd->add_flag("--force", repro->force, "replace an earlier reproduction in --out (REPORT.md and the runs' files only)");
   cmd->add_option("--corner-starts", repro->corner_starts, "random starts of the Fig. 5.5 corner, with and without rotation (1..10000)")
       ->check(CLI::Range(1, 10000))->capture_default_str();
   return {cmd, [repro] {

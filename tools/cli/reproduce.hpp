@@ -17,11 +17,15 @@ struct ReproduceOptions {
   /// formsim plot; empty: no plots). Called for every thesis run, from the worker threads.
   std::function<bool(const std::string& run_dir)> plot;
   bool quiet = false;
+  /// The folder policy (sim/run_folder.hpp) for DIR and each run folder: false refuses one
+  /// that holds an earlier reproduction or run; true replaces their files.
+  bool force = false;
   int corner_starts = 100;     ///< random starts of the corner scenario, with and without rotation (>= 1)
 };
 
 /// Returns 0 when every claim holds, 3 when one does not, 1 when a run failed; throws
-/// std::runtime_error for an unusable output directory or a missing scenario file.
+/// std::runtime_error for an unusable output directory, a folder the policy refuses (before
+/// any run) or a missing scenario file.
 int reproduce(const ReproduceOptions& options);
 
 }  // namespace formsim

@@ -4,6 +4,7 @@
 #include <memory>
 #include <regex>
 
+#include "cli/provenance.hpp"
 #include "cli/subcommands.hpp"
 #include "plot/gnuplot.hpp"
 #include "plot/plots.hpp"
@@ -31,15 +32,7 @@ void preflight(const ScenarioSpec& spec, const std::string& out_dir) {
   if (spec.output.plots) checkOutputSubfolder(out_dir, "plots");
 }
 
-struct RunArgs {
-  ScenarioArgs scenario;
-  std::string out_dir;
-  bool quiet = false, frames = false, video = false, follow = false, rays = false, plots = false;
-  std::optional<double> fps, speedup;
-  std::string size;
-  std::optional<int> threads;
-  std::string gl;
-};
+}  // namespace
 
 int runCommand(const RunArgs& a) {
   // Command-line output flags are overrides too, applied after --set, so they pass the
@@ -65,11 +58,22 @@ int runCommand(const RunArgs& a) {
     }
     args.overrides.push_back("output.size=[" + m[1].str() + ", " + m[2].str() + "]");
   }
-  const ScenarioSpec spec = load(args);
+  RunInput input;
+  input.path = a.scenario.path;
+  input.set = a.scenario.overrides;
+  input.flag_overrides.assign(args.overrides.begin() + static_cast<std::ptrdiff_t>(a.scenario.overrides.size()),
+                              args.overrides.end());
+  std::string text;
+  const ScenarioSpec spec = load(args, text);
+  input.bytes = text;
+  if (a.scenario.seed) input.seed = spec.seed;
   printWarnings(spec);
   RunOptions options;
   options.out_dir = a.out_dir;
   options.quiet = a.quiet;
+  options.force = a.force;
+  options.inputs = {a.scenario.path};
+  options.files = provenanceFiles(spec, input);
   try {
     preflight(spec, a.out_dir);
   } catch (const std::exception& e) {
@@ -87,13 +91,12 @@ int runCommand(const RunArgs& a) {
     }
     return code;
   } catch (const std::exception& e) {
-    // Unusable output directory, missing ffmpeg: nothing was simulated.
-    std::fprintf(stderr, "formsim: %s\n", e.what());
+    // Unusable output directory, a folder holding another run, missing ffmpeg: nothing was
+    // simulated.
+    std::fprintf(stderr, "formsim: %s\n", printable(e.what()).c_str());
     return kExitBadInput;
   }
 }
-
-}  // namespace
 
 Subcommand addRunCommand(CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
@@ -101,6 +104,9 @@ Subcommand addRunCommand(CLI::App& app) {
   addScenarioArgs(*run, a->scenario);
   run->add_option("--out", a->out_dir, "output directory (created if missing)")->required();
   run->add_flag("--quiet", a->quiet, "no progress or summary on stderr");
+  run->add_flag("--force", a->force,
+                "replace the run already in the --out folder (its files only: frames/, plots/, CSVs, ...); "
+                "without it such a folder is refused");
   run->add_flag("--frames", a->frames, "write DIR/frames/frame_NNNNNN.png (same as --set output.frames=true)");
   run->add_flag("--video", a->video, "write DIR/video.mp4 through ffmpeg (H.264, yuv420p)");
   run->add_flag("--follow", a->follow, "camera follows the leader instead of fitting the scenario");

@@ -28,10 +28,17 @@ std::uint64_t parseSeed(const std::string& text) {
 }
 
 ScenarioSpec load(const ScenarioArgs& args) {
+  std::string text;
+  return load(args, text);
+}
+
+ScenarioSpec load(const ScenarioArgs& args, std::string& text) {
   LoadOptions options;
   options.overrides = args.overrides;
   if (args.seed) options.seed = parseSeed(*args.seed);
-  return loadScenarioFile(args.path, options);
+  // Read once: the run keeps these very bytes as its input.yaml.
+  text = readScenarioFile(args.path);
+  return loadScenarioString(text, args.path, options);
 }
 
 void printWarnings(const ScenarioSpec& spec) {

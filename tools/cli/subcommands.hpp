@@ -23,6 +23,7 @@ struct Subcommand {
 };
 
 Subcommand addRunCommand(CLI::App& app);
+Subcommand addRerunCommand(CLI::App& app);
 Subcommand addPlotCommand(CLI::App& app);
 Subcommand addValidateCommand(CLI::App& app);
 Subcommand addReproduceCommand(CLI::App& app);
@@ -41,6 +42,21 @@ struct ScenarioArgs {
 std::uint64_t parseSeed(const std::string& text);
 void addScenarioArgs(CLI::App& cmd, ScenarioArgs& args);
 ScenarioSpec load(const ScenarioArgs& args);
+/// The same, and `text` receives the file's bytes as the loader read them.
+ScenarioSpec load(const ScenarioArgs& args, std::string& text);
+
+/// `formsim run`'s arguments; runCommand runs them (also the body of `formsim rerun`).
+struct RunArgs {
+  ScenarioArgs scenario;
+  std::string out_dir;
+  bool quiet = false, frames = false, video = false, follow = false, rays = false, plots = false;
+  bool force = false;
+  std::optional<double> fps, speedup;
+  std::string size;
+  std::optional<int> threads;
+  std::string gl;
+};
+int runCommand(const RunArgs& args);
 void printWarnings(const ScenarioSpec& spec);
 
 }  // namespace formsim::cli

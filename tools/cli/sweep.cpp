@@ -27,6 +27,7 @@
 #include "scenario/error.hpp"
 #include "scenario/printable.hpp"
 #include "sim/run.hpp"
+#include "sim/run_folder.hpp"
 #include <memory>
 
 namespace formsim {
@@ -347,6 +348,22 @@ int runSweepUnguarded(const SweepOptions& o) {
     return 2;
   }
   const std::string scenario = absolute(o.scenario);
+  // One sweep per folder, one run per run folder (sim/run_folder.hpp), checked before anything
+  // is written; with --force each worker replaces its folder's run itself.
+  try {
+    if (!o.force && out.exists("sweep.json"))
+      throw RunFolderError(dir.string() + " holds an earlier sweep (sweep.json): use --force to replace it, or another "
+                           "output folder");
+    for (const SweepRun& r : runs) checkRunFolder((dir / "runs" / r.name).string(), o.force, {scenario});
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "formsim: sweep: %s\n", printable(e.what()).c_str());
+    return 2;
+  }
+  auto workerArguments = [&](const SweepRun& r) {
+    std::vector<std::string> args = runArguments(scenario, r, (dir / "runs" / r.name).string());
+    if (o.force) args.push_back("--force");
+    return args;
+  };
   out.writeAtomically("sweep.json", planJson(o, runs).dump(2) + "\n");
 
   if (!o.emit_jobs.empty()) {
@@ -359,7 +376,7 @@ int runSweepUnguarded(const SweepOptions& o) {
     std::ostringstream lines;
     for (const SweepRun& r : runs) {
       lines << shellQuote(program);
-      for (const std::string& a : runArguments(scenario, r, (dir / "runs" / r.name).string())) lines << ' ' << shellQuote(a);
+      for (const std::string& a : workerArguments(r)) lines << ' ' << shellQuote(a);
       lines << '\n';
     }
     writeFileAtomically(absolute(o.emit_jobs), lines.str());
@@ -379,9 +396,8 @@ int runSweepUnguarded(const SweepOptions& o) {
   while (done < runs.size()) {
     while (next < runs.size() && running.size() < static_cast<std::size_t>(o.jobs)) {
       const SweepRun& r = runs[next];
-      const fs::path run_dir = dir / "runs" / r.name;
       try {
-        os::Child child = startWorker(o.program, runArguments(scenario, r, run_dir.string()), runs_dir, r.name);
+        os::Child child = startWorker(o.program, workerArguments(r), runs_dir, r.name);
         const pid_t pid = child.pid();
         running.emplace(pid, std::make_pair(next, std::move(child)));
       } catch (const std::exception& e) {
@@ -467,6 +483,7 @@ Subcommand addSweepCommand(CLI::App& app) {
   sweep->add_option("--program", o.emit_program, "with --emit-jobs: the formsim command in the lines (default: this binary's path)");
   sweep->add_option("--collect", a->collect, "rebuild DIR/summary.csv from the finished runs of a sweep folder");
   sweep->add_flag("--quiet", o.quiet, "no progress on stderr");
+  sweep->add_flag("--force", o.force, "replace an earlier sweep in --out (sweep.json, the summaries, each run folder's run)");
   return {sweep, [a]() -> int {
             SweepOptions& opts = a->opts;
             if (!a->collect.empty()) {

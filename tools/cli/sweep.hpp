@@ -38,6 +38,9 @@ struct SweepOptions {
   std::string program = "/proc/self/exe";  ///< the formsim binary the workers exec
   std::string emit_program;           ///< program name in emitted lines; empty: program's real path
   bool quiet = false;                 ///< no progress on stderr
+  /// The folder policy (sim/run_folder.hpp): false refuses a DIR that holds an earlier sweep
+  /// (sweep.json) or run folders with runs in them; true replaces them (each run with --force).
+  bool force = false;
   /// Checks one combination's overrides before anything runs (the scenario loader, supplied by
   /// main so that this library needs no YAML); returns "" when valid, else the message.
   std::function<std::string(const std::vector<std::string>& overrides)> validate;

@@ -115,6 +115,7 @@ ControllerSpec readController(const Value& section, std::vector<std::string>& wa
   ControllerSpec spec;
   spec.type = type;
   spec.formation = info.formation;
+  spec.params = values;
   try {
     spec.law = info.build(values);
   } catch (const ParamError& e) {

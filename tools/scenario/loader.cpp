@@ -151,6 +151,7 @@ void planLeader(const LeaderPlanRequest& plan, ScenarioSpec& spec) {
     plan.node->fail("no path from start to goal exists even at clearance 0 (the goal or start is enclosed, or "
                     "inside an obstacle)");
   spec.leader.waypoints = planned->waypoints;
+  spec.leader_plan = LeaderPlanSpec{plan.start, plan.goal, clearance};
   if (planned->squeezed)
     spec.warnings.push_back("leader.plan: no path keeps the requested clearance of " + numberText(clearance) +
                             " m; the widest possible is " + numberText(planned->clearance) +
@@ -343,7 +344,7 @@ ScenarioSpec loadScenarioString(const std::string& yaml_text, const std::string&
   return readScenario(Value(source, root, "", root.Mark()), options);
 }
 
-ScenarioSpec loadScenarioFile(const std::string& path, const LoadOptions& options) {
+std::string readScenarioFile(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw ScenarioError("cannot read the file: it is a directory", path, 0, 0, "");
@@ -361,7 +362,11 @@ ScenarioSpec loadScenarioFile(const std::string& path, const LoadOptions& option
   }
   if (in.bad()) throw ScenarioError(std::string("cannot read the file: ") + std::strerror(errno), path, 0, 0, "");
   if (text.size() > kMaxScenarioBytes) throw fileTooLarge(path);
-  return loadScenarioString(text, path, options);
+  return text;
+}
+
+ScenarioSpec loadScenarioFile(const std::string& path, const LoadOptions& options) {
+  return loadScenarioString(readScenarioFile(path), path, options);
 }
 
 }  // namespace formsim

@@ -32,6 +32,10 @@ struct LoadOptions {
 /// with `path`, or with "--set KEY=VALUE" for a problem in an override).
 ScenarioSpec loadScenarioFile(const std::string& path, const LoadOptions& options = {});
 
+/// The bytes of the scenario file at `path`, read with the limit of kMaxScenarioBytes (what
+/// loadScenarioFile reads; a run keeps them as its input.yaml). Throws ScenarioError.
+std::string readScenarioFile(const std::string& path);
+
 /// The same for YAML text; `source_name` stands for the file name in messages and in
 /// ScenarioSpec::source.
 ScenarioSpec loadScenarioString(const std::string& yaml_text, const std::string& source_name,

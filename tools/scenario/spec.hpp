@@ -66,6 +66,9 @@ struct ControllerSpec {
   std::string type = "potential";                 ///< the registered name
   FormationKind formation = FormationKind::Places;  ///< of the registered law
   std::shared_ptr<const Controller> law;          ///< built from the parameters; never null in a loaded spec
+  /// The values `law` was built from (every declared parameter); empty for a law built in code
+  /// with the three-argument makeControllerSpec (such a spec cannot be written as a file).
+  std::optional<ParamValues> params;
 };
 
 /// Sets `controller` to the registered law `name` with `values` (the law's defaults for
@@ -73,12 +76,13 @@ struct ControllerSpec {
 inline ControllerSpec makeControllerSpec(const std::string& name, const ParamValues* values = nullptr) {
   const ControllerInfo* info = findController(name);
   if (!info) throw std::invalid_argument("no controller registered as '" + name + "'");
-  return {name, info->formation, info->build(values ? *values : info->defaults())};
+  const ParamValues chosen = values ? *values : info->defaults();
+  return {name, info->formation, info->build(chosen), chosen};
 }
 /// A ControllerSpec for a law object built in code (type names it in metrics.json).
 inline ControllerSpec makeControllerSpec(const std::string& name, FormationKind formation,
                                          std::shared_ptr<const Controller> law) {
-  return {name, formation, std::move(law)};
+  return {name, formation, std::move(law), std::nullopt};
 }
 
 struct OutputSpec {
@@ -108,6 +112,13 @@ struct Expectation {
   std::string where;                 ///< "file:line" of the check, for messages
 };
 
+/// `leader.plan` as read, its clearance resolved to metres (the planned path is in
+/// ScenarioSpec::leader.waypoints): kept so that the run's resolved.yaml plans the same path.
+struct LeaderPlanSpec {
+  Vec2 start = Vec2::Zero(), goal = Vec2::Zero();  ///< [m]
+  double clearance = 0.0;                          ///< [m], >= 0
+};
+
 struct ScenarioSpec {
   std::string name;
   std::string source;                ///< the file it came from (for messages)
@@ -120,6 +131,7 @@ struct ScenarioSpec {
   ControllerSpec controller;
   LeaderPath leader;
   LeaderPacing pacing;               ///< leader.pacing (potential controller only)
+  std::optional<LeaderPlanSpec> leader_plan;  ///< leader.plan, when the path was planned
   /// Several formations, each around its own virtual leader (built in code by `formsim bench`;
   /// not part of the file format). Empty: one group, every robot follows `leader`. Otherwise
   /// robot i (potential controller only, no pacing) follows group_leaders[robot_group[i]]: its

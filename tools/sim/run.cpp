@@ -21,6 +21,7 @@
 #include "sim/csv_writer.hpp"
 #include "sim/frame_recorder.hpp"
 #include "sim/preflight.hpp"
+#include "sim/run_folder.hpp"
 #include "sim/run_metrics.hpp"
 #include "sim/run_spec_json.hpp"
 #include "sim/simulation.hpp"
@@ -162,7 +163,9 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   // (tools/os/dir.hpp).
   const os::Dir out = openOutputFolder(options.out_dir);
   const std::string dir = options.out_dir;
-  for (const char* stale : {"metrics.json", "trajectory.csv", "leader.csv", "series.csv", "video.mp4"}) out.remove(stale);
+  // One run per folder: another run's files are refused, or with --force removed first (all of
+  // them: stale frames never survive beside new CSVs); the inputs are never among them.
+  claimRunFolder(out, options.force, options.inputs);
   // From here on the folder says what it holds: "running" until metrics.json is replaced at
   // the end, so a folder whose process was killed says it is incomplete (docs/outputs.md).
   out.writeAtomically("metrics.json", unfinishedJson(spec, "running", kRunningMessage));
@@ -170,6 +173,7 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   std::unique_ptr<CsvWriter> trajectory, leader, series;
   try {
     out.writeAtomically("scenario.json", runSpecJson(spec).dump(2) + "\n");
+    for (const auto& [name, content] : options.files) out.writeAtomically(name, content);
     if (spec.output.frames || spec.output.video) frames = std::make_unique<FrameRecorder>(spec, out);
     trajectory = std::make_unique<CsvWriter>(out, "trajectory.csv", trajectoryColumns());
     leader = std::make_unique<CsvWriter>(out, "leader.csv", std::vector<std::string>{"t", "x", "y", "vx", "vy"});

@@ -7,6 +7,8 @@
 //   frames/, video.mp4 when asked for.
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "scenario/spec.hpp"
 
@@ -17,12 +19,21 @@ enum ExitCode : int { kExitOk = 0, kExitRunFailed = 1, kExitBadInput = 2, kExitE
 struct RunOptions {
   std::string out_dir;   ///< created if missing; must be writable
   bool quiet = false;    ///< no progress, no summary on stderr
+  /// The folder policy (sim/run_folder.hpp): false refuses a folder that holds another run;
+  /// true removes that run's files first.
+  bool force = false;
+  /// Files the run must never replace or remove (its scenario file): a folder where one of
+  /// them is a file of formsim's is refused.
+  std::vector<std::string> inputs;
+  /// (name, content) written atomically into the folder after metrics.json says "running":
+  /// the provenance files of tools/cli/provenance.hpp (input.yaml, run.json, resolved.yaml).
+  std::vector<std::pair<std::string, std::string>> files;
 };
 
 /// Runs the scenario; returns an ExitCode. Errors in the run (diverging physics, a full
 /// disk) are reported on stderr and give kExitRunFailed with outputs flushed and
-/// metrics.json marked incomplete. Throws std::runtime_error for an unusable output directory
-/// or a missing ffmpeg (before anything runs).
+/// metrics.json marked incomplete. Throws std::runtime_error for an unusable output directory,
+/// a folder the policy refuses (RunFolderError) or a missing ffmpeg (before anything runs).
 int runScenario(const ScenarioSpec& spec, const RunOptions& options);
 
 /// The signal (SIGINT or SIGTERM) that stopped the last run of this process that ended

@@ -1,0 +1,183 @@
+// The output-folder policy (sim/run_folder.hpp): which names are formsim's, whether a folder
+// holds a run, and clearing one on --force. Everything is reached through the folder's
+// descriptor (fstatat, unlinkat), never by following a link (docs/security.md, "Files").
+
+#include "sim/run_folder.hpp"
+
+#include <dirent.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+
+#include "scenario/printable.hpp"
+
+namespace formsim {
+namespace {
+
+struct Entry {
+  std::string name;    ///< relative to the run folder: "metrics.json", "frames/frame_000001.png", "frames"
+  struct stat st {};   ///< lstat of the entry
+};
+
+std::vector<std::string> listNames(int dir_fd, const std::string& path) {
+  const int copy = ::openat(dir_fd, ".", O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (copy < 0) throw os::FileError("cannot list " + path + ": " + std::strerror(errno));
+  DIR* d = ::fdopendir(copy);
+  if (!d) {
+    const int e = errno;
+    ::close(copy);
+    throw os::FileError("cannot list " + path + ": " + std::strerror(e));
+  }
+  std::vector<std::string> names;
+  while (const dirent* e = ::readdir(d)) {
+    const std::string n = e->d_name;
+    if (n != "." && n != "..") names.push_back(n);
+  }
+  ::closedir(d);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+/// `name` itself, or the temporary of a whole file written as `name` (".NAME.XXXXXXXX",
+/// os::Dir::createTemp), left behind by a run that was killed.
+bool isOrTempOf(const std::string& entry, const std::string& name) {
+  if (entry == name) return true;
+  return entry.size() == name.size() + 10 && entry[0] == '.' && entry.compare(1, name.size(), name) == 0 &&
+         entry[name.size() + 1] == '.';
+}
+
+bool isTopLevelRunFile(const std::string& entry) {
+  for (const std::string& n : runFileNames())
+    if (isOrTempOf(entry, n)) return true;
+  return false;
+}
+
+/// frames/: frame_NNNNNN.png (render::FrameSink) and their temporaries.
+bool isFrameFile(const std::string& n) {
+  const std::string bare = n.size() > 10 && n[0] == '.' ? n.substr(1, n.size() - 10) : n;
+  return bare.size() > 10 && bare.rfind("frame_", 0) == 0 && endsWith(bare, ".png");
+}
+
+/// plots/: formsim plot's pictures, gnuplot scripts, data and log files, and temporaries.
+bool isPlotFile(const std::string& n) {
+  const std::string bare = n.size() > 10 && n[0] == '.' ? n.substr(1, n.size() - 10) : n;
+  for (const char* ext : {".png", ".gp", ".dat", ".csv", ".log"})
+    if (endsWith(bare, ext)) return true;
+  return false;
+}
+
+/// formsim's entries in the folder (files before the folders that hold them).
+std::vector<Entry> runEntries(int fd, const std::string& path) {
+  std::vector<Entry> entries;
+  for (const std::string& name : listNames(fd, path)) {
+    Entry e;
+    e.name = name;
+    if (::fstatat(fd, name.c_str(), &e.st, AT_SYMLINK_NOFOLLOW) != 0) continue;  // gone meanwhile
+    if (isTopLevelRunFile(name)) {
+      entries.push_back(e);
+    } else if (name == "frames" || name == "plots") {
+      if (S_ISDIR(e.st.st_mode)) {
+        const int sub = ::openat(fd, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+        if (sub < 0) throw os::FileError("cannot open " + path + "/" + name + ": " + std::strerror(errno));
+        struct Closer {
+          int fd;
+          ~Closer() { ::close(fd); }
+        } closer{sub};
+        for (const std::string& inner : listNames(sub, path + "/" + name)) {
+          if (!(name == "frames" ? isFrameFile(inner) : isPlotFile(inner))) continue;
+          Entry f;
+          f.name = name + "/" + inner;
+          if (::fstatat(sub, inner.c_str(), &f.st, AT_SYMLINK_NOFOLLOW) == 0 && !S_ISDIR(f.st.st_mode))
+            entries.push_back(f);
+        }
+      }
+      entries.push_back(e);  // the folder (or a link in its place) after its files
+    }
+  }
+  return entries;
+}
+
+std::string listForMessage(const std::vector<Entry>& entries) {
+  std::string list;
+  int shown = 0;
+  for (const Entry& e : entries) {
+    if (e.name.find('/') != std::string::npos) continue;  // the folder stands for its files
+    if (shown == 5) {
+      list += ", ...";
+      break;
+    }
+    list += (shown++ ? ", " : "") + e.name + (S_ISDIR(e.st.st_mode) ? "/" : "");
+  }
+  return list;
+}
+
+void check(int fd, const std::string& path, const std::vector<Entry>& entries, bool force,
+           const std::vector<std::string>& inputs, const std::string& flag) {
+  for (const std::string& input : inputs) {
+    struct stat in;
+    if (::stat(input.c_str(), &in) != 0) continue;  // nothing there to protect
+    for (const Entry& e : entries) {
+      if (e.st.st_dev == in.st_dev && e.st.st_ino == in.st_ino)
+        throw RunFolderError("the input " + printable(input) + " is " + printable(path + "/" + e.name) +
+                             ", a file of the run in the output folder that this run would replace: choose "
+                             "another output folder (or copy the input elsewhere first)");
+    }
+  }
+  (void)fd;
+  if (!entries.empty() && !force)
+    throw RunFolderError(printable(path) + " holds another run (" + listForMessage(entries) + "): use " + flag +
+                         " to replace it, or another output folder");
+}
+
+}  // namespace
+
+const std::vector<std::string>& runFileNames() {
+  // Every file a run writes at the top of its folder: run (tools/sim/run.cpp), its provenance
+  // (tools/cli/provenance.cpp), render's sensing layers and view's page (issue 15).
+  static const std::vector<std::string> names = {
+      "metrics.json", "scenario.json", "trajectory.csv", "leader.csv", "series.csv", "video.mp4",
+      "run.json",     "resolved.yaml", "input.yaml",     "sensed.csv", "rays.csv",   "view.html"};
+  return names;
+}
+
+std::vector<std::string> runEntriesIn(const os::Dir& folder) {
+  std::vector<std::string> names;
+  for (const Entry& e : runEntries(folder.fd(), folder.path()))
+    names.push_back(e.name + (S_ISDIR(e.st.st_mode) ? "/" : ""));
+  return names;
+}
+
+void claimRunFolder(const os::Dir& folder, bool force, const std::vector<std::string>& inputs, const std::string& flag) {
+  const std::vector<Entry> entries = runEntries(folder.fd(), folder.path());
+  check(folder.fd(), folder.path(), entries, force, inputs, flag);
+  // force: remove them, files first; a folder only when nothing else is left in it.
+  for (const Entry& e : entries) {
+    const std::size_t slash = e.name.find('/');
+    if (S_ISDIR(e.st.st_mode)) {
+      if (::unlinkat(folder.fd(), e.name.c_str(), AT_REMOVEDIR) != 0 && errno != ENOTEMPTY && errno != EEXIST &&
+          errno != ENOENT)
+        throw os::FileError("cannot remove " + folder.pathOf(e.name) + ": " + std::strerror(errno));
+    } else if (slash == std::string::npos) {
+      folder.remove(e.name);  // a file or a link, never followed
+    } else {
+      folder.subdir(e.name.substr(0, slash), /*create=*/false).remove(e.name.substr(slash + 1));
+    }
+  }
+}
+
+void checkRunFolder(const std::string& path, bool force, const std::vector<std::string>& inputs, const std::string& flag) {
+  struct stat st;
+  if (::lstat(path.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) return;  // made fresh, or an error later
+  const os::Dir folder = os::Dir::open(path, /*create=*/false);
+  check(folder.fd(), folder.path(), runEntries(folder.fd(), folder.path()), force, inputs, flag);
+}
+
+}  // namespace formsim
