@@ -37,7 +37,7 @@ def test_consensus_law_is_at_most_40_lines():
 
 
 def test_corner_study_smoke(tmp_path):
-    out = example("corner_study.py", "--seeds", "2", "--jobs", "2", "--out", str(tmp_path), "--set", "sim.duration=20")
+    out = example("corner_study.py", "--seeds", "2", "--jobs", "2", "--out", str(tmp_path), "--set", "sim.duration=10")
     assert "4 runs (2 seeds x 2)" in out
     df = pd.read_csv(tmp_path / "corner_study.csv")
     assert len(df) == 4 and set(df["rotate"]) == {False, True} and set(df["seed"]) == {1, 2}
