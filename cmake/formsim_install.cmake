@@ -23,7 +23,7 @@ set(FORMSIM_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/formsim" CACHE STRIN
 set(formsim_exported_targets)
 foreach(pair IN ITEMS "formsim_core:core" "formsim_physics:physics" "formsim_render:render"
                       "formsim_os:os" "formsim_scenario:scenario" "formsim_sim:sim"
-                      "formsim_plot:plot" "formsim_cli:cli")
+                      "formsim_plot:plot" "formsim_replay:replay" "formsim_cli:cli")
   string(REPLACE ":" ";" pair "${pair}")
   list(GET pair 0 target)
   list(GET pair 1 export_name)

@@ -7,6 +7,7 @@
 #   scenario/  YAML scenario files -> validated, immutable ScenarioSpec    core, physics
 #   sim/       Simulation (the step loop), metrics, outputs, frames        core, physics, render, os, scenario/spec.hpp
 #   plot/      gnuplot plots of a finished run folder                      core, os
+#   replay/    frames of a recorded run folder (`formsim render`)          core, physics, render, os, scenario/spec.hpp, sim, plot
 #   cli/       the formsim command: main and one file per subcommand       all of the above
 #
 # tests/tools/test_layering checks the include directions.
@@ -23,6 +24,7 @@ add_subdirectory(os)
 add_subdirectory(scenario)
 add_subdirectory(sim)
 add_subdirectory(plot)
+add_subdirectory(replay)
 add_subdirectory(cli)
 
 # ---- install (owner: package, cmake/formsim_install.cmake) --------------------------------
@@ -33,8 +35,9 @@ set_target_properties(formsim_os PROPERTIES EXPORT_NAME os)
 set_target_properties(formsim_scenario PROPERTIES EXPORT_NAME scenario)
 set_target_properties(formsim_sim PROPERTIES EXPORT_NAME sim)
 set_target_properties(formsim_plot PROPERTIES EXPORT_NAME plot)
+set_target_properties(formsim_replay PROPERTIES EXPORT_NAME replay)
 set_target_properties(formsim_cli PROPERTIES EXPORT_NAME cli)
-install(TARGETS formsim_os formsim_scenario formsim_sim formsim_plot formsim_cli EXPORT formsimTargets
+install(TARGETS formsim_os formsim_scenario formsim_sim formsim_plot formsim_replay formsim_cli EXPORT formsimTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION include/formsim)
@@ -50,6 +53,8 @@ file(GLOB formsim_sim_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/
 install(FILES ${formsim_sim_headers} DESTINATION include/formsim/sim)
 file(GLOB formsim_plot_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plot/*.hpp)
 install(FILES ${formsim_plot_headers} DESTINATION include/formsim/plot)
+file(GLOB formsim_replay_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/replay/*.hpp)
+install(FILES ${formsim_replay_headers} DESTINATION include/formsim/replay)
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/cli/app.hpp DESTINATION include/formsim/cli)
 # ---- end of install ----------------------------------------------------------------------
 

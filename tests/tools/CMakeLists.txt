@@ -21,6 +21,10 @@ gtest_discover_tests(test_metrics_keys)
 add_executable(test_csv_writer test_csv_writer.cpp)
 target_link_libraries(test_csv_writer PRIVATE formsim_sim GTest::gtest_main formsim_warnings)
 gtest_discover_tests(test_csv_writer)
+# sensed.csv and rays.csv (output.sensing).
+add_executable(test_sensing_files test_sensing_files.cpp)
+target_link_libraries(test_sensing_files PRIVATE formsim_sim formsim_scenario GTest::gtest_main formsim_warnings)
+gtest_discover_tests(test_sensing_files)
 # The ffmpeg pipe (tools/sim/video_encoder; it was render's before render stopped starting processes).
 add_executable(test_video_encoder test_video_encoder.cpp)
 target_link_libraries(test_video_encoder PRIVATE formsim_sim GTest::gtest_main formsim_warnings)
@@ -85,3 +89,6 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/tests/golden ${CMAKE_BINARY_DIR}/tests/go
 add_test(NAME docs.controller_tables
          COMMAND ${CMAKE_COMMAND} -DFORMSIM=$<TARGET_FILE:formsim> -DDOC=${PROJECT_SOURCE_DIR}/docs/scenario-format.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_controller_docs.cmake)
+
+# `formsim render` (tools/replay/).
+add_subdirectory(${PROJECT_SOURCE_DIR}/tests/replay ${CMAKE_BINARY_DIR}/tests/replay)

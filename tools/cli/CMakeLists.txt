@@ -1,11 +1,11 @@
 # cli/: the formsim command. app.cpp builds the application from one file per subcommand
 # (run, validate, plot, reproduce, sweep, bench); main.cpp only calls runCli.
 add_library(formsim_cli STATIC
-  app.cpp command_names.cpp completion.cpp data_dir.cpp version.cpp scenario_args.cpp run.cpp validate.cpp plot.cpp
+  app.cpp command_names.cpp completion.cpp data_dir.cpp version.cpp scenario_args.cpp run.cpp validate.cpp plot.cpp render.cpp
   reproduce.cpp sweep.cpp sweep_plan.cpp bench.cpp bench_workload.cpp controllers.cpp)
 add_library(formsim::cli ALIAS formsim_cli)
 target_include_directories(formsim_cli PUBLIC ${FORMSIM_TOOLS_INCLUDES})
-target_link_libraries(formsim_cli PUBLIC formsim_sim formsim_scenario formsim_plot formsim_os CLI11::CLI11
+target_link_libraries(formsim_cli PUBLIC formsim_sim formsim_scenario formsim_plot formsim_replay formsim_os CLI11::CLI11
   PRIVATE Threads::Threads yaml-cpp $<BUILD_INTERFACE:formsim_warnings>)
 # `formsim reproduce` finds the thesis scenarios installed beside the program (share/formsim,
 # relative to the program's own folder); only a program of this build tree falls back to the

@@ -87,7 +87,7 @@ std::unique_ptr<Application> makeApplication() {
   app.set_version_flag("--version", versionText(), "print the version of formsim and of its libraries");
 
   std::vector<Subcommand>& subcommands = a->subcommands;
-  subcommands = {addRunCommand(app),       addPlotCommand(app),  addValidateCommand(app),
+  subcommands = {addRunCommand(app),       addPlotCommand(app),  addRenderCommand(app), addValidateCommand(app),
                  addReproduceCommand(app), addSweepCommand(app), addBenchCommand(app),
                  addControllersCommand(app)};
 
@@ -113,7 +113,8 @@ std::unique_ptr<Application> makeApplication() {
                          },
                          "formsim help run"});
 
-  for (const Subcommand& s : subcommands) s.app->footer(commandFooter(s));
+  // A command's own footer (render's layers) comes first.
+  for (const Subcommand& s : subcommands) s.app->footer(s.app->get_footer() + commandFooter(s));
   app.footer(mainFooter(subcommands));
   app.require_subcommand(1);
   return a;

@@ -25,7 +25,7 @@
 #include "sim/run.hpp"
 #include "sim/csv_writer.hpp"
 #include "render/gl_module.hpp"
-#include "sim/frame_recorder.hpp"
+#include "sim/live_frames.hpp"
 #include "sim/run_metrics.hpp"
 #include "sim/simulation.hpp"
 #include "sim/trajectory_csv.hpp"
@@ -231,7 +231,7 @@ nlohmann::json renderBench(const BenchOptions& options) {
   const std::string out = keep != nullptr && *keep != '\0' ? std::string(keep) : dir.path;
   Simulation sim(spec);
   const os::Dir out_dir = os::Dir::open(out, /*create=*/true);
-  FrameRecorder recorder(spec, out_dir);
+  LiveFrameRecorder recorder(spec, out_dir);
   double seconds = 0;
   for (;;) {
     sim.senseAndControl();

@@ -24,6 +24,7 @@ struct Subcommand {
 
 Subcommand addRunCommand(CLI::App& app);
 Subcommand addPlotCommand(CLI::App& app);
+Subcommand addRenderCommand(CLI::App& app);
 Subcommand addValidateCommand(CLI::App& app);
 Subcommand addReproduceCommand(CLI::App& app);
 Subcommand addSweepCommand(CLI::App& app);

@@ -15,6 +15,7 @@
 #include "plot/csv_reader.hpp"
 #include "plot/decimator.hpp"
 #include "plot/error.hpp"
+#include "plot/json_file.hpp"
 
 namespace formsim {
 
@@ -22,118 +23,6 @@ namespace {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
-
-// A parsed JSON file and typed access with messages "PATH: 'formation.offsets': ...".
-class JsonFile {
- public:
-  explicit JsonFile(std::string path) : path_(std::move(path)) {
-    std::error_code ec;
-    // A run folder from a stranger: read its own files, not what a planted link points to.
-    if (fs::is_symlink(path_, ec)) throw RunReadError(path_ + ": is a symbolic link (formsim reads only the run folder's own files)");
-    if (!fs::is_regular_file(path_, ec)) throw RunReadError(path_ + (fs::exists(path_, ec) ? ": not a regular file" : ": no such file"));
-    std::ifstream in(path_, std::ios::binary);
-    if (!in) throw RunReadError(path_ + ": cannot open the file");
-    try {
-      root_ = json::parse(in);
-    } catch (const json::parse_error& e) {
-      throw RunReadError(path_ + ": not valid JSON: " + e.what());
-    }
-    if (!root_.is_object()) throw RunReadError(path_ + ": expected a JSON object at the top level");
-  }
-
-  const json& root() const { return root_; }
-
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw RunReadError(path_ + ": '" + key + "': " + what);
-  }
-
-  // The member `key` of `parent` (named `name` in messages), or nullptr when absent.
-  const json* find(const json& parent, const char* key) const {
-    const auto it = parent.find(key);
-    return it == parent.end() ? nullptr : &*it;
-  }
-  const json& get(const json& parent, const char* key, const std::string& name) const {
-    const json* v = find(parent, key);
-    if (!v) fail(name, "missing");
-    return *v;
-  }
-  double number(const json& v, const std::string& name) const {
-    if (!v.is_number()) fail(name, "expected a number, found " + v.dump());
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) fail(name, "expected a finite number");
-    return d;
-  }
-  std::optional<double> optionalNumber(const json& parent, const char* key, const std::string& name) const {
-    const json* v = find(parent, key);
-    if (!v || v->is_null()) return std::nullopt;
-    return number(*v, name);
-  }
-  int integer(const json& v, const std::string& name) const {
-    if (!v.is_number_integer()) fail(name, "expected an integer, found " + v.dump());
-    const auto i = v.get<long long>();
-    if (i < std::numeric_limits<int>::min() || i > std::numeric_limits<int>::max()) fail(name, "integer out of range");
-    return static_cast<int>(i);
-  }
-  std::string string(const json& v, const std::string& name) const {
-    if (!v.is_string()) fail(name, "expected a string, found " + v.dump());
-    return v.get<std::string>();
-  }
-  const json& array(const json& v, const std::string& name) const {
-    if (!v.is_array()) fail(name, "expected an array, found " + v.dump());
-    return v;
-  }
-  Vec2 point(const json& v, const std::string& name) const {
-    if (!v.is_array() || v.size() != 2) fail(name, "expected a point [x, y], found " + v.dump());
-    return Vec2(number(v[0], name + "[0]"), number(v[1], name + "[1]"));
-  }
-  std::vector<Vec2> points(const json& v, const std::string& name) const {
-    std::vector<Vec2> ps;
-    for (std::size_t i = 0; i < array(v, name).size(); ++i) ps.push_back(point(v[i], name + "[" + std::to_string(i) + "]"));
-    return ps;
-  }
-
- private:
-  std::string path_;
-  json root_;
-};
-
-Obstacle readObstacle(const JsonFile& f, const json& o, const std::string& name) {
-  if (!o.is_object()) f.fail(name, "expected an object, found " + o.dump());
-  Obstacle ob;
-  if (const json* n = f.find(o, "name")) ob.name = f.string(*n, name + ".name");
-  const std::string kind = f.string(f.get(o, "kind", name + ".kind"), name + ".kind");
-  if (kind == "box") {
-    BoxObstacle b;
-    b.center = f.point(f.get(o, "center", name + ".center"), name + ".center");
-    b.size = f.point(f.get(o, "size", name + ".size"), name + ".size");
-    if (const json* a = f.find(o, "angle")) b.angle = f.number(*a, name + ".angle");
-    if (!(b.size.x() > 0 && b.size.y() > 0)) f.fail(name + ".size", "width and height must be > 0");
-    ob.shape = b;
-  } else if (kind == "circle") {
-    CircleObstacle c;
-    c.center = f.point(f.get(o, "center", name + ".center"), name + ".center");
-    c.radius = f.number(f.get(o, "radius", name + ".radius"), name + ".radius");
-    if (!(c.radius > 0)) f.fail(name + ".radius", "must be > 0");
-    ob.shape = c;
-  } else if (kind == "polygon") {
-    PolygonObstacle p;
-    p.vertices = f.points(f.get(o, "points", name + ".points"), name + ".points");
-    if (p.vertices.size() < 3) f.fail(name + ".points", "a polygon needs at least 3 points");
-    ob.shape = p;
-  } else if (kind == "wall") {
-    WallObstacle w;
-    w.points = f.points(f.get(o, "points", name + ".points"), name + ".points");
-    if (const json* c = f.find(o, "closed")) {
-      if (!c->is_boolean()) f.fail(name + ".closed", "expected true or false, found " + c->dump());
-      w.closed = c->get<bool>();
-    }
-    if (w.points.size() < 2) f.fail(name + ".points", "a wall needs at least 2 points");
-    ob.shape = w;
-  } else {
-    f.fail(name + ".kind", "expected box, circle, polygon or wall, found '" + kind + "'");
-  }
-  return ob;
-}
 
 void readScenario(const std::string& path, RunInfo& info) {
   const JsonFile f(path);

@@ -159,7 +159,7 @@ void planLeader(const LeaderPlanRequest& plan, ScenarioSpec& spec) {
 
 OutputSpec readOutput(const Value& section, const SimSpec& sim) {
   MapReader map = section.map({"trajectory_every", "convergence_tolerance", "frames", "fps", "speedup", "size",
-                               "video", "follow", "rays", "trail", "plots", "gl"});
+                               "video", "follow", "rays", "sensing", "trail", "plots", "gl"});
   OutputSpec out;
   out.trajectory_every = static_cast<int>(map.integer("trajectory_every", out.trajectory_every, 1, 1000000000));
   out.convergence_tolerance = map.number("convergence_tolerance", out.convergence_tolerance, Range::positive());
@@ -189,6 +189,7 @@ OutputSpec readOutput(const Value& section, const SimSpec& sim) {
   out.video = map.boolean("video", out.video);
   out.follow = map.boolean("follow", out.follow);
   out.rays = map.boolean("rays", out.rays);
+  out.sensing = map.boolean("sensing", out.sensing);
   out.trail_seconds = map.number("trail", out.trail_seconds, Range::nonNegative());
   out.plots = map.boolean("plots", out.plots);
   if (auto gl = map.find("gl")) out.gl = gl->keyword({"osmesa", "egl"});

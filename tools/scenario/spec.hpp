@@ -95,6 +95,9 @@ struct OutputSpec {
   bool video = false;                ///< DIR/video.mp4 through ffmpeg
   bool follow = false;               ///< camera follows the leader instead of fitting the scene
   bool rays = false;                 ///< draw sensor rays
+  /// Write sensed.csv (each robot's sensed obstacle points) and rays.csv (each sensor ray's
+  /// end point) at the trajectory's times, for `formsim render` and `formsim view`.
+  bool sensing = false;
   double trail_seconds = 5.0;        ///< trail length drawn [s], >= 0
   bool plots = false;                ///< make the plots at the end of the run
   std::string gl = "osmesa";         ///< GL back end of frames and video: "osmesa" or "egl"

@@ -46,10 +46,37 @@ std::int64_t frameCount(double duration, double fps, double speedup) {
   return static_cast<std::int64_t>(std::floor(duration * fps / speedup + 1e-9)) + 1;
 }
 
-render::Scene staticScene(const ScenarioSpec& spec) {
+FrameSetup frameSetup(const ScenarioSpec& spec) {
+  FrameSetup s;
+  s.title = spec.name;
+  s.count = spec.count;
+  s.robot_radius = spec.robot.params.radius;
+  s.dt = spec.sim.dt;
+  s.duration = spec.sim.duration;
+  s.obstacles = spec.obstacles;
+  s.leader_path = spec.leader.waypoints;
+  s.places = spec.controller.formation == FormationKind::Places;
+  const auto& neighbors = spec.formation.formation.neighbors;
+  if (s.places) {
+    for (std::size_t i = 0; i < neighbors.size(); ++i) {
+      for (int j : neighbors[i]) s.links.push_back({static_cast<int>(i), j});
+    }
+  } else {
+    for (const Edge& e : spec.formation.edges) s.links.push_back({e.i, e.j});
+  }
+  s.offsets = spec.formation.formation.offsets;
+  for (const UnicycleState& st : spec.start.states) s.starts.push_back(st.p_WA);
+  // One colour per robot in a single formation (as the thesis draws its vehicles, and as the
+  // plots colour them); one per formation when there are several.
+  if (!spec.robot_group.empty()) s.colours = spec.robot_group;
+  s.output = spec.output;
+  return s;
+}
+
+render::Scene staticScene(const FrameSetup& setup) {
   render::Scene scene;
-  scene.title = spec.name;
-  for (const Obstacle& o : spec.obstacles) {
+  scene.title = setup.title;
+  for (const Obstacle& o : setup.obstacles) {
     std::visit(
         [&](const auto& s) {
           using T = std::decay_t<decltype(s)>;
@@ -73,26 +100,27 @@ render::Scene staticScene(const ScenarioSpec& spec) {
         },
         o.shape);
   }
-  for (const Vec2& w : spec.leader.waypoints) scene.leader_path.push_back(pt(w));
+  for (const Vec2& w : setup.leader_path) scene.leader_path.push_back(pt(w));
   scene.has_leader = true;
   return scene;
 }
 
-FrameRecorder::FrameRecorder(const ScenarioSpec& spec, const os::Dir& out)
-    : spec_(spec), renderer_([&] {
+FrameRecorder::FrameRecorder(FrameSetup setup, const os::Dir& out)
+    : setup_(std::move(setup)), renderer_([&] {
         leaveCoresToTheEncoders();
         render::RenderOptions o;
-        o.width = spec.output.width;
-        o.height = spec.output.height;
-        o.show_rays = spec.output.rays;
+        o.width = setup_.output.width;
+        o.height = setup_.output.height;
+        o.show_rays = setup_.output.rays;
         // The loader accepts only the names parseGlBackend knows.
-        o.gl = render::parseGlBackend(spec.output.gl).value_or(render::GlBackend::OSMesa);
+        o.gl = render::parseGlBackend(setup_.output.gl).value_or(render::GlBackend::OSMesa);
         return o;
       }()) {
-  if (spec.output.video) {
-    video_ = std::make_unique<VideoEncoder>(out, "video.mp4", spec.output.width, spec.output.height, spec.output.fps);
+  const OutputSpec& output = setup_.output;
+  if (output.video) {
+    video_ = std::make_unique<VideoEncoder>(out, "video.mp4", output.width, output.height, output.fps);
   }
-  if (spec.output.frames) {
+  if (output.frames) {
     // A link named frames is replaced by a real folder (its target is not touched).
     frames_dir_ = out.subdir("frames", /*create=*/true);
     // Old frames from an earlier run in the same folder would be mixed with these; unlinkat
@@ -102,50 +130,45 @@ FrameRecorder::FrameRecorder(const ScenarioSpec& spec, const os::Dir& out)
     });
     frames_ = std::make_unique<render::FrameSink>(frames_dir_.fd(), frames_dir_.path(), 8, kEncoderThreads);
   }
-  frame_interval_ = spec.output.speedup / spec.output.fps;
-  total_frames_ = frameCount(spec.sim.duration, spec.output.fps, spec.output.speedup);
+  frame_interval_ = output.speedup / output.fps;
+  total_frames_ = frameCount(setup_.duration, output.fps, output.speedup);
   // At most one trail sample per frame: a trail longer than the run is the whole run.
   trail_samples_ = static_cast<std::size_t>(
-      std::min(std::ceil(spec.output.trail_seconds / frame_interval_), static_cast<double>(total_frames_)));
-  trails_.resize(static_cast<std::size_t>(spec.count));
+      std::min(std::ceil(output.trail_seconds / frame_interval_), static_cast<double>(total_frames_)));
+  trails_.resize(static_cast<std::size_t>(setup_.count));
 
-  scene_ = staticScene(spec);
-  static_polygons_ = scene_.polygons.size();
-  static_circles_ = scene_.circles.size();
+  scene_ = staticScene(setup_);
 
   // The default camera fits the whole scenario: obstacles, the leader's path with the
   // formation around it, and the starting positions, with a margin (render::fitCamera).
   render::Scene extent = scene_;
   double reach = 0;
-  for (const Vec2& o : spec.formation.formation.offsets) reach = std::max(reach, o.norm());
-  reach += spec.robot.params.radius;
-  for (const Vec2& w : spec.leader.waypoints) {
+  for (const Vec2& o : setup_.offsets) reach = std::max(reach, o.norm());
+  reach += setup_.robot_radius;
+  for (const Vec2& w : setup_.leader_path) {
     for (int k = 0; k < 8; ++k) {
       const double a = k * M_PI / 4;
       extent.formation_places.push_back({w.x() + reach * std::cos(a), w.y() + reach * std::sin(a)});
     }
   }
-  for (const UnicycleState& s : spec.start.states) {
-    extent.robots.push_back({pt(s.p_WA), s.theta, spec.robot.params.radius, pt(s.p_WA), 0, false});
-  }
-  fixed_camera_ = render::fitCamera(extent, spec.output.width, spec.output.height);
+  for (const Vec2& p : setup_.starts) extent.robots.push_back({pt(p), 0, setup_.robot_radius, pt(p), 0, false});
+  fixed_camera_ = render::fitCamera(extent, output.width, output.height);
   // Following the leader: a view about three formation diameters wide.
   const double span = std::max(4.0 * reach, 10.0);
-  follow_meters_per_pixel_ = span / std::min(spec.output.width, spec.output.height);
+  follow_meters_per_pixel_ = span / std::min(output.width, output.height);
 }
 
 FrameRecorder::~FrameRecorder() = default;
 
-render::CameraView FrameRecorder::camera(const Simulation& sim) const {
-  if (!spec_.output.follow) return fixed_camera_;
-  return {pt(sim.leader().p_WVL), follow_meters_per_pixel_};
+render::CameraView FrameRecorder::camera(const FrameState& state) const {
+  if (!setup_.output.follow) return fixed_camera_;
+  return {pt(state.leader), follow_meters_per_pixel_};
 }
 
-void FrameRecorder::buildScene(const Simulation& sim) {
-  const auto snap = sim.snapshot();
-  const double t = sim.time();
+void FrameRecorder::buildScene(const FrameState& state) {
+  const double t = state.t;
   scene_.time = t;
-  scene_.leader = pt(sim.leader().p_WVL);
+  scene_.leader = pt(state.leader);
   scene_.robots.clear();
   scene_.formation_places.clear();
   scene_.rays.clear();
@@ -154,75 +177,71 @@ void FrameRecorder::buildScene(const Simulation& sim) {
 
   while (!marks_.empty() && marks_.front().time < t - kMarkSeconds) marks_.pop_front();
 
-  for (std::size_t i = 0; i < snap.size(); ++i) {
-    const RobotSnapshot& r = snap[i];
-    // One colour per robot in a single formation (as the thesis draws its vehicles, and as the
-    // plots colour them); one per formation when there are several.
-    const int colour = sim.hasGroups() ? sim.groupOf(static_cast<int>(i)) : static_cast<int>(i);
-    render::SceneRobot robot{pt(r.state.p_WA), r.state.theta, spec_.robot.params.radius, pt(r.handle.p_WH), colour, false};
+  for (std::size_t i = 0; i < state.robots.size(); ++i) {
+    const FrameState::Robot& r = state.robots[i];
+    const int colour = i < setup_.colours.size() ? setup_.colours[i] : static_cast<int>(i);
+    render::SceneRobot robot{pt(r.p_WA), r.theta, setup_.robot_radius, pt(r.p_WH), colour, false};
     for (const Mark& m : marks_) {
       if (m.time >= t - 1.0 && (m.a == static_cast<int>(i) || (m.robot_pair && m.b == static_cast<int>(i)))) {
         robot.colliding = true;
       }
     }
     scene_.robots.push_back(robot);
-    if (spec_.controller.formation == FormationKind::Places) scene_.formation_places.push_back(pt(r.place_W));
-    for (const SensedObstacle& s : sim.sensedBy(static_cast<int>(i))) scene_.sensed_points.push_back(pt(s.p_W));
+    if (setup_.places) scene_.formation_places.push_back(pt(r.place_W));
   }
-  if (spec_.output.rays) {
-    std::vector<Vec2> ends;
-    for (std::size_t i = 0; i < snap.size(); ++i) {
-      sim.world().senseRays(static_cast<int>(i), ends);
-      for (const Vec2& e : ends) scene_.rays.push_back({pt(snap[i].state.p_WA), pt(e)});
-    }
+  for (const Vec2& p : state.sensed) scene_.sensed_points.push_back(pt(p));
+  if (setup_.output.rays) {
+    for (const auto& [from, to] : state.rays) scene_.rays.push_back({pt(from), pt(to)});
   }
   for (const Mark& m : marks_) scene_.collision_marks.push_back(m.p);
 
-  scene_.links.clear();
-  const auto& neighbors = spec_.formation.formation.neighbors;
-  if (spec_.controller.formation == FormationKind::Places) {
-    for (std::size_t i = 0; i < neighbors.size(); ++i) {
-      for (int j : neighbors[i]) scene_.links.push_back({static_cast<int>(i), j});
-    }
-  } else {
-    for (const Edge& e : spec_.formation.edges) scene_.links.push_back({e.i, e.j});
-  }
+  scene_.links = setup_.links;
 
   scene_.trails.resize(trails_.size());
   for (std::size_t i = 0; i < trails_.size(); ++i) {
     scene_.trails[i].assign(trails_[i].begin(), trails_[i].end());
-    scene_.trails[i].push_back(pt(snap[i].state.p_WA));
+    if (i < state.robots.size()) scene_.trails[i].push_back(pt(state.robots[i].p_WA));
   }
 }
 
-void FrameRecorder::onStep(const Simulation& sim) {
+bool FrameRecorder::frameDue(double t) const {
+  return next_frame_ < total_frames_ && static_cast<double>(next_frame_) * frame_interval_ <= t + 0.5 * setup_.dt;
+}
+
+void FrameRecorder::onStep(const FrameState& state) {
   // Remember where the contacts of the last step happened (for the red marks).
-  const auto snap = sim.snapshot();
-  for (const ContactEvent& e : sim.newContacts()) {
-    const Vec2& a = snap[static_cast<std::size_t>(e.a)].state.p_WA;
+  const auto n = state.robots.size();
+  for (const ContactEvent& e : state.contacts) {
+    if (e.a < 0 || static_cast<std::size_t>(e.a) >= n) continue;
+    const Vec2& a = state.robots[static_cast<std::size_t>(e.a)].p_WA;
     Vec2 p = a;
     if (e.kind == ContactKind::RobotRobot) {
-      p = 0.5 * (a + snap[static_cast<std::size_t>(e.b)].state.p_WA);
+      if (e.b < 0 || static_cast<std::size_t>(e.b) >= n) continue;
+      p = 0.5 * (a + state.robots[static_cast<std::size_t>(e.b)].p_WA);
     } else {
-      const Vec2 q = closestPoint(spec_.obstacles[static_cast<std::size_t>(e.b)], a);
-      if ((q - a).norm() > 1e-9) p = a + (q - a).normalized() * spec_.robot.params.radius;
+      if (e.b < 0 || static_cast<std::size_t>(e.b) >= setup_.obstacles.size()) continue;
+      const Vec2 q = closestPoint(setup_.obstacles[static_cast<std::size_t>(e.b)], a);
+      if ((q - a).norm() > 1e-9) p = a + (q - a).normalized() * setup_.robot_radius;
     }
-    marks_.push_back({e.time, pt(p), e.a, e.b, e.kind == ContactKind::RobotRobot});
+    // The mark's time is the step's, k·dt: the time metrics.json gives the contact.
+    marks_.push_back({state.t, pt(p), e.a, e.b, e.kind == ContactKind::RobotRobot});
   }
 
-  const double t = sim.time();
-  const double half_step = 0.5 * spec_.sim.dt;
-  while (next_frame_ < total_frames_ && static_cast<double>(next_frame_) * frame_interval_ <= t + half_step) {
+  while (frameDue(state.t)) {
     if (os::stopSignal() != 0) return;
-    const auto start = std::chrono::steady_clock::now();
-    buildScene(sim);
-    const render::Image& image = renderer_.render(scene_, camera(sim));
-    if (video_) video_->push(image);
-    if (frames_) frames_->push(image);
-    render_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double frame_time = static_cast<double>(next_frame_) * frame_interval_;
+    if (frame_time >= setup_.from && frame_time <= setup_.to) {
+      const auto start = std::chrono::steady_clock::now();
+      buildScene(state);
+      const render::Image& image = renderer_.render(scene_, camera(state));
+      if (video_) video_->push(image);
+      if (frames_) frames_->push(image);
+      render_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      ++rendered_;
+    }
     ++next_frame_;
-    for (std::size_t i = 0; i < trails_.size(); ++i) {
-      trails_[i].push_back(pt(snap[i].state.p_WA));
+    for (std::size_t i = 0; i < trails_.size() && i < n; ++i) {
+      trails_[i].push_back(pt(state.robots[i].p_WA));
       if (trails_[i].size() > trail_samples_) trails_[i].pop_front();
     }
   }

@@ -19,10 +19,11 @@
 #include "scenario/printable.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/csv_writer.hpp"
-#include "sim/frame_recorder.hpp"
+#include "sim/live_frames.hpp"
 #include "sim/preflight.hpp"
 #include "sim/run_metrics.hpp"
 #include "sim/run_spec_json.hpp"
+#include "sim/sensing_csv.hpp"
 #include "sim/simulation.hpp"
 #include "sim/trajectory_csv.hpp"
 
@@ -162,20 +163,24 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   // (tools/os/dir.hpp).
   const os::Dir out = openOutputFolder(options.out_dir);
   const std::string dir = options.out_dir;
-  for (const char* stale : {"metrics.json", "trajectory.csv", "leader.csv", "series.csv", "video.mp4"}) out.remove(stale);
+  for (const char* stale : {"metrics.json", "trajectory.csv", "leader.csv", "series.csv", "sensed.csv", "rays.csv", "video.mp4"}) out.remove(stale);
   // From here on the folder says what it holds: "running" until metrics.json is replaced at
   // the end, so a folder whose process was killed says it is incomplete (docs/outputs.md).
   out.writeAtomically("metrics.json", unfinishedJson(spec, "running", kRunningMessage));
-  std::unique_ptr<FrameRecorder> frames;
-  std::unique_ptr<CsvWriter> trajectory, leader, series;
+  std::unique_ptr<LiveFrameRecorder> frames;
+  std::unique_ptr<CsvWriter> trajectory, leader, series, sensed, rays;
   try {
     out.writeAtomically("scenario.json", runSpecJson(spec).dump(2) + "\n");
-    if (spec.output.frames || spec.output.video) frames = std::make_unique<FrameRecorder>(spec, out);
+    if (spec.output.frames || spec.output.video) frames = std::make_unique<LiveFrameRecorder>(spec, out);
     trajectory = std::make_unique<CsvWriter>(out, "trajectory.csv", trajectoryColumns());
     leader = std::make_unique<CsvWriter>(out, "leader.csv", std::vector<std::string>{"t", "x", "y", "vx", "vy"});
     series = std::make_unique<CsvWriter>(
         out, "series.csv",
         std::vector<std::string>{"t", "formation_error", "shape_error", "min_robot_distance", "min_obstacle_clearance"});
+    if (spec.output.sensing) {
+      sensed = std::make_unique<CsvWriter>(out, "sensed.csv", sensingColumns());
+      rays = std::make_unique<CsvWriter>(out, "rays.csv", sensingColumns());
+    }
   } catch (const std::exception& e) {
     // Passed the pre-flight, failed on the disk (full, or changed under us): a failed run.
     std::fprintf(stderr, "formsim: run failed: %s\n", printable(e.what()).c_str());
@@ -196,6 +201,7 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
 
+  std::vector<Vec2> ray_ends;
   std::string status = "complete", message;
   int code = kExitOk;
   try {
@@ -219,6 +225,8 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
         sample.min_robot_distance ? series->field(*sample.min_robot_distance) : series->empty();
         sample.min_obstacle_clearance ? series->field(*sample.min_obstacle_clearance) : series->empty();
         series->endRow();
+        if (sensed) writeSensedRows(*sensed, t, sim);
+        if (rays) writeRayRows(*rays, t, sim, ray_ends);
       }
       if (frames) frames->onStep(sim);
       progress.update(k, t, elapsed());
@@ -237,6 +245,8 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     trajectory->close();
     leader->close();
     series->close();
+    if (sensed) sensed->close();
+    if (rays) rays->close();
     if (frames) frames->finish();
   } catch (const std::exception& e) {
     // A failure that follows a stop request (e.g. ffmpeg had to be killed) is the interrupt's.
@@ -245,9 +255,9 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     message = e.what();
     code = kExitRunFailed;
     // Keep what was computed up to this moment.
-    for (CsvWriter* w : {trajectory.get(), leader.get(), series.get()}) {
+    for (CsvWriter* w : {trajectory.get(), leader.get(), series.get(), sensed.get(), rays.get()}) {
       try {
-        w->flush();
+        if (w) w->flush();
       } catch (...) {
       }
     }

@@ -60,7 +60,7 @@ json runSpecJson(const ScenarioSpec& spec) {
   const OutputSpec& out = spec.output;
   j["output"] = {{"trajectory_every", out.trajectory_every}, {"convergence_tolerance", out.convergence_tolerance},
                  {"fps", out.fps}, {"speedup", out.speedup}, {"width", out.width}, {"height", out.height},
-                 {"follow", out.follow}, {"rays", out.rays}, {"trail_seconds", out.trail_seconds}};
+                 {"follow", out.follow}, {"rays", out.rays}, {"sensing", out.sensing}, {"trail_seconds", out.trail_seconds}};
   return j;
 }
 

@@ -16,7 +16,7 @@
 //                 "neighbors": [[j, ...], ...], "edges": [[i, j, d], ...]},
 //   "start": [[x, y, theta], ...],
 //   "output": {"trajectory_every", "convergence_tolerance", "fps", "speedup", "width", "height",
-//              "follow", "rays", "trail_seconds"} }
+//              "follow", "rays", "sensing", "trail_seconds"} }
 
 #include <nlohmann/json.hpp>
 
