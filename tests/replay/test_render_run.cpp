@@ -257,3 +257,43 @@ TEST(Render, HelpSaysWhichLayersNeedWhichSettings) {
   EXPECT_NE(r.output.find("collisions.events"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("interpolated"), std::string::npos) << r.output;
 }
+
+TEST(Render, AKilledRunIsDrawnUpToItsLastWholeStepWithoutContactMarks) {
+  // What a kill -9 leaves: metrics.json still says "running", the last row of trajectory.csv
+  // is cut (no final newline).
+  const fs::path dir = recordedCrash("killed", 1, /*frames=*/false);
+  const fs::path killed = test::freshDir("render", "killed_copy");
+  fs::copy(dir, killed);
+  {
+    std::FILE* f = std::fopen((killed / "metrics.json").c_str(), "wb");
+    const std::string running = R"({"format": "formsim-metrics-1", "scenario": "crash", "status": "running", "complete": false})";
+    std::fwrite(running.data(), 1, running.size(), f);
+    std::fclose(f);
+    // Keep the rows up to t = 2.5 s and half of the next one.
+    const std::string traj = test::readFile(killed / "trajectory.csv");
+    const std::size_t cut = traj.find("\n2.52,0,");
+    ASSERT_NE(cut, std::string::npos);
+    const std::string kept = traj.substr(0, cut + 1) + "2.52,0,1.2";
+    f = std::fopen((killed / "trajectory.csv").c_str(), "wb");
+    std::fwrite(kept.data(), 1, kept.size(), f);
+    std::fclose(f);
+  }
+  RenderRequest r;
+  const RenderReport report = renderInto(killed, killed / "render", r);
+  EXPECT_EQ(report.frames, 26);  // t = 0, 0.1, ..., 2.5 s
+  std::string notes;
+  for (const std::string& n : report.notes) notes += n + "\n";
+  EXPECT_NE(notes.find("contact marks are not drawn"), std::string::npos) << notes;
+  EXPECT_NE(notes.find("did not end"), std::string::npos) << notes;
+}
+
+TEST(Render, VideoOnlyWritesAnMp4AndNoFrames) {
+  const fs::path dir = recordedCrash("video", 1, /*frames=*/false);
+  const Result r = runFormsim("render " + dir.string() + " --video --follow --quiet");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(r.output.empty()) << r.output;
+  const std::string mp4 = test::readFile(dir / "render" / "video.mp4");
+  ASSERT_GT(mp4.size(), 12u);
+  EXPECT_EQ(mp4.substr(4, 4), "ftyp");
+  EXPECT_FALSE(fs::exists(dir / "render" / "frames"));
+}
