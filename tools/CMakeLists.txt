@@ -7,6 +7,7 @@
 #   scenario/  YAML scenario files -> validated, immutable ScenarioSpec    core, physics
 #   sim/       Simulation (the step loop), metrics, outputs, frames        core, physics, render, os, scenario/spec.hpp
 #   plot/      gnuplot plots of a finished run folder                      core, os
+#   replay/    frames of a recorded run folder (`formsim render`)          core, physics, render, os, scenario/spec.hpp, sim, plot
 #   view/      the replay page (view.html) of a finished run folder        core, os, plot
 #   cli/       the formsim command: main and one file per subcommand       all of the above
 #   python/    the `formsim` Python module (pybind11; FORMSIM_PYTHON)       scenario, sim, plot, os; nobody includes it
@@ -25,6 +26,7 @@ add_subdirectory(os)
 add_subdirectory(scenario)
 add_subdirectory(sim)
 add_subdirectory(plot)
+add_subdirectory(replay)
 add_subdirectory(view)
 add_subdirectory(cli)
 # The Python module (docs/python.md): needs pybind11-dev, python3-dev and python3-numpy.
@@ -41,9 +43,10 @@ set_target_properties(formsim_os PROPERTIES EXPORT_NAME os)
 set_target_properties(formsim_scenario PROPERTIES EXPORT_NAME scenario)
 set_target_properties(formsim_sim PROPERTIES EXPORT_NAME sim)
 set_target_properties(formsim_plot PROPERTIES EXPORT_NAME plot)
+set_target_properties(formsim_replay PROPERTIES EXPORT_NAME replay)
 set_target_properties(formsim_view PROPERTIES EXPORT_NAME view)
 set_target_properties(formsim_cli PROPERTIES EXPORT_NAME cli)
-install(TARGETS formsim_os formsim_scenario formsim_sim formsim_plot formsim_view formsim_cli EXPORT formsimTargets
+install(TARGETS formsim_os formsim_scenario formsim_sim formsim_plot formsim_replay formsim_view formsim_cli EXPORT formsimTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION include/formsim)
@@ -59,6 +62,8 @@ file(GLOB formsim_sim_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/
 install(FILES ${formsim_sim_headers} DESTINATION include/formsim/sim)
 file(GLOB formsim_plot_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plot/*.hpp)
 install(FILES ${formsim_plot_headers} DESTINATION include/formsim/plot)
+file(GLOB formsim_replay_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/replay/*.hpp)
+install(FILES ${formsim_replay_headers} DESTINATION include/formsim/replay)
 file(GLOB formsim_view_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/view/*.hpp)
 install(FILES ${formsim_view_headers} DESTINATION include/formsim/view)
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/cli/app.hpp DESTINATION include/formsim/cli)

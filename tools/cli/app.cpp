@@ -88,7 +88,7 @@ std::unique_ptr<Application> makeApplication() {
   app.set_version_flag("--version", versionText(), "print the version of formsim and of its libraries");
 
   std::vector<Subcommand>& subcommands = a->subcommands;
-  subcommands = {addRunCommand(app),       addRerunCommand(app), addPlotCommand(app),  addValidateCommand(app),
+  subcommands = {addRunCommand(app),       addRerunCommand(app), addPlotCommand(app),  addRenderCommand(app), addValidateCommand(app),
                  addReproduceCommand(app), addSweepCommand(app), addBenchCommand(app),
                  addControllersCommand(app), addViewCommand(app)};
 
