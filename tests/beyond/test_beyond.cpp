@@ -42,6 +42,7 @@ json run(const std::string& name, const std::vector<std::string>& overrides, std
   const ScenarioSpec spec = loadScenarioFile(scenario(name), options);
   RunOptions ro;
   ro.out_dir = std::string(FORMSIM_TEST_OUT) + "/" + name + "_" + tag + "_seed" + std::to_string(seed);
+  ro.force = true;  // the folder keeps the previous ctest's run of the same case: replace it
   ro.quiet = true;
   const int code = runScenario(spec, ro);
   EXPECT_TRUE(code == kExitOk || code == kExitExpectationFailed) << name << " exit " << code;

@@ -48,10 +48,12 @@ gtest_discover_tests(test_cli)
 # help, unknown commands, message prefixes, exit codes in --help, validate of several files and
 # stdin, SIGTERM re-raised (owner: package, issue 17).
 add_test(NAME tools.cli_conventions COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_conventions.sh $<TARGET_FILE:formsim> ${PROJECT_SOURCE_DIR}/tests)
-# A run folder re-runs to the same bytes (issue 15): explicit and random starts, sensor noise,
+# A run folder re-runs to the same bytes (issue 15): the whole passage run (Fig. 5.6),
+# explicit and random starts, sensor noise,
 # the graph law, a planned leader path that warns, a box chassis with avoidance, --seed.
 # Each case: NAME|SCENARIO|ARG^ARG^... (^ separates the formsim arguments).
 set(FORMSIM_RERUN_CASES
+  "passage_whole_run|${PROJECT_SOURCE_DIR}/scenarios/fig5_6_passage.yaml|--seed^1"
   "diamond|${PROJECT_SOURCE_DIR}/scenarios/fig5_1_diamond.yaml|--set^sim.duration=6"
   "v_random_noise_seed|${PROJECT_SOURCE_DIR}/scenarios/fig5_7_v.yaml|--seed^5^--set^robot.sensor.noise=0.05^--set^sim.duration=6"
   "graph|${PROJECT_SOURCE_DIR}/scenarios/fig4_2_graph_a.yaml|--set^sim.duration=6"

@@ -99,14 +99,17 @@ run 0 rerun A --quiet --out D --force
 run 2 rerun "$work" --quiet --out E
 grep -q "^formsim: rerun: .* has no resolved.yaml" err.txt || fail "rerun of a non-run folder: $(cat err.txt)"
 
-# 6. sweep: a second sweep into the folder is refused; --force replaces it run by run.
+# 6. sweep: a second sweep into the folder is refused; --force replaces it run by run, and the
+#    earlier sweep's runs that the new plan does not name go (a user's file stays).
 run 0 sweep "$scenario" --seeds 2 --quiet --out S
 before=$(snapshot S)
 run 2 sweep "$scenario" --seeds 2 --quiet --out S
 grep -q "^formsim: sweep: .*S holds an earlier sweep (sweep.json): use --force" err.txt || fail "sweep refusal: $(cat err.txt)"
 [[ $(snapshot S) == "$before" ]] || fail "a refused sweep changed the folder"
-run 0 sweep "$scenario" --seeds 2 --quiet --out S --force
+echo "mine" > S/runs/notes.txt
+run 0 sweep "$scenario" --seeds 1 --quiet --out S --force
 [[ $(cat S/runs/*/exit_code | sort -u) == 0 ]] || fail "forced sweep runs: $(cat S/runs/*/exit_code)"
+[[ $(ls S/runs) == $'0_seed1\nnotes.txt' ]] || fail "a forced sweep of 1 seed left the runs of the earlier 2: $(ls S/runs)"
 
 # 7. reproduce: refused before any run when the folder holds a reproduction or one of its runs.
 mkdir R && echo "old" > R/REPORT.md

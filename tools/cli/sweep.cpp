@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -283,6 +284,26 @@ os::Child startWorker(const std::string& program, const std::vector<std::string>
   return os::spawn(program, argv, so);
 }
 
+// --force: the run folders of an earlier sweep that this plan does not name (it had more seeds
+// or other values) lose their run (formsim's files, formsim.log, exit_code), and go when
+// nothing else is left in them, so runs/ holds this sweep's runs only. A user's files stay.
+void removeStaleRuns(const os::Dir& runs_dir, const std::vector<SweepRun>& plan, const std::string& scenario) {
+  std::vector<std::string> stale;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(runs_dir.path(), ec)) {
+    const std::string name = e.path().filename().string();
+    const bool planned = std::any_of(plan.begin(), plan.end(), [&](const SweepRun& r) { return r.name == name; });
+    if (!planned && e.is_directory(ec) && !e.is_symlink(ec)) stale.push_back(name);
+  }
+  for (const std::string& name : stale) {
+    const os::Dir run = runs_dir.subdir(name, /*create=*/false);
+    claimRunFolder(run, /*force=*/true, {scenario});
+    run.remove("formsim.log");
+    run.remove("exit_code");
+    ::unlinkat(runs_dir.fd(), name.c_str(), AT_REMOVEDIR);  // only when empty: a user's files keep it
+  }
+}
+
 }  // namespace
 
 static int runSweepUnguarded(const SweepOptions& o);
@@ -386,6 +407,7 @@ int runSweepUnguarded(const SweepOptions& o) {
 
   try {
     runs_dir = out.subdir("runs", /*create=*/true);
+    if (o.force) removeStaleRuns(runs_dir, runs, scenario);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "formsim: sweep: %s\n", e.what());
     return 2;
