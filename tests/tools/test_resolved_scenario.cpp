@@ -135,6 +135,7 @@ void expectSameSpec(const ScenarioSpec& a, const ScenarioSpec& b) {
   EXPECT_EQ(p.video, q.video);
   EXPECT_EQ(p.follow, q.follow);
   EXPECT_EQ(p.rays, q.rays);
+  EXPECT_EQ(p.sensing, q.sensing);
   expectSame(p.trail_seconds, q.trail_seconds, "output.trail");
   EXPECT_EQ(p.plots, q.plots);
   EXPECT_EQ(p.gl, q.gl);

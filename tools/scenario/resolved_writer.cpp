@@ -57,7 +57,7 @@ static_assert(fieldCount<CircleObstacle>() == 2, "CircleObstacle changed: write 
 static_assert(fieldCount<PolygonObstacle>() == 1, "PolygonObstacle changed: write the new field in writeObstacles");
 static_assert(fieldCount<WallObstacle>() == 2, "WallObstacle changed: write the new field in writeObstacles");
 static_assert(std::variant_size_v<ObstacleShape> == 4, "a new obstacle kind: write it in writeObstacles");
-static_assert(fieldCount<OutputSpec>() == 13, "OutputSpec changed: write the new field in writeOutput");
+static_assert(fieldCount<OutputSpec>() == 14, "OutputSpec changed: write the new field in writeOutput");
 static_assert(fieldCount<Expectation>() == 5, "Expectation changed: write the new field in writeExpect");
 
 std::string point(const Vec2& p) {
@@ -243,6 +243,7 @@ void writeOutput(std::ostream& y, const OutputSpec& o) {
     << "  size: [" << o.width << ", " << o.height << "]\n"
     << "  follow: " << boolean(o.follow) << "\n"
     << "  rays: " << boolean(o.rays) << "\n"
+    << "  sensing: " << boolean(o.sensing) << "\n"
     << "  trail: " << yamlNumber(o.trail_seconds) << "\n"
     << "  plots: " << boolean(o.plots) << "\n"
     << "  gl: " << o.gl << "\n";
