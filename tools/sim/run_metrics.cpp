@@ -187,7 +187,9 @@ json RunMetrics::toJson(const Simulation& sim, double wall_seconds, const std::s
                         const std::string& message) const {
   json j;
   // The document's format and its version: a reader checks it before trusting any key
-  // (docs/outputs.md lists every key of formsim-metrics-1).
+  // (docs/outputs.md lists every key of formsim-metrics-1). A new key also goes into
+  // tools/scenario/metric_names.cpp, which `expect:` names are checked against at load
+  // (the test MetricNames.EveryWrittenLeafIsKnownAndEveryKnownNameIsWritten holds them equal).
   j["format"] = "formsim-metrics-1";
   j["scenario"] = spec_.name;
   j["seed"] = spec_.seed;
