@@ -5,6 +5,7 @@ add_library(formsim_core STATIC
   formation_graph.cpp
   geometry.cpp
   behavior_controller.cpp
+  braking_barrier.cpp
   builtin_controllers.cpp
   consensus_controller.cpp
   controller.cpp
@@ -16,9 +17,11 @@ add_library(formsim_core STATIC
   metrics.cpp
   path_planner.cpp
   potential_controller.cpp
+  qp2d.cpp
   rigidity.cpp
   rng.cpp
   robot_model.cpp
+  safety_filter.cpp
   saturation.cpp
   shapes.cpp
   unicycle_integrator.cpp

@@ -43,4 +43,11 @@ struct HandleState {
   Vec2 v_WH = Vec2::Zero();  ///< handle velocity p = ḣ [m/s]
 };
 
+/// One range ray's hit (physics' PhysicsWorld::sense fills them, the safety layer reads them).
+struct RayHitPoint {
+  int ray = 0;               ///< ray index k in [0, K): ray k points at θ + 2πk/K
+  int obstacle = 0;          ///< index of the obstacle it hit
+  Vec2 p_W = Vec2::Zero();   ///< the hit in the world [m], at the (possibly noisy) range
+};
+
 }  // namespace formsim

@@ -289,8 +289,10 @@ RobotParams PhysicsWorld::effectiveParams(int i) const {
   return p;
 }
 
-void PhysicsWorld::sense(int i, std::uint64_t step, std::vector<SensedObstacle>& out) const {
+void PhysicsWorld::sense(int i, std::uint64_t step, std::vector<SensedObstacle>& out,
+                         std::vector<RayHitPoint>* ray_hits) const {
   out.clear();
+  if (ray_hits) ray_hits->clear();
   const RobotBody& r = impl_->robot(i);
   // Per-thread scratch: sense() may run for many robots in parallel; after the first calls
   // these have their final capacity and the hot path does not allocate.
@@ -314,10 +316,12 @@ void PhysicsWorld::sense(int i, std::uint64_t step, std::vector<SensedObstacle>&
       d += sigma * hashNormal(impl_->config.seed, step, static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(k));
       d = std::clamp(d, 0.0, range);
     }
+    const Vec2 p_W = origin + d * detail::worldDirection(fan, static_cast<int>(k));
+    if (ray_hits) ray_hits->push_back({static_cast<int>(k), h.obstacle, p_W});
     // Keep, per obstacle, the nearest of its rays' hits (the first ray wins a tie).
     auto it = std::find_if(out.begin(), out.end(), [&](const SensedObstacle& o) { return o.obstacle == h.obstacle; });
     if (it != out.end() && it->distance <= d) continue;
-    const SensedObstacle sensed{h.obstacle, origin + d * detail::worldDirection(fan, static_cast<int>(k)), d};
+    const SensedObstacle sensed{h.obstacle, p_W, d};
     if (it != out.end())
       *it = sensed;
     else

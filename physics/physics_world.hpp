@@ -127,7 +127,10 @@ class PhysicsWorld {
   /// σ·hashNormal(seed, step, i, k) added, clipped to [0, R] (deterministic, independent of
   /// call order and threads). Clears and fills `out`. const and thread-safe: may be called
   /// for different robots (or the same one) concurrently; the only scratch is thread_local.
-  void sense(int i, std::uint64_t step, std::vector<SensedObstacle>& out) const;
+  /// With `ray_hits`, it is also cleared and filled with every ray's hit (same noise), in
+  /// ascending ray order, rays that hit nothing left out (the safety layer's surface points).
+  void sense(int i, std::uint64_t step, std::vector<SensedObstacle>& out,
+             std::vector<RayHitPoint>* ray_hits = nullptr) const;
 
   /// The K rays of robot i, for drawing: the end point of each ray in the world [m] (its first
   /// hit, or the full range), without noise. Clears and fills `ray_ends_W` (size K).

@@ -9,8 +9,10 @@ add_executable(formsim_core_tests
   test_metrics.cpp
   test_path_planner.cpp
   test_potential_controller.cpp
+  test_qp2d.cpp
   test_rng.cpp
   test_robot_model.cpp
+  test_safety_filter.cpp
   test_saturation.cpp
   test_shapes.cpp
 )

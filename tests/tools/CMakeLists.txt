@@ -27,6 +27,10 @@ target_link_libraries(test_video_encoder PRIVATE formsim_sim GTest::gtest_main f
 # Its frames come through the GL module of the build tree (render/gl_module.hpp).
 add_dependencies(test_video_encoder formsim_gl_osmesa)
 gtest_discover_tests(test_video_encoder DISCOVERY_TIMEOUT 30 PROPERTIES ENVIRONMENT "FORMSIM_GL_MODULE_DIR=${FORMSIM_GL_MODULE_BUILD_DIR}")
+# The safety layer in closed loop (controller.safety, docs/safety.md).
+add_executable(test_safety test_safety.cpp)
+target_link_libraries(test_safety PRIVATE formsim_sim formsim_scenario GTest::gtest_main formsim_warnings)
+gtest_discover_tests(test_safety)
 # ---- end of run loop tests ---------------------------------------------------------------
 
 # ---- command-line tests (owner: runner) ---------------------------------------------------

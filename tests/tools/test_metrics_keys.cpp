@@ -100,11 +100,15 @@ TEST(MetricsKeys, EveryKeyIsDocumentedAndEveryDocumentedKeyIsWritten) {
   const ScenarioSpec graph = loadScenarioFile(tests + "scenarios_good/graph_v.yaml");
   ASSERT_FALSE(graph.warnings.empty());
   collectKeys(runMetrics("graph", graph, kExitOk), "", written);
+  // The safety layer's counts (controller.safety).
+  LoadOptions safety;
+  safety.overrides = {"controller.safety.enabled=true", "sim.duration=5"};
+  collectKeys(runMetrics("safety", loadScenarioFile(tests + "scenarios_good/graph_v.yaml", safety), kExitOk), "", written);
   // A failed run's message.
   collectKeys(runMetrics("failed", loadScenarioString(kRunaway, "runaway.yaml"), kExitRunFailed), "", written);
 
   for (const char* k : {"collisions.events[].robots", "collisions.events[].robot_obstacle", "message", "warnings",
-                        "placement.centroid", "max_robot_error.value"})
+                        "placement.centroid", "max_robot_error.value", "safety.active_robot_steps"})
     ASSERT_TRUE(written.count(k)) << "the runs of this test no longer write " << k << ": choose runs that do";
 
   const std::set<std::string> documented = documentedKeys();

@@ -69,6 +69,7 @@ struct TempDir {
 
 struct PipelineTimes {
   double total = 0, sense = 0, control = 0, physics = 0, record = 0;  ///< [s/step]
+  double filter = 0;  ///< phase 2b, controller.safety [s/step]
 };
 
 /// The full pipeline, as runScenario drives it: sense+control, metrics every step,
@@ -100,7 +101,7 @@ PipelineTimes runPipeline(const ScenarioSpec& spec, int warmup, int steps, const
   }
   trajectory.close();
   const double n = steps;
-  return {total / n, timing.sense / n, timing.control / n, timing.physics / n, record / n};
+  return {total / n, timing.sense / n, timing.control / n, timing.physics / n, record / n, timing.filter / n};
 }
 
 /// `repeats` runs of the pipeline: the median of each phase [ms/step], and every run's total
@@ -108,11 +109,13 @@ PipelineTimes runPipeline(const ScenarioSpec& spec, int warmup, int steps, const
 struct PipelineMedians {
   double total = 0, sense = 0, control = 0, physics = 0, record = 0;  ///< [ms/step]
   std::vector<double> total_repeats;                                 ///< [ms/step]
+  double filter = 0;                                                 ///< [ms/step]
 };
 PipelineMedians runPipelineRepeats(const ScenarioSpec& spec, const BenchOptions& options, const std::string& dir) {
-  std::vector<double> total, sense, control, physics, record;
+  std::vector<double> total, sense, control, physics, record, filter;
   for (int r = 0; r < options.repeats; ++r) {
     const PipelineTimes t = runPipeline(spec, options.warmup, options.steps, dir);
+    filter.push_back(t.filter);
     total.push_back(t.total);
     sense.push_back(t.sense);
     control.push_back(t.control);
@@ -122,6 +125,7 @@ PipelineMedians runPipelineRepeats(const ScenarioSpec& spec, const BenchOptions&
   PipelineMedians m{1e3 * median(total), 1e3 * median(sense), 1e3 * median(control), 1e3 * median(physics),
                     1e3 * median(record), total};
   for (double& t : m.total_repeats) t *= 1e3;
+  m.filter = 1e3 * median(filter);
   return m;
 }
 
@@ -359,6 +363,29 @@ int runBench(const BenchOptions& options) {
     doc["laws"].push_back({{"controller", law}, {"robots", def.robots}, {"threads", def.threads},
                            {"ms_per_step", m.total}, {"control_ms", m.control}});
   }
+  // The safety layer's cost: the thesis law on the 1,000-robot workload, without and with
+  // controller.safety (its defaults), the first thread count, each a median of the repeats.
+  if (options.safety) {
+    BenchWorkloadDef def;
+    def.robots = 1000;
+    def.seed = options.seed;
+    def.duration = (options.warmup + options.steps + 10) * dt;
+    def.threads = options.threads.front();
+    ScenarioSpec spec = benchScenario(def);
+    TempDir dir;
+    const PipelineMedians off = runPipelineRepeats(spec, options, dir.path);
+    spec.controller.safety.enabled = true;
+    const PipelineMedians on = runPipelineRepeats(spec, options, dir.path);
+    std::printf("%-16s %5s %3s | %8s %7s %7s | %6s\n", "safety", "robots", "thr", "ms/step", "control", "filter", "ratio");
+    std::printf("%-16s %5d %3d | %8.3f %7.3f %7.3f | %6s\n", "off", def.robots, def.threads, off.total, off.control,
+                off.filter, "1.00");
+    std::printf("%-16s %5d %3d | %8.3f %7.3f %7.3f | %6.2f\n", "on", def.robots, def.threads, on.total, on.control,
+                on.filter, on.total / off.total);
+    std::fflush(stdout);
+    doc["safety"] = {{"robots", def.robots}, {"threads", def.threads}, {"off_ms_per_step", off.total},
+                     {"on_ms_per_step", on.total}, {"filter_ms", on.filter}, {"ratio", on.total / off.total},
+                     {"off_repeats", off.total_repeats}, {"on_repeats", on.total_repeats}};
+  }
   if (options.render) {
     const nlohmann::json r = renderBench(options);
     std::printf("render (%s): %lld frames of 1,000 robots at 1280x720 rendered + PNG-encoded in %.3f s: %.1f frames/s\n",
@@ -389,7 +416,7 @@ namespace formsim::cli {
 Subcommand addBenchCommand(CLI::App& app) {
   struct Args {
     BenchOptions opts;
-    bool no_render = false, no_memory = false;
+    bool no_render = false, no_memory = false, no_safety = false;
     std::string memory_child;
   };
   auto a = std::make_shared<Args>();
@@ -408,12 +435,14 @@ Subcommand addBenchCommand(CLI::App& app) {
       ->delimiter(',')->capture_default_str();
   bench->add_flag("--no-render", a->no_render, "skip the render benchmark");
   bench->add_flag("--no-memory", a->no_memory, "skip the peak-memory child processes");
+  bench->add_flag("--no-safety", a->no_safety, "skip the safety layer's row (1,000 robots without and with controller.safety)");
   // Internal: the peak-memory child (memoryPerRobot); not in --help.
   bench->add_option("--memory-child", a->memory_child)->group("");
   return {bench, [a]() -> int {
             if (!a->memory_child.empty()) return memoryChild(a->memory_child);
             a->opts.render = !a->no_render;
             a->opts.memory = !a->no_memory;
+            a->opts.safety = !a->no_safety;
             try {
               return runBench(a->opts);
             } catch (const std::invalid_argument& e) {

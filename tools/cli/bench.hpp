@@ -26,6 +26,8 @@ struct BenchOptions {
   std::uint64_t seed = 6; ///< workload seed
   /// Registered laws timed on the 1,000-robot workload after the main table (their defaults).
   std::vector<std::string> laws{"consensus", "behavior", "leader_follower"};
+  /// The thesis law on the 1,000-robot workload without and with controller.safety (docs/safety.md).
+  bool safety = true;
 };
 
 /// Runs the benchmark; returns the process exit code (0, or 1 when a run failed).

@@ -57,9 +57,10 @@ std::optional<Value> valueOf(const ControllerInfo& info, const MapReader& map, c
 
 }  // namespace
 
-ControllerSpec readController(const Value& section, std::vector<std::string>& warnings) {
+ControllerSpec readController(const Value& section, const RobotBodyDef& robot, std::vector<std::string>& warnings) {
   const std::vector<const ControllerInfo*> laws = registeredControllers();
-  std::vector<std::string> allowed = {"type"}, names;
+  // `safety` is the layer every law can run behind (tools/scenario/safety.cpp), not a law's parameter.
+  std::vector<std::string> allowed = {"type", "safety"}, names;
   for (const ControllerInfo* law : laws) {
     names.push_back(law->name);
     for (const ParamDecl& d : law->params)
@@ -72,7 +73,7 @@ ControllerSpec readController(const Value& section, std::vector<std::string>& wa
   // Keys of another law are errors, not silently ignored: a k_vl under a graph controller
   // means the user expects an effect that will not happen.
   for (const std::string& key : map.keys()) {
-    if (key == "type" || declaresTop(info, key)) continue;
+    if (key == "type" || key == "safety" || declaresTop(info, key)) continue;
     for (const ControllerInfo* other : laws)
       if (declaresTop(*other, key)) map.notUsed(key, "by controller type " + type + " (it is " + other->param_noun + ")");
   }
@@ -113,6 +114,7 @@ ControllerSpec readController(const Value& section, std::vector<std::string>& wa
       if (auto v = map.find(d.name)) readParam(d, *v, values);
 
   ControllerSpec spec;
+  if (auto safety = map.find("safety")) spec.safety = readSafety(*safety, robot, warnings);
   spec.type = type;
   spec.formation = info.formation;
   try {

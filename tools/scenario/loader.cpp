@@ -278,7 +278,7 @@ ScenarioSpec readScenario(const Value& top, const LoadOptions& options) {
 
   Value controller = map.require("controller");
   if (!controller.isMap()) controller.expected("a map with type and gains");
-  spec.controller = readController(controller, spec.warnings);
+  spec.controller = readController(controller, spec.robot, spec.warnings);
 
   Value formation = map.require("formation");
   if (!formation.isMap()) formation.expected("a map with shape and its parameters");

@@ -21,8 +21,12 @@ RobotBodyDef readRobot(const Value& section);
 /// or half the box's diagonal. Start clearances are checked with this circle.
 double chassisBoundingRadius(const RobotBodyDef& robot);
 
-/// `controller:`; appends non-fatal findings to `warnings`.
-ControllerSpec readController(const Value& section, std::vector<std::string>& warnings);
+/// `controller:`; appends non-fatal findings to `warnings`. `robot` is the body every robot
+/// gets (for checking `controller.safety` against its size and motors).
+ControllerSpec readController(const Value& section, const RobotBodyDef& robot, std::vector<std::string>& warnings);
+
+/// `controller.safety:` (a null node: the layer is off).
+SafetyConfig readSafety(const Value& section, const RobotBodyDef& robot, std::vector<std::string>& warnings);
 
 /// `formation:` for `count` robots; the edges (and the rigidity warning) only for the graph
 /// controller.

@@ -21,6 +21,7 @@
 #include "core/leader_pacing.hpp"
 #include "core/leader_path.hpp"
 #include "core/potential_controller.hpp"
+#include "core/safety_filter.hpp"
 #include "physics/physics_world.hpp"
 
 namespace formsim {
@@ -66,6 +67,7 @@ struct ControllerSpec {
   std::string type = "potential";                 ///< the registered name
   FormationKind formation = FormationKind::Places;  ///< of the registered law
   std::shared_ptr<const Controller> law;          ///< built from the parameters; never null in a loaded spec
+  SafetyConfig safety;                            ///< `controller.safety`: the layer behind any law (off by default)
 };
 
 /// Sets `controller` to the registered law `name` with `values` (the law's defaults for
@@ -73,12 +75,12 @@ struct ControllerSpec {
 inline ControllerSpec makeControllerSpec(const std::string& name, const ParamValues* values = nullptr) {
   const ControllerInfo* info = findController(name);
   if (!info) throw std::invalid_argument("no controller registered as '" + name + "'");
-  return {name, info->formation, info->build(values ? *values : info->defaults())};
+  return {name, info->formation, info->build(values ? *values : info->defaults()), SafetyConfig{}};
 }
 /// A ControllerSpec for a law object built in code (type names it in metrics.json).
 inline ControllerSpec makeControllerSpec(const std::string& name, FormationKind formation,
                                          std::shared_ptr<const Controller> law) {
-  return {name, formation, std::move(law)};
+  return {name, formation, std::move(law), SafetyConfig{}};
 }
 
 struct OutputSpec {

@@ -227,6 +227,11 @@ json RunMetrics::toJson(const Simulation& sim, double wall_seconds, const std::s
     j["placement"] = {{"centroid", vec(fit.centroid)}, {"orientation", fit.orientation}};
     j["max_relative_edge_error"] = maxRelativeEdgeError(sim.handlePositions(), spec_.formation.edges);
   }
+  if (spec_.controller.safety.enabled) {  // docs/safety.md
+    const SafetyStats& st = sim.safetyStats();
+    j["safety"] = {{"active_robot_steps", st.active_robot_steps}, {"active_steps", st.active_steps},
+                   {"infeasible_robot_steps", st.infeasible_robot_steps}};
+  }
   j["max_lateral_speed"] = sim.world().maxLateralSpeed();
   j["steps"] = sim.stepIndex();
   j["sim_seconds"] = sim.time();

@@ -113,6 +113,10 @@ Simulation::Simulation(const ScenarioSpec& spec)
     batch_commands_.resize(n);
   }
   grid_cell_ = std::max(1.0, law_->nearbyRadius() + spec.robot.params.handle_length);
+  if (spec.controller.safety.enabled) {
+    ray_hits_.resize(n);
+    grid_cell_ = std::max(grid_cell_, spec.controller.safety.range + spec.robot.params.handle_length);
+  }
 }
 
 void Simulation::forEachChunk(const std::function<void(int, int, int)>& f) const {
@@ -185,12 +189,63 @@ void Simulation::senseAndControl() {
     });
   }
 
+  const Clock::time_point t2 = timing_ ? Clock::now() : Clock::time_point{};
+
+  // Phase 2b: filter, a const function of the snapshot for each robot, like phase 2 (it reads
+  // the robot's own command only). Counts per chunk, summed (integers: any order).
+  step_active_ = step_infeasible_ = 0;
+  if (spec_.controller.safety.enabled) {
+    for (Scratch& scratch : scratch_) scratch.safety_active = scratch.safety_infeasible = 0;
+    forEachChunk([this](int c, int begin, int end) {
+      Scratch& scratch = scratch_[static_cast<std::size_t>(c)];
+      for (int i = begin; i < end; ++i) filterCommand(i, scratch);
+    });
+    for (const Scratch& scratch : scratch_) {
+      step_active_ += scratch.safety_active;
+      step_infeasible_ += scratch.safety_infeasible;
+    }
+  }
+
   sensed_step_ = step_;
   if (timing_) {
-    const Clock::time_point t2 = Clock::now();
+    const Clock::time_point t3 = Clock::now();
     timing_->sense += seconds(t0, t1);
     timing_->control += seconds(t1, t2);
+    timing_->filter += seconds(t2, t3);
   }
+}
+
+void Simulation::filterCommand(int i, Scratch& scratch) {
+  const auto k = static_cast<std::size_t>(i);
+  RobotSnapshot& snap = snapshot_[k];
+  const SafetyConfig& config = spec_.controller.safety;
+  const Vec2& h = snap.handle.p_WH;
+  // Its own rays' hits (scratch.points: the observation's buffer, free again after phase 2).
+  safetySurfacePoints(h, ray_hits_[k], spec_.robot.sensor.rays, scratch.points);
+  // The robots whose handle point is within range of h, ascending: their axles are within
+  // range + L of h (the grid's cell is at least that).
+  const double reach = config.range + spec_.robot.params.handle_length;
+  scratch.ids.clear();
+  axle_grid_.query(h - Vec2(reach, reach), h + Vec2(reach, reach), [&](int j) {
+    if (j != i && (p_WH_[static_cast<std::size_t>(j)] - h).norm() < config.range) scratch.ids.push_back(j);
+  });
+  std::sort(scratch.ids.begin(), scratch.ids.end());
+  scratch.safety_neighbors.clear();
+  for (int j : scratch.ids) {
+    const auto m = static_cast<std::size_t>(j);
+    scratch.safety_neighbors.push_back({p_WH_[m], v_WH_[m], params_[m].radius + params_[m].handle_length});
+  }
+  const SafetyRobot robot{snap.state, snap.handle, params_[k], spec_.robot.max_force, spec_.robot.max_torque,
+                          spec_.robot.sensor.range};
+  const SafetyResult r = filterHandleAcceleration(config, robot, snap.u, scratch.points, scratch.safety_neighbors,
+                                                  spec_.sim.dt, scratch.safety_planes);
+  snap.u_nominal = snap.u;
+  snap.safety_active = r.active;
+  snap.safety_infeasible = r.infeasible;
+  if (!r.active) return;  // the law's command goes out unchanged
+  setCommand(i, Command{CommandKind::HandleAcceleration, r.u});
+  ++scratch.safety_active;
+  if (r.infeasible) ++scratch.safety_infeasible;
 }
 
 void Simulation::senseRobot(int i) {
@@ -207,7 +262,7 @@ void Simulation::senseRobot(int i) {
   v_WH_[k] = snap.handle.v_WH;
   offset_W_[k] = frame_angle == 0.0 ? offset : rotate(offset, frame_angle);
   snap.place_W = leader.p_WVL + offset_W_[k];
-  world_.sense(i, static_cast<std::uint64_t>(step_), sensed_[k]);
+  world_.sense(i, static_cast<std::uint64_t>(step_), sensed_[k], ray_hits_.empty() ? nullptr : &ray_hits_[k]);
   snap.sensed = static_cast<int>(sensed_[k].size());
 }
 
@@ -299,6 +354,9 @@ void Simulation::advance() {
     timing_->physics += seconds(t0, Clock::now());
     ++timing_->steps;
   }
+  safety_stats_.active_robot_steps += step_active_;
+  safety_stats_.infeasible_robot_steps += step_infeasible_;
+  if (step_active_ > 0) ++safety_stats_.active_steps;
   if (spec_.pacing.enabled && time() >= spec_.leader.start_time) {
     leader_s_ += spec_.leader.speed * pacing_factor_ * spec_.sim.dt;
   }

@@ -7,6 +7,11 @@
 //   2. control  every robot's command is computed from that snapshot by the scenario's law, a
 //               const Controller (core/controller.hpp) given one Observation per robot (so
 //               results never depend on robot order: RVO2's two-phase step);
+//   2b. filter  only with controller.safety.enabled: every robot's command is replaced by the
+//               least change of its handle acceleration that keeps its chassis clear
+//               (core/safety_filter.hpp, docs/safety.md), computed from the same snapshot (its
+//               own rays' hits, the robots within range) and never from another robot's
+//               command, so it too is independent of robot order and thread count;
 //   3. apply    the commands become wheel inputs (wheelInputFor: feedback linearization,
 //               eq. 2.5, for handle accelerations; a velocity loop for (v, ω); (F, T) as given);
 //   4. step     Box2D steps, then the wheels' lateral constraint is enforced (physics/);
@@ -32,6 +37,7 @@
 #include <vector>
 
 #include "core/controller.hpp"
+#include "core/safety_filter.hpp"
 #include "core/leader_path.hpp"
 #include "physics/physics_world.hpp"
 #include "sim/cell_grid.hpp"
@@ -51,6 +57,18 @@ struct RobotSnapshot {
   Vec2 u = Vec2::Zero();
   WheelInput input;               ///< (F, T) from feedback linearization, before motor limits
   int sensed = 0;                 ///< number of obstacles sensed
+  /// Phase 2b (controller.safety): the law's own handle acceleration (as `u` before the
+  /// filter), and what the filter did to it (changed; no u met every constraint).
+  Vec2 u_nominal = Vec2::Zero();
+  bool safety_active = false;
+  bool safety_infeasible = false;
+};
+
+/// What the safety layer did over the steps applied so far (controller.safety; zeros when off).
+struct SafetyStats {
+  std::int64_t active_robot_steps = 0;      ///< robot-steps whose command it changed
+  std::int64_t infeasible_robot_steps = 0;  ///< robot-steps with no command meeting every constraint
+  std::int64_t active_steps = 0;            ///< steps in which it changed at least one robot's command
 };
 
 /// Wall time spent in each phase, accumulated over the steps since it was attached [s].
@@ -58,6 +76,7 @@ struct RobotSnapshot {
 struct StepTiming {
   double sense = 0;    ///< phase 1 (and the leader update, pacing)
   double control = 0;  ///< phase 2
+  double filter = 0;   ///< phase 2b (controller.safety)
   double physics = 0;  ///< phases 3–5: applyInputs, Box2D step, wheel constraint, contacts
   std::int64_t steps = 0;  ///< advance() calls timed
 };
@@ -114,6 +133,8 @@ class Simulation {
   std::span<const SensedObstacle> sensedBy(int i) const { return sensed_[static_cast<std::size_t>(i)]; }
   /// The law the robots run (the spec's controller.law).
   const Controller& controller() const { return *law_; }
+  /// What the safety layer did over the steps advanced so far.
+  const SafetyStats& safetyStats() const { return safety_stats_; }
 
  private:
   /// Per chunk, so the hot path does not allocate once warmed up; a cache line of its own
@@ -121,12 +142,18 @@ class Simulation {
   struct alignas(64) Scratch {
     std::vector<Vec2> points, nearby;
     std::vector<int> ids, nearby_ids;
+    // phase 2b
+    std::vector<SafetyNeighbor> safety_neighbors;
+    std::vector<HalfPlane> safety_planes;
+    std::int64_t safety_active = 0, safety_infeasible = 0;
   };
   void senseRobot(int i);
   /// Robot i's Observation of the current snapshot; its spans point into `scratch`.
   void observe(int i, Scratch& scratch, Observation& obs) const;
   /// Phase 3's conversion of robot i's command into wheel inputs (kept in the snapshot).
   void setCommand(int i, const Command& command);
+  /// Phase 2b for robot i: filters its command in the snapshot (controller.safety).
+  void filterCommand(int i, Scratch& scratch);
 
   const ScenarioSpec& spec_;
   std::shared_ptr<const Controller> law_;
@@ -152,6 +179,9 @@ class Simulation {
   CellGrid axle_grid_;
   double grid_cell_ = 1.0;  ///< [m]: the robot-avoidance search radius (>= 1 m)
   std::vector<std::vector<SensedObstacle>> sensed_;
+  std::vector<std::vector<RayHitPoint>> ray_hits_;  ///< every ray's hit, for phase 2b (safety on only)
+  SafetyStats safety_stats_;
+  std::int64_t step_active_ = 0, step_infeasible_ = 0;  ///< phase 2b's counts of the current step
   std::vector<UnicycleState> states_;
   SwarmView swarm_;
   std::vector<WheelInput> inputs_;

@@ -1,0 +1,124 @@
+#include "core/safety_filter.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "core/braking_barrier.hpp"
+#include "core/geometry.hpp"
+
+namespace formsim {
+namespace {
+
+// Tolerance of the constraints [m/s²], relative to their size (see core/qp2d.hpp).
+constexpr double kTolerance = 1e-12;
+
+bool satisfiesAll(const Vec2& u, std::span<const HalfPlane> constraints) {
+  for (const HalfPlane& c : constraints)
+    if (c.n.dot(u) < c.b - kTolerance * (1.0 + std::abs(c.b))) return false;
+  return true;
+}
+
+// The deceleration along n that robot's backup gives: braking along its own velocity at a
+// (u_b = −a v̂) decelerates the approach speed w = −n·v at a·w/‖v‖. Planning each line with
+// it makes u_b meet every constraint at once (brakingBound is capped at A): the QP stays
+// feasible wherever the motors can give u_b (docs/safety.md §3). Receding (w ≤ 0): a.
+double backupDecel(double a, double w, double speed) { return w > 0.0 && speed > 0.0 ? a * (w / speed) : a; }
+
+// The backup's stopping distance toward the other point along n: w‖v‖/(2a) when approaching.
+double stopDistance(double a, double w, double speed) { return w > 0.0 ? w * speed / (2.0 * a) : 0.0; }
+
+}  // namespace
+
+double safetyHorizonGap(const SafetyConfig& config, const RobotParams& params, double sensor_range) {
+  const double reach = params.radius + params.handle_length;
+  // Every point within R − L of h is within R of the axle, so it would have been sensed.
+  const double sensed = sensor_range - params.handle_length - (reach + config.margin);
+  // A robot entering the range at closing speed ≤ 2 v_h (v_h² = 2 a gap) can still be
+  // stopped by the pair's 2a: (2 v_h)² ≤ 2 (2a) (range − D_rr) ⇔ gap ≤ (range − D_rr) / 2.
+  const double robots = 0.5 * (config.range - (2.0 * reach + config.margin));
+  return std::min(sensed, robots);
+}
+
+void safetySurfacePoints(const Vec2& p_WH, std::span<const RayHitPoint> hits, int rays, std::vector<Vec2>& out) {
+  out.clear();
+  const std::size_t n = hits.size();
+  for (std::size_t a = 0; a < n; ++a) {
+    const RayHitPoint& h = hits[a];
+    const RayHitPoint* next = n > 1 ? &hits[(a + 1) % n] : nullptr;
+    const RayHitPoint* prev = n > 1 ? &hits[(a + n - 1) % n] : nullptr;
+    const bool to_next = next && next->ray == (h.ray + 1) % rays && next->obstacle == h.obstacle;
+    const bool from_prev = prev && h.ray == (prev->ray + 1) % rays && prev->obstacle == h.obstacle;
+    if (to_next)
+      out.push_back(closestPointOnSegment(h.p_W, next->p_W, p_WH));
+    else if (!from_prev)
+      out.push_back(h.p_W);  // isolated: the chords of its neighbours do not hold it
+  }
+}
+
+SafetyResult filterHandleAcceleration(const SafetyConfig& config, const SafetyRobot& robot, const Vec2& u_nom,
+                                      std::span<const Vec2> surface_points, std::span<const SafetyNeighbor> neighbors,
+                                      double dt, std::vector<HalfPlane>& scratch) {
+  assert(dt > 0.0 && config.decel > 0.0);
+  const RobotParams& p = robot.params;
+  const double L = p.handle_length;
+  const UnicycleState& s = robot.state;
+  const Vec2 e(std::cos(s.theta), std::sin(s.theta));
+  const Vec2 e_perp(-e.y(), e.x());
+  // ḧ = c + R(θ)[F/m, L T/J]ᵀ with the drift c = v ω e⊥ − L ω² e (core/robot_model.hpp), so the
+  // motors' clamps |F| ≤ F_max, |T| ≤ T_max bound u − c to a box in the robot's frame.
+  const Vec2 c = s.v * s.omega * e_perp - L * s.omega * s.omega * e;
+  const double a_f = robot.max_force / p.mass;
+  const double a_t = L * robot.max_torque / p.inertia;
+  const HalfPlane box[4] = {{e, e.dot(c) - a_f}, {-e, -e.dot(c) - a_f}, {e_perp, e_perp.dot(c) - a_t},
+                            {-e_perp, -e_perp.dot(c) - a_t}};
+  // What the motors make of the nominal command (the physics clamps F and T).
+  const Vec2 u_box = c + std::clamp(e.dot(u_nom - c), -a_f, a_f) * e + std::clamp(e_perp.dot(u_nom - c), -a_t, a_t) * e_perp;
+
+  const Vec2& h = robot.handle.p_WH;
+  const Vec2& v = robot.handle.v_WH;
+  const double a = config.decel;
+  const double reach = p.radius + L;
+  scratch.clear();
+  const double speed = v.norm();
+  for (const Vec2& q : surface_points) {
+    const Vec2 dp = h - q;
+    const double d = dp.norm();
+    if (!(d > 0.0)) continue;  // on the point itself: no direction to keep
+    const Vec2 n = dp / d;
+    const double w = -n.dot(v);  // approach speed
+    scratch.push_back({n, brakingBound(d - reach - config.margin, -w, backupDecel(a, w, speed), dt)});
+  }
+  for (const SafetyNeighbor& j : neighbors) {
+    const Vec2 dp = h - j.p_WH;
+    const double d = dp.norm();
+    if (!(d > 0.0)) continue;
+    const Vec2 n = dp / d;
+    // Reciprocal: the gap left when both robots brake along their own velocities,
+    // G = g − s_i − s_j, is shared equally. Robot i may use its own stopping distance plus
+    // half of G, ℓ_i = (g + s_i − s_j)/2; robot j computes ℓ_j = (g + s_j − s_i)/2 from the
+    // same snapshot, and ℓ_i + ℓ_j = g. Each robot brakes its own motion within its share.
+    const double w = -n.dot(v), w_j = n.dot(j.v_WH);
+    const double g = d - reach - j.reach - config.margin;
+    const double share = 0.5 * (g + stopDistance(a, w, speed) - stopDistance(a, w_j, j.v_WH.norm()));
+    scratch.push_back({n, brakingBound(share, -w, backupDecel(a, w, speed), dt)});
+  }
+  if (config.horizon) {
+    if (speed > 0.0) {
+      // A virtual obstacle at the edge of what is sensed, straight ahead along ḣ.
+      scratch.push_back({-v / speed, brakingBound(safetyHorizonGap(config, p, robot.sensor_range), -speed, a, dt)});
+    }
+  }
+
+  SafetyResult r;
+  r.u = u_nom;
+  if (satisfiesAll(u_box, scratch)) return r;
+  const Qp2dResult qp = projectLeastViolating(u_nom, box, scratch, kTolerance);
+  r.u = qp.u;
+  r.active = true;
+  r.infeasible = !qp.feasible;
+  r.violation = qp.violation;
+  return r;
+}
+
+}  // namespace formsim
