@@ -21,6 +21,7 @@
 #include "core/leader_pacing.hpp"
 #include "core/leader_path.hpp"
 #include "core/potential_controller.hpp"
+#include "core/safety_filter.hpp"
 #include "physics/physics_world.hpp"
 
 namespace formsim {
@@ -69,6 +70,7 @@ struct ControllerSpec {
   /// The values `law` was built from (every declared parameter); empty for a law built in code
   /// with the three-argument makeControllerSpec (such a spec cannot be written as a file).
   std::optional<ParamValues> params;
+  SafetyConfig safety;                            ///< `controller.safety`: the layer behind any law (off by default)
 };
 
 /// Sets `controller` to the registered law `name` with `values` (the law's defaults for
@@ -76,13 +78,21 @@ struct ControllerSpec {
 inline ControllerSpec makeControllerSpec(const std::string& name, const ParamValues* values = nullptr) {
   const ControllerInfo* info = findController(name);
   if (!info) throw std::invalid_argument("no controller registered as '" + name + "'");
-  const ParamValues chosen = values ? *values : info->defaults();
-  return {name, info->formation, info->build(chosen), chosen};
+  ControllerSpec c;
+  c.type = name;
+  c.formation = info->formation;
+  c.params = values ? *values : info->defaults();
+  c.law = info->build(*c.params);
+  return c;
 }
 /// A ControllerSpec for a law object built in code (type names it in metrics.json).
 inline ControllerSpec makeControllerSpec(const std::string& name, FormationKind formation,
                                          std::shared_ptr<const Controller> law) {
-  return {name, formation, std::move(law), std::nullopt};
+  ControllerSpec c;
+  c.type = name;
+  c.formation = formation;
+  c.law = std::move(law);
+  return c;
 }
 
 struct OutputSpec {
