@@ -9,6 +9,8 @@ add_library(formsim_core STATIC
   consensus_controller.cpp
   controller.cpp
   controller_registry.cpp
+  escape.cpp
+  escape_roadmap.cpp
   graph_controller.cpp
   leader_follower_controller.cpp
   leader_path.cpp

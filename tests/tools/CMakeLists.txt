@@ -56,7 +56,7 @@ foreach(scenario IN LISTS FORMSIM_THESIS_SCENARIOS)
            COMMAND formsim run ${scenario} --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/thesis/${name})
 endforeach()
 add_test(NAME thesis.reproduce_report
-         COMMAND formsim reproduce --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce)
+         COMMAND formsim reproduce --quiet --challenge-seeds 0 --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce)
 # ---- end of the thesis's claims ----------------------------------------------------------
 
 # ---- hardening tests (owner: hardening) ----
@@ -72,6 +72,10 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/tests/perf ${CMAKE_BINARY_DIR}/tests/perf
 # ---- beyond the thesis (owner: beyond; GitHub issue 8) ----
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/beyond ${CMAKE_BINARY_DIR}/tests/beyond)
 # ---- end of beyond the thesis ----
+
+# ---- the escape layer and the challenge suite (issue 14) ----
+add_subdirectory(${PROJECT_SOURCE_DIR}/tests/escape ${CMAKE_BINARY_DIR}/tests/escape)
+# ---- end of the escape layer ----
 
 # ---- folder layering (owner: architecture, issue 17) ----
 add_test(NAME tools.layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)

@@ -100,11 +100,16 @@ TEST(MetricsKeys, EveryKeyIsDocumentedAndEveryDocumentedKeyIsWritten) {
   const ScenarioSpec graph = loadScenarioFile(tests + "scenarios_good/graph_v.yaml");
   ASSERT_FALSE(graph.warnings.empty());
   collectKeys(runMetrics("graph", graph, kExitOk), "", written);
+  // The escape layer's blocked record: a gap narrower than a robot, the run ended blocked.
+  LoadOptions gap;
+  gap.overrides = {"controller.escape={enabled: true, blocked_timeout: 2}"};
+  collectKeys(runMetrics("blocked", loadScenarioFile(scenarios + "challenge/gap_too_narrow.yaml", gap), kExitOk), "",
+              written);
   // A failed run's message.
   collectKeys(runMetrics("failed", loadScenarioString(kRunaway, "runaway.yaml"), kExitRunFailed), "", written);
 
   for (const char* k : {"collisions.events[].robots", "collisions.events[].robot_obstacle", "message", "warnings",
-                        "placement.centroid", "max_robot_error.value"})
+                        "placement.centroid", "max_robot_error.value", "blocked.robots[].since"})
     ASSERT_TRUE(written.count(k)) << "the runs of this test no longer write " << k << ": choose runs that do";
 
   const std::set<std::string> documented = documentedKeys();

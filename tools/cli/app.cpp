@@ -89,7 +89,7 @@ std::unique_ptr<Application> makeApplication() {
   std::vector<Subcommand>& subcommands = a->subcommands;
   subcommands = {addRunCommand(app),       addPlotCommand(app),  addValidateCommand(app),
                  addReproduceCommand(app), addSweepCommand(app), addBenchCommand(app),
-                 addControllersCommand(app)};
+                 addControllersCommand(app), addChallengeCommand(app)};
 
   // `formsim help [CMD]`.
   auto topic = std::make_shared<std::string>();

@@ -18,6 +18,7 @@
 #include "sim/atomic_file.hpp"
 #include "sim/run.hpp"
 #include "scenario/loader.hpp"
+#include "cli/challenge_table.hpp"
 #include "cli/data_dir.hpp"
 #include "cli/subcommands.hpp"
 #include "plot/gnuplot.hpp"
@@ -317,6 +318,19 @@ int reproduce(const ReproduceOptions& options) {
        << checks << " |\n";
   }
   md << beyondSection(runs, thesis_runs, options.corner_starts);
+  if (options.challenge_seeds > 0) {
+    // The challenge suite (issue 14; docs/safety.md has the same table and says how to read it).
+    ChallengeOptions co;
+    co.scenario_dir = options.scenario_dir + "/challenge";
+    co.out_dir = options.out_dir + "/challenge";
+    co.seeds = options.challenge_seeds;
+    co.jobs = options.jobs;
+    co.quiet = options.quiet;
+    md << "\n### The challenge suite\n\nEvery `scenarios/challenge/` file (`formsim challenge` alone makes the same "
+          "table), in three configurations: the thesis's law alone, with the safety layer, with safety and the escape "
+          "layer (docs/safety.md).\n\n"
+       << challengeTable(co);
+  }
   md << "\nRe-run with `formsim reproduce --out DIR`; each run alone with `formsim run scenarios/FILE --out DIR`.\n";
   out.writeAtomically("REPORT.md", md.str());
   if (!options.quiet) std::fprintf(stderr, "formsim: reproduce: %s; report in %s/REPORT.md\n", all ? "every claim holds" : "SOME CLAIMS DO NOT HOLD", options.out_dir.c_str());
@@ -340,6 +354,9 @@ Subcommand addReproduceCommand(CLI::App& app) {
   cmd->add_flag("--quiet", repro->quiet, "no progress on stderr");
   cmd->add_option("--corner-starts", repro->corner_starts, "random starts of the Fig. 5.5 corner, with and without rotation (1..10000)")
       ->check(CLI::Range(1, 10000))->capture_default_str();
+  cmd->add_option("--challenge-seeds", repro->challenge_seeds,
+                  "seeds of each scenarios/challenge/ file in each of its three configurations (0..10000; 0: no challenge table)")
+      ->check(CLI::Range(0, 10000))->capture_default_str();
   return {cmd, [repro] {
             if (repro->scenario_dir.empty()) {
               std::string looked_in;

@@ -18,6 +18,9 @@ struct ReproduceOptions {
   std::function<bool(const std::string& run_dir)> plot;
   bool quiet = false;
   int corner_starts = 100;     ///< random starts of the corner scenario, with and without rotation (>= 1)
+  /// Seeds of each challenge file and configuration (cli/challenge_table.hpp) in the beyond
+  /// section, from scenario_dir/challenge; 0: no challenge table.
+  int challenge_seeds = 10;
 };
 
 /// Returns 0 when every claim holds, 3 when one does not, 1 when a run failed; throws

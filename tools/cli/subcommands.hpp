@@ -29,6 +29,7 @@ Subcommand addReproduceCommand(CLI::App& app);
 Subcommand addSweepCommand(CLI::App& app);
 Subcommand addBenchCommand(CLI::App& app);
 Subcommand addControllersCommand(CLI::App& app);
+Subcommand addChallengeCommand(CLI::App& app);
 
 /// The scenario arguments shared by run, validate and the sweep's checks.
 struct ScenarioArgs {

@@ -55,11 +55,37 @@ std::optional<Value> valueOf(const ControllerInfo& info, const MapReader& map, c
   return top->map(keys).find(subKey(name));
 }
 
+// controller.escape: {enabled, margin, lookahead, replan_period, blocked_timeout, circle_segments}.
+EscapeConfig readEscape(const Value& section, const ControllerInfo& info, std::vector<std::string>& warnings) {
+  if (!section.isMap())
+    section.expected("a map with enabled, margin, lookahead, replan_period, blocked_timeout, circle_segments");
+  const std::vector<std::string> others = {"margin", "lookahead", "replan_period", "blocked_timeout", "circle_segments"};
+  std::vector<std::string> keys = {"enabled"};
+  keys.insert(keys.end(), others.begin(), others.end());
+  MapReader map = section.map(keys);
+  EscapeConfig c;
+  c.enabled = map.boolean("enabled", true);
+  c.margin = map.number("margin", c.margin, Range::nonNegative());
+  c.lookahead = map.number("lookahead", c.lookahead, Range::positive());
+  c.replan_period = map.number("replan_period", c.replan_period, Range::positive());
+  c.blocked_timeout = map.number("blocked_timeout", c.blocked_timeout, Range::positive());
+  c.circle_segments = static_cast<int>(map.integer("circle_segments", c.circle_segments, 8, 256));
+  if (c.enabled && info.formation != FormationKind::Places) {
+    Value where = map.find("enabled").value_or(section);
+    where.fail("the escape layer needs a law that steers each robot to a place around the leader; controller type " +
+               info.name + " aligns distances between robots instead");
+  }
+  if (!c.enabled && std::any_of(others.begin(), others.end(), [&](const std::string& k) { return map.has(k); }))
+    warnings.push_back(section.path() + ": its parameters have no effect while enabled is false");
+  return c;
+}
+
 }  // namespace
 
 ControllerSpec readController(const Value& section, std::vector<std::string>& warnings) {
   const std::vector<const ControllerInfo*> laws = registeredControllers();
-  std::vector<std::string> allowed = {"type"}, names;
+  // `escape` belongs to every law (core/escape.hpp), not to one law's parameters.
+  std::vector<std::string> allowed = {"type", "escape"}, names;
   for (const ControllerInfo* law : laws) {
     names.push_back(law->name);
     for (const ParamDecl& d : law->params)
@@ -72,7 +98,7 @@ ControllerSpec readController(const Value& section, std::vector<std::string>& wa
   // Keys of another law are errors, not silently ignored: a k_vl under a graph controller
   // means the user expects an effect that will not happen.
   for (const std::string& key : map.keys()) {
-    if (key == "type" || declaresTop(info, key)) continue;
+    if (key == "type" || key == "escape" || declaresTop(info, key)) continue;
     for (const ControllerInfo* other : laws)
       if (declaresTop(*other, key)) map.notUsed(key, "by controller type " + type + " (it is " + other->param_noun + ")");
   }
@@ -115,6 +141,7 @@ ControllerSpec readController(const Value& section, std::vector<std::string>& wa
   ControllerSpec spec;
   spec.type = type;
   spec.formation = info.formation;
+  if (auto escape = map.find("escape")) spec.escape = readEscape(*escape, info, warnings);
   try {
     spec.law = info.build(values);
   } catch (const ParamError& e) {

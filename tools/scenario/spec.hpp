@@ -14,6 +14,7 @@
 
 #include "core/controller.hpp"
 #include "core/controller_registry.hpp"
+#include "core/escape.hpp"
 #include "core/formation.hpp"
 #include "core/formation_graph.hpp"
 #include "core/geometry.hpp"
@@ -66,6 +67,7 @@ struct ControllerSpec {
   std::string type = "potential";                 ///< the registered name
   FormationKind formation = FormationKind::Places;  ///< of the registered law
   std::shared_ptr<const Controller> law;          ///< built from the parameters; never null in a loaded spec
+  EscapeConfig escape;                            ///< controller.escape: the way out of traps (core/escape.hpp)
 };
 
 /// Sets `controller` to the registered law `name` with `values` (the law's defaults for
@@ -73,12 +75,20 @@ struct ControllerSpec {
 inline ControllerSpec makeControllerSpec(const std::string& name, const ParamValues* values = nullptr) {
   const ControllerInfo* info = findController(name);
   if (!info) throw std::invalid_argument("no controller registered as '" + name + "'");
-  return {name, info->formation, info->build(values ? *values : info->defaults())};
+  ControllerSpec spec;
+  spec.type = name;
+  spec.formation = info->formation;
+  spec.law = info->build(values ? *values : info->defaults());
+  return spec;
 }
 /// A ControllerSpec for a law object built in code (type names it in metrics.json).
 inline ControllerSpec makeControllerSpec(const std::string& name, FormationKind formation,
                                          std::shared_ptr<const Controller> law) {
-  return {name, formation, std::move(law)};
+  ControllerSpec spec;
+  spec.type = name;
+  spec.formation = formation;
+  spec.law = std::move(law);
+  return spec;
 }
 
 struct OutputSpec {

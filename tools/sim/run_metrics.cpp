@@ -166,6 +166,13 @@ void RunMetrics::addContacts(const Simulation& sim) {
 namespace {
 json optionalNumber(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 json vec(const Vec2& v) { return json::array({v.x(), v.y()}); }
+// The escape layer's record of the robots it found blocked (docs/outputs.md, `blocked`).
+json blockedJson(const EscapeLayer& escape, const Simulation& sim) {
+  json robots = json::array();
+  for (const BlockedRobot& b : escape.blocked())
+    robots.push_back({{"id", b.id}, {"since", b.since}, {"where", vec(b.where)}, {"goal", vec(b.goal)}});
+  return {{"ended_run", sim.blockedOut()}, {"time", sim.time()}, {"robots", robots}};
+}
 }  // namespace
 
 json RunMetrics::toJson(const Simulation& sim, double wall_seconds, const std::string& status,
@@ -205,6 +212,7 @@ json RunMetrics::toJson(const Simulation& sim, double wall_seconds, const std::s
     j["max_robot_error"] = {{"value", max_robot_error_}, {"robot", max_robot_error_robot_}, {"time", max_robot_error_time_}};
   }
   j["leader_pacing"] = spec_.pacing.enabled;
+  if (const EscapeLayer* escape = sim.escape()) j["blocked"] = blockedJson(*escape, sim);
   j["shape_error"] = {{"final", final_shape_error_}, {"max", max_shape_error_}};
   j["convergence_tolerance"] = spec_.output.convergence_tolerance;
   if (!any_sample_ || final_error_ >= spec_.output.convergence_tolerance) {

@@ -113,6 +113,9 @@ Simulation::Simulation(const ScenarioSpec& spec)
     batch_commands_.resize(n);
   }
   grid_cell_ = std::max(1.0, law_->nearbyRadius() + spec.robot.params.handle_length);
+  if (spec.controller.escape.enabled)
+    escape_ = std::make_unique<EscapeLayer>(spec.controller.escape, spec.obstacles, spec.robot.params.radius, spec.count,
+                                            spec.sim.dt);
 }
 
 void Simulation::forEachChunk(const std::function<void(int, int, int)>& f) const {
@@ -171,13 +174,16 @@ void Simulation::senseAndControl() {
       Observation obs;
       for (int i = begin; i < end; ++i) {
         observe(i, scratch, obs);
+        if (escape_) escape_->adjust(obs, step_);
         setCommand(i, law_->control(obs));
       }
     });
   } else {
     forEachChunk([this](int, int begin, int end) {
-      for (int i = begin; i < end; ++i)
+      for (int i = begin; i < end; ++i) {
         observe(i, robot_scratch_[static_cast<std::size_t>(i)], batch_obs_[static_cast<std::size_t>(i)]);
+        if (escape_) escape_->adjust(batch_obs_[static_cast<std::size_t>(i)], step_);
+      }
     });
     law_->controlBatch(batch_obs_, batch_commands_);
     forEachChunk([this](int, int begin, int end) {
@@ -185,6 +191,8 @@ void Simulation::senseAndControl() {
     });
   }
 
+  // A robot blocked for the escape layer's timeout ends the run at this step (docs/safety.md).
+  if (escape_ && escape_->timedOut(t)) blocked_out_ = true;
   sensed_step_ = step_;
   if (timing_) {
     const Clock::time_point t2 = Clock::now();

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "core/controller.hpp"
+#include "core/escape.hpp"
 #include "core/leader_path.hpp"
 #include "physics/physics_world.hpp"
 #include "sim/cell_grid.hpp"
@@ -79,7 +80,13 @@ class Simulation {
   std::int64_t stepIndex() const { return step_; }
   std::int64_t totalSteps() const { return total_steps_; }
   double time() const { return static_cast<double>(step_) * spec_.sim.dt; }
-  bool finished() const { return step_ >= total_steps_; }
+  /// The run is over: every step is done, or the escape layer found a robot blocked for its
+  /// blocked_timeout (blockedOut()).
+  bool finished() const { return step_ >= total_steps_ || blocked_out_; }
+  /// True once the escape layer (controller.escape) ended the run early on a blocked robot.
+  bool blockedOut() const { return blocked_out_; }
+  /// The escape layer, or nullptr when controller.escape is off.
+  const EscapeLayer* escape() const { return escape_.get(); }
 
   std::span<const RobotSnapshot> snapshot() const { return snapshot_; }
   /// The virtual leader (of group 0 when there are groups).
@@ -159,6 +166,8 @@ class Simulation {
   std::vector<Scratch> robot_scratch_;
   std::vector<Observation> batch_obs_;
   std::vector<Command> batch_commands_;
+  std::unique_ptr<EscapeLayer> escape_;  ///< controller.escape (nullptr when off)
+  bool blocked_out_ = false;
 };
 
 }  // namespace formsim

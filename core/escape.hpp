@@ -1,0 +1,111 @@
+#pragma once
+// The escape layer (beyond the thesis, issue 14 item 2; `controller.escape`, off by default):
+// a way out of the potential law's traps, for any law that steers a robot to its place
+// q_VL + o_i (the observation's leader and offset), built in or a user's.
+//
+// The trap: a law that pulls the handle point straight at its place stops wherever an obstacle
+// between them pushes back as hard as the place pulls (a tree, a U-shaped cup, a long wall, a
+// block on the path): a local minimum of the potential. The layer changes only what the law is
+// told, never the law, so the law's own terms (damping, saturation, obstacle repulsion, the
+// safety filter after it) all still apply. Per robot and per step, from the step's snapshot:
+//
+//   1. Goal. The place g = q_VL + o_i, pulled back toward the leader along the segment
+//      q_VL → g to the first point where that segment comes within c of an obstacle (a place
+//      inside a wall, or behind a tree as seen from the leader, becomes the nearest point the
+//      formation can hold: the formation squeezes instead of chasing places it cannot reach),
+//      then pushed out of any inflated obstacle.
+//   2. Line of sight. If the segment from the handle point h (pushed out of any inflated
+//      obstacle) to g keeps c from every obstacle, the law gets g as its place and runs as
+//      usual: no trap is possible on a straight free line.
+//   3. Detour. Otherwise robot i follows the shortest path from h to g that keeps c from every
+//      obstacle (core/escape_roadmap.hpp; replanned every replan_period, the goal end moved to
+//      the current g every step). The law is told a place on the line from h toward the point
+//      `lookahead` along that path, as far from h as the path's remaining length (so the
+//      attraction is the one the law would feel from its real place, but along the way round
+//      it), a leader at rest (the feed-forward of a leader on the other side of a wall would
+//      push into the wall) and no formation neighbours (their springs pull straight at the
+//      trap; the robot rejoins them when it has line of sight again).
+//   4. Blocked. When no such path exists (the free space separates h from g, e.g. a gap
+//      narrower than 2c), robot i is blocked: it is told to hold where it is (place = h, leader
+//      at rest, no neighbours), so it brakes instead of pushing into the gap, and its blocked
+//      record (since when, where) is kept. A robot blocked for blocked_timeout ends the run
+//      (Simulation::blockedOut()), with the record in metrics.json's `blocked`.
+//
+// c = the chassis bounding radius + margin. Everything reads only the robot's own snapshot
+// and the (static, known) obstacle map, and writes only the robot's own state: results do not
+// depend on robot order or threads. Replans are staggered by robot id (robot i replans on the
+// steps k with (k + i) mod K = 0, K = the period in steps) so the cost spreads over the steps.
+// Assumptions and limits: docs/safety.md ("Escape").
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "core/controller.hpp"
+#include "core/escape_roadmap.hpp"
+#include "core/geometry.hpp"
+#include "core/types.hpp"
+
+namespace formsim {
+
+struct EscapeConfig {
+  bool enabled = false;
+  double margin = 0.1;           ///< [m] >= 0: clearance kept beyond the chassis bounding radius
+  double lookahead = 1.0;        ///< [m] > 0: how far along the detour the robot aims
+  double replan_period = 1.0;    ///< [s] > 0: a detour is replanned this often
+  double blocked_timeout = 20.0; ///< [s] > 0: a robot blocked this long ends the run
+  int circle_segments = 12;      ///< N in 8..256: the polygon of each inflated corner
+};
+
+/// Throws std::invalid_argument naming the first parameter out of its documented range.
+void validateEscapeConfig(const EscapeConfig& config);
+
+/// One blocked robot: no free path from its handle point to its goal.
+struct BlockedRobot {
+  int id = 0;
+  double since = 0.0;           ///< [s] start of the current blocked interval
+  Vec2 where = Vec2::Zero();    ///< handle point when it was last found blocked [m]
+  Vec2 goal = Vec2::Zero();     ///< the goal it could not reach [m]
+};
+
+/// What the layer did to robot i at the current step.
+enum class EscapeMode : std::uint8_t { Direct, Detour, Blocked };
+
+class EscapeLayer {
+ public:
+  /// chassis_radius [m] > 0 (the bounding radius), count robots, dt [s] the step.
+  EscapeLayer(const EscapeConfig& config, const std::vector<Obstacle>& obstacles, double chassis_radius, int count,
+              double dt);
+
+  /// Rewrites robot obs.id's observation for this step (goal, detour or hold, as above).
+  /// Writes only that robot's state: safe to call for different robots on different threads.
+  void adjust(Observation& obs, std::int64_t step);
+
+  EscapeMode mode(int i) const { return robots_[static_cast<std::size_t>(i)].mode; }
+  /// The robots blocked at the last adjust, ascending id.
+  std::vector<BlockedRobot> blocked() const;
+  /// True when some robot has been blocked for at least blocked_timeout at time t [s].
+  bool timedOut(double t) const;
+  const EscapeConfig& config() const { return config_; }
+  const EscapeRoadMap& roadMap() const { return *map_; }
+
+ private:
+  struct Robot {
+    std::vector<Vec2> path;    ///< the detour, h first, goal last (empty: none)
+    std::int64_t planned = -1; ///< step of the last plan
+    EscapeMode mode = EscapeMode::Direct;
+    double blocked_since = std::numeric_limits<double>::quiet_NaN();
+    Vec2 where = Vec2::Zero(), goal = Vec2::Zero();
+  };
+  Vec2 goalOf(const Observation& obs) const;
+  /// The point `lookahead` along the path beyond h's projection, and the length left to the end.
+  std::pair<Vec2, double> carrot(const std::vector<Vec2>& path, const Vec2& h) const;
+
+  EscapeConfig config_;
+  std::unique_ptr<EscapeRoadMap> map_;
+  std::vector<Robot> robots_;
+  std::int64_t period_steps_ = 1;
+};
+
+}  // namespace formsim

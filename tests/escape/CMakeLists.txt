@@ -1,0 +1,12 @@
+# ---- the escape layer and the challenge suite (issue 14 items 2 and 4) ----------------------
+add_executable(test_escape test_escape.cpp)
+target_link_libraries(test_escape PRIVATE formsim_sim formsim_scenario GTest::gtest_main formsim_warnings)
+gtest_discover_tests(test_escape PROPERTIES LABELS escape)
+# Every challenge file loads (formsim validate: exit 0); the 10-seed table is `formsim challenge`.
+file(GLOB challenge_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/challenge/*.yaml)
+foreach(file IN LISTS challenge_files)
+  get_filename_component(name ${file} NAME_WE)
+  add_test(NAME challenge.validate.${name} COMMAND formsim validate ${file})
+  set_tests_properties(challenge.validate.${name} PROPERTIES LABELS challenge)
+endforeach()
+# ---- end of the escape layer --------------------------------------------------------------

@@ -1,0 +1,53 @@
+// `formsim challenge`: the challenge table of docs/safety.md (cli/challenge_table.hpp): every
+// scenarios/challenge/*.yaml over seeds 1..N in three configurations; writes DIR/CHALLENGE.md.
+#include <cstdio>
+#include <memory>
+
+#include "cli/challenge_table.hpp"
+#include "cli/data_dir.hpp"
+#include "cli/subcommands.hpp"
+#include "scenario/error.hpp"
+#include "sim/atomic_file.hpp"
+#include "sim/run.hpp"
+
+namespace formsim::cli {
+
+Subcommand addChallengeCommand(CLI::App& app) {
+  auto o = std::make_shared<ChallengeOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "challenge", "run scenarios/challenge/ over seeds: thesis law, + safety, + safety + escape; write DIR/CHALLENGE.md");
+  cmd->add_option("--out", o->out_dir, "output directory (created if missing)")->required();
+  cmd->add_option("--scenarios", o->scenario_dir,
+                  "folder of the challenge scenario files (default: the challenge/ folder of the installed or "
+                  "source-tree scenarios)");
+  cmd->add_option("--seeds", o->seeds, "seeds 1..N of every file and configuration")->check(CLI::Range(1, 10000))->capture_default_str();
+  cmd->add_option("--jobs", o->jobs, "runs at once (1..64)")->check(CLI::Range(1, 64))->capture_default_str();
+  cmd->add_flag("--quiet", o->quiet, "no progress on stderr");
+  return {cmd, [o] {
+            if (o->scenario_dir.empty()) {
+              std::string looked_in;
+              const std::string dir = findScenarioDir(looked_in);
+              if (dir.empty()) {
+                std::fprintf(stderr, "formsim: challenge: cannot find the scenarios (looked in %s); give --scenarios DIR\n",
+                             looked_in.c_str());
+                return static_cast<int>(kExitBadInput);
+              }
+              o->scenario_dir = dir + "/challenge";
+            }
+            try {
+              const os::Dir out = openOutputFolder(o->out_dir, "formsim challenge");
+              const std::string table = challengeTable(*o);
+              out.writeAtomically("CHALLENGE.md", "# formsim challenge table\n\n" + table);
+              if (!o->quiet) std::fprintf(stderr, "formsim: challenge: table in %s/CHALLENGE.md\n", o->out_dir.c_str());
+              return static_cast<int>(kExitOk);
+            } catch (const ScenarioError&) {
+              throw;
+            } catch (const std::exception& e) {
+              std::fprintf(stderr, "formsim: challenge: %s\n", e.what());
+              return static_cast<int>(kExitBadInput);
+            }
+          },
+          "formsim challenge --seeds 10 --jobs 2 --out out/challenge"};
+}
+
+}  // namespace formsim::cli

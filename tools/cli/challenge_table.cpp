@@ -1,0 +1,212 @@
+#include "cli/challenge_table.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "scenario/error.hpp"
+#include "scenario/loader.hpp"
+#include "sim/run.hpp"
+
+namespace formsim {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct Config {
+  const char* name;
+  const char* title;
+  std::vector<std::string> overrides;
+};
+
+const std::vector<Config>& configs() {
+  static const std::vector<Config> list = {
+      {"thesis", "thesis law", {"controller.safety.enabled=false", "controller.escape.enabled=false"}},
+      {"escape_only", "+ escape (no safety)", {"controller.safety.enabled=false", "controller.escape.enabled=true"}},
+      {"safety", "+ safety", {"controller.safety.enabled=true", "controller.escape.enabled=false"}},
+      {"escape", "+ safety + escape", {"controller.safety.enabled=true", "controller.escape.enabled=true"}},
+  };
+  return list;
+}
+
+struct Job {
+  std::size_t scenario = 0, config = 0;
+  int seed = 1;
+  std::string dir;
+  std::optional<ScenarioSpec> spec;
+  std::string error;  ///< the load error: the configuration is not available
+  json metrics;
+  int code = -1;
+};
+
+std::optional<double> numberAt(const json& j, std::initializer_list<const char*> path) {
+  const json* p = &j;
+  for (const char* k : path) {
+    if (!p->is_object() || !p->contains(k)) return std::nullopt;
+    p = &(*p)[k];
+  }
+  if (!p->is_number()) return std::nullopt;
+  return p->get<double>();
+}
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+std::string challengeTable(const ChallengeOptions& o) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(o.scenario_dir))
+    if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw std::runtime_error("challenge: no *.yaml scenario file in " + o.scenario_dir);
+
+  std::vector<Job> jobs;
+  for (std::size_t f = 0; f < files.size(); ++f)
+    for (std::size_t c = 0; c < configs().size(); ++c)
+      for (int seed = 1; seed <= o.seeds; ++seed) {
+        Job j;
+        j.scenario = f;
+        j.config = c;
+        j.seed = seed;
+        j.dir = (fs::path(o.out_dir) / files[f].stem() / (std::string(configs()[c].name) + "_seed" + std::to_string(seed))).string();
+        LoadOptions lo;
+        lo.overrides = configs()[c].overrides;
+        lo.seed = static_cast<std::uint64_t>(seed);
+        try {
+          j.spec = loadScenarioFile(files[f].string(), lo);
+        } catch (const ScenarioError& e) {
+          j.error = e.what();
+          // A build without the safety layer: "safety off" is what it runs anyway.
+          auto& ov = lo.overrides;
+          const auto off = std::find(ov.begin(), ov.end(), std::string("controller.safety.enabled=false"));
+          if (off != ov.end()) {
+            ov.erase(off);
+            try {
+              j.spec = loadScenarioFile(files[f].string(), lo);
+            } catch (const ScenarioError&) {
+            }
+          }
+        }
+        jobs.push_back(std::move(j));
+      }
+
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex print;
+  auto worker = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < jobs.size();) {
+      Job& j = jobs[i];
+      if (j.spec) {
+        fs::create_directories(j.dir);
+        RunOptions ro;
+        ro.out_dir = j.dir;
+        ro.quiet = true;
+        j.code = runScenario(*j.spec, ro);
+        j.metrics = json::parse(readText(fs::path(j.dir) / "metrics.json"), nullptr, false);
+      }
+      const std::size_t k = ++done;
+      if (!o.quiet) {
+        std::lock_guard<std::mutex> lock(print);
+        std::fprintf(stderr, "formsim: challenge: %zu/%zu %s %s seed %d\n", k, jobs.size(),
+                     files[j.scenario].stem().c_str(), configs()[j.config].name, j.seed);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::max(1, o.jobs); ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+
+  std::ostringstream md;
+  bool fallback_reformed = false;
+  std::vector<std::string> notes;
+  md << "| Scenario | Configuration | Zero contacts | Re-formed | Mean time through [s] | Smallest clearance [m] | Blocked |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- |\n";
+  for (std::size_t f = 0; f < files.size(); ++f) {
+    for (std::size_t c = 0; c < configs().size(); ++c) {
+      int runs = 0, clean = 0, reformed = 0, through = 0, blocked = 0, failed = 0;
+      double time_sum = 0.0, clearance = std::numeric_limits<double>::infinity();
+      std::string error;
+      for (const Job& j : jobs) {
+        if (j.scenario != f || j.config != c) continue;
+        if (!j.spec) {
+          error = j.error;
+          continue;
+        }
+        ++runs;
+        const json& m = j.metrics;
+        if (!m.is_object() || m.value("status", std::string()) != "complete") ++failed;
+        if (!m.is_object()) continue;
+        const auto rr = numberAt(m, {"collisions", "robot_robot"}), ro = numberAt(m, {"collisions", "robot_obstacle"});
+        if (rr && ro && *rr == 0 && *ro == 0) ++clean;
+        if (m.contains("reformed") && m["reformed"].is_boolean()) {
+          reformed += m["reformed"].get<bool>() ? 1 : 0;
+        } else {
+          fallback_reformed = true;
+          const auto fe = numberAt(m, {"formation_error", "final"}), tol = numberAt(m, {"convergence_tolerance"});
+          if (fe && tol && *fe < *tol) ++reformed;
+        }
+        if (const auto t = numberAt(m, {"converged_time"})) {
+          ++through;
+          time_sum += *t;
+        }
+        if (const auto d = numberAt(m, {"min_robot_distance"}))
+          clearance = std::min(clearance, *d - 2.0 * j.spec->robot.params.radius);
+        if (const auto d = numberAt(m, {"min_obstacle_clearance"})) clearance = std::min(clearance, *d);
+        if (m.contains("blocked") && m["blocked"].is_object() && m["blocked"].value("ended_run", false)) ++blocked;
+      }
+      md << "| " << files[f].stem().string() << " | " << configs()[c].title << " | ";
+      if (runs == 0) {
+        // The load error says why (e.g. no safety layer in this build); one note per reason.
+        if (error.rfind(files[f].string(), 0) == 0)  // the file by its name, not the machine's path
+          error = files[f].filename().string() + error.substr(files[f].string().size());
+        std::string why = error.substr(0, error.find('\n'));
+        why = why.substr(0, why.find(" (allowed:"));
+        if (const auto at = why.find(": --set "); at != std::string::npos) why = why.substr(at + 2);  // no file path
+        auto it = std::find(notes.begin(), notes.end(), why);
+        if (it == notes.end()) it = notes.insert(notes.end(), why);
+        md << "n/a [" << (it - notes.begin()) + 1 << "] | | | | |\n";
+        continue;
+      }
+      md << clean << "/" << runs << " | " << reformed << "/" << runs << " | "
+         << (through > 0 ? fixed(time_sum / through, 1) + (through < runs ? " (" + std::to_string(through) + " runs)" : "")
+                         : std::string("–"))
+         << " | " << (std::isfinite(clearance) ? fixed(clearance, 3) : std::string("–")) << " | " << blocked
+         << (failed > 0 ? " (" + std::to_string(failed) + " failed)" : "") << " |\n";
+    }
+  }
+  md << "\nSeeds 1.." << o.seeds << " of each file (random starts). Zero contacts: no robot–robot and no robot–obstacle "
+     << "contact in the run. Re-formed: "
+     << (fallback_reformed ? "formation_error.final under output.convergence_tolerance (this build writes no "
+                             "`reformed`; with the Procrustes shape error it is that error under the tolerance)"
+                           : "metrics.json `reformed` (the Procrustes shape error under output.convergence_tolerance)")
+     << ". Mean time through: converged_time, averaged over the runs that converged (how many when not all). Smallest "
+     << "clearance: the least of min_robot_distance − 2 × chassis radius and min_obstacle_clearance over the runs "
+     << "(negative: overlap). Blocked: runs the escape layer ended on a blocked robot.\n";
+  for (std::size_t k = 0; k < notes.size(); ++k) md << "\n[" << k + 1 << "] " << notes[k] << "\n";
+  return md.str();
+}
+
+}  // namespace formsim
