@@ -4,6 +4,10 @@ target_link_libraries(test_scenario_loader PRIVATE formsim_scenario GTest::gtest
 # The test reads tests/scenarios_bad and tests/scenarios_good from the source tree.
 target_compile_definitions(test_scenario_loader PRIVATE FORMSIM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests")
 gtest_discover_tests(test_scenario_loader)
+# The loader's warnings of issue 14 (a useless seed, a run shorter than the leader's path).
+add_executable(test_scenario_warnings test_scenario_warnings.cpp)
+target_link_libraries(test_scenario_warnings PRIVATE formsim_scenario GTest::gtest_main formsim_warnings)
+gtest_discover_tests(test_scenario_warnings)
 # ---- end of scenario loader tests --------------------------------------------------------
 
 # ---- run loop tests (owner: runner) -------------------------------------------------------
@@ -18,6 +22,10 @@ add_executable(test_metrics_keys test_metrics_keys.cpp)
 target_link_libraries(test_metrics_keys PRIVATE formsim_sim formsim_scenario nlohmann_json::nlohmann_json GTest::gtest_main formsim_warnings)
 target_compile_definitions(test_metrics_keys PRIVATE FORMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_metrics_keys)
+# The Procrustes measures of whole runs: a folded V is not converged (issue 14).
+add_executable(test_shape_metrics test_shape_metrics.cpp)
+target_link_libraries(test_shape_metrics PRIVATE formsim_sim formsim_scenario nlohmann_json::nlohmann_json GTest::gtest_main formsim_warnings)
+gtest_discover_tests(test_shape_metrics)
 add_executable(test_csv_writer test_csv_writer.cpp)
 target_link_libraries(test_csv_writer PRIVATE formsim_sim GTest::gtest_main formsim_warnings)
 gtest_discover_tests(test_csv_writer)

@@ -137,8 +137,9 @@ bool checkExpectations(const ScenarioSpec& spec, const std::string& metrics_json
     if (e.max) want << (want.tellp() > 0 ? ", " : "") << "<= " << *e.max;
     bool ok = false;
     std::string found = "missing";
-    if (value && value->is_number()) {
-      const double v = value->get<double>();
+    if (value && (value->is_number() || value->is_boolean())) {
+      // A boolean (complete, reformed) compares as 1 or 0.
+      const double v = value->is_boolean() ? (value->get<bool>() ? 1.0 : 0.0) : value->get<double>();
       found = value->dump();
       ok = (!e.equals || v == *e.equals) && (!e.min || v >= *e.min) && (!e.max || v <= *e.max);
     } else if (value) {
@@ -175,7 +176,8 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     leader = std::make_unique<CsvWriter>(out, "leader.csv", std::vector<std::string>{"t", "x", "y", "vx", "vy"});
     series = std::make_unique<CsvWriter>(
         out, "series.csv",
-        std::vector<std::string>{"t", "formation_error", "shape_error", "min_robot_distance", "min_obstacle_clearance"});
+        std::vector<std::string>{"t", "formation_error", "shape_error", "min_robot_distance", "min_obstacle_clearance",
+                                 "procrustes_error", "procrustes_error_mirrored", "procrustes_scale"});
   } catch (const std::exception& e) {
     // Passed the pre-flight, failed on the disk (full, or changed under us): a failed run.
     std::fprintf(stderr, "formsim: run failed: %s\n", printable(e.what()).c_str());
@@ -218,6 +220,7 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
         series->field(t).field(sample.formation_error).field(sample.shape_error);
         sample.min_robot_distance ? series->field(*sample.min_robot_distance) : series->empty();
         sample.min_obstacle_clearance ? series->field(*sample.min_obstacle_clearance) : series->empty();
+        series->field(sample.procrustes_error).field(sample.procrustes_error_mirrored).field(sample.procrustes_scale);
         series->endRow();
       }
       if (frames) frames->onStep(sim);
