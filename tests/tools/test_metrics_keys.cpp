@@ -149,6 +149,9 @@ TEST(MetricNames, EveryWrittenLeafIsKnownAndEveryKnownNameIsWritten) {
   runs.emplace_back(loadScenarioFile(scenarios + "beyond/corner_random.yaml", corner), kExitOk);
   runs.emplace_back(loadScenarioFile(tests + "scenarios_good/graph_v.yaml"), kExitOk);
   runs.emplace_back(loadScenarioString(kRunaway, "runaway.yaml"), kExitRunFailed);
+  LoadOptions gap;  // the escape layer's blocked record
+  gap.overrides = {"controller.escape={enabled: true, blocked_timeout: 2}"};
+  runs.emplace_back(loadScenarioFile(scenarios + "challenge/gap_too_narrow.yaml", gap), kExitOk);
   std::map<std::string, bool> covered;  // catalogue pattern -> written by some run
   int k = 0;
   for (const auto& [spec, code] : runs) {

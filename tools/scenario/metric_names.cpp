@@ -51,7 +51,21 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-std::vector<MetricName> metricNames(const ScenarioSpec& spec) { return metricNames(spec.count, spec.controller.formation); }
+std::vector<MetricName> metricNames(const ScenarioSpec& spec) {
+  std::vector<MetricName> names = metricNames(spec.count, spec.controller.formation);
+  // The escape layer's record (controller.escape, core/escape.hpp): only when it is on.
+  if (spec.controller.escape.enabled) {
+    std::string robots = "[";
+    robots += std::to_string(spec.count);
+    robots += ']';
+    names.insert(names.end(), {{"blocked.ended_run", MetricKind::Boolean}, {"blocked.time", MetricKind::Number},
+                               {"blocked.robots." + robots + ".id", MetricKind::Number},
+                               {"blocked.robots." + robots + ".since", MetricKind::Number},
+                               {"blocked.robots." + robots + ".where.[2]", MetricKind::Number},
+                               {"blocked.robots." + robots + ".goal.[2]", MetricKind::Number}});
+  }
+  return names;
+}
 
 std::vector<MetricName> metricNames(int count, FormationKind formation) {
   const auto N = MetricKind::Number, B = MetricKind::Boolean, T = MetricKind::Text;
