@@ -103,7 +103,7 @@ std::string challengeTable(const ChallengeOptions& o) {
           // A build without the safety layer: "safety off" is what it runs anyway.
           auto& ov = lo.overrides;
           const auto off = std::find(ov.begin(), ov.end(), std::string("controller.safety.enabled=false"));
-          if (off != ov.end()) {
+          if (off != ov.end() && j.error.find("controller.safety: unknown key") != std::string::npos) {
             ov.erase(off);
             try {
               j.spec = loadScenarioFile(files[f].string(), lo);
