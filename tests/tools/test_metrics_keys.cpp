@@ -108,11 +108,17 @@ TEST(MetricsKeys, EveryKeyIsDocumentedAndEveryDocumentedKeyIsWritten) {
   LoadOptions safety;
   safety.overrides = {"controller.safety.enabled=true", "sim.duration=5"};
   collectKeys(runMetrics("safety", loadScenarioFile(tests + "scenarios_good/graph_v.yaml", safety), kExitOk), "", written);
+  // The escape layer's blocked record: a gap narrower than a robot, the run ended blocked.
+  LoadOptions gap;
+  gap.overrides = {"controller.escape={enabled: true, blocked_timeout: 2}"};
+  collectKeys(runMetrics("blocked", loadScenarioFile(scenarios + "challenge/gap_too_narrow.yaml", gap), kExitOk), "",
+              written);
   // A failed run's message.
   collectKeys(runMetrics("failed", loadScenarioString(kRunaway, "runaway.yaml"), kExitRunFailed), "", written);
 
   for (const char* k : {"collisions.events[].robots", "collisions.events[].robot_obstacle", "message", "warnings",
-                        "placement.centroid", "max_robot_error.value", "safety.active_robot_steps"})
+                        "placement.centroid", "max_robot_error.value", "safety.active_robot_steps",
+                        "blocked.robots[].since"})
     ASSERT_TRUE(written.count(k)) << "the runs of this test no longer write " << k << ": choose runs that do";
 
   const std::set<std::string> documented = documentedKeys();
@@ -148,6 +154,9 @@ TEST(MetricNames, EveryWrittenLeafIsKnownAndEveryKnownNameIsWritten) {
   runs.emplace_back(loadScenarioFile(scenarios + "beyond/corner_random.yaml", corner), kExitOk);
   runs.emplace_back(loadScenarioFile(tests + "scenarios_good/graph_v.yaml"), kExitOk);
   runs.emplace_back(loadScenarioString(kRunaway, "runaway.yaml"), kExitRunFailed);
+  LoadOptions gap;  // the escape layer's blocked record
+  gap.overrides = {"controller.escape={enabled: true, blocked_timeout: 2}"};
+  runs.emplace_back(loadScenarioFile(scenarios + "challenge/gap_too_narrow.yaml", gap), kExitOk);
   std::map<std::string, bool> covered;  // catalogue pattern -> written by some run
   int k = 0;
   for (const auto& [spec, code] : runs) {

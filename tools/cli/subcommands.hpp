@@ -32,6 +32,7 @@ Subcommand addSweepCommand(CLI::App& app);
 Subcommand addBenchCommand(CLI::App& app);
 Subcommand addControllersCommand(CLI::App& app);
 Subcommand addViewCommand(CLI::App& app);
+Subcommand addChallengeCommand(CLI::App& app);
 
 /// The scenario arguments shared by run, validate and the sweep's checks.
 struct ScenarioArgs {

@@ -14,6 +14,7 @@
 
 #include "core/controller.hpp"
 #include "core/controller_registry.hpp"
+#include "core/escape.hpp"
 #include "core/formation.hpp"
 #include "core/formation_graph.hpp"
 #include "core/geometry.hpp"
@@ -71,6 +72,7 @@ struct ControllerSpec {
   /// with the three-argument makeControllerSpec (such a spec cannot be written as a file).
   std::optional<ParamValues> params;
   SafetyConfig safety;                            ///< `controller.safety`: the layer behind any law (off by default)
+  EscapeConfig escape;                            ///< controller.escape: the way out of traps (core/escape.hpp)
 };
 
 /// Sets `controller` to the registered law `name` with `values` (the law's defaults for
