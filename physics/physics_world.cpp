@@ -399,7 +399,7 @@ void PhysicsWorld::applyExternalForce(int i, const Vec2& f_W) {
 void PhysicsWorld::setRobotState(int i, const UnicycleState& s) {
   if (!std::isfinite(s.p_WA.x()) || !std::isfinite(s.p_WA.y()) || !std::isfinite(s.theta) || !std::isfinite(s.v) ||
       !std::isfinite(s.omega))
-    throw std::invalid_argument("PhysicsWorld::setRobotState: non-finite state");
+    throw std::invalid_argument("physics: a robot state to set must be finite");
   b2Body& b = *impl_->robot(i).body;
   b.SetTransform(toB2(s.p_WA), static_cast<float>(s.theta));
   b.SetLinearVelocity(toB2(s.v * Vec2(std::cos(s.theta), std::sin(s.theta))));  // along the heading: no slip

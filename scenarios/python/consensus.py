@@ -71,7 +71,7 @@ def main():
         spec = formsim.load(args.scenario, set=overrides + ["expect={}"] + args.set)
         out = os.path.join(args.out, folder)
         start = time.perf_counter()
-        result = formsim.run(spec, out=out, controller=controller, frames=args.frames)
+        result = formsim.run(spec, out=out, controller=controller, frames=args.frames, force=True)
         wall = time.perf_counter() - start
         m = result.metrics
         rows.append((label, m["collisions"]["robot_obstacle"], m["collisions"]["robot_robot"],

@@ -26,11 +26,13 @@ inline std::filesystem::path freshDir(const std::string& suite, const std::strin
   return dir;
 }
 
-/// runScenario into `dir`, quietly; returns the exit code.
-inline int runQuiet(const ScenarioSpec& spec, const std::filesystem::path& dir) {
+/// runScenario into `dir`, quietly (with force: replacing a run already there, as --force);
+/// returns the exit code.
+inline int runQuiet(const ScenarioSpec& spec, const std::filesystem::path& dir, bool force = false) {
   RunOptions options;
   options.out_dir = dir.string();
   options.quiet = true;
+  options.force = force;
   return runScenario(spec, options);
 }
 

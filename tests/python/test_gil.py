@@ -51,12 +51,12 @@ def test_two_runs_in_threads_give_the_serial_results(tmp_path):
     seeds = [1, 2, 3, 4]
     corner = scenario("beyond/corner_random.yaml")
 
-    def one(seed):
+    def one(seed, tag="serial"):
         return formsim.run(formsim.load(corner, seed=seed, set=["sim.duration=30"]),
-                           out=tmp_path / f"s{seed}").metrics["formation_error"]
+                           out=tmp_path / f"{tag}{seed}").metrics["formation_error"]
 
     with ThreadPoolExecutor(2) as pool:
-        parallel = list(pool.map(one, seeds))
+        parallel = list(pool.map(lambda s: one(s, "parallel"), seeds))
     serial = [one(s) for s in seeds]
     assert parallel == serial
 

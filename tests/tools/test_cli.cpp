@@ -292,7 +292,7 @@ TEST(Cli, ExpectOnABooleanMetricComparesOneOrZero) {
   const Result ok = formsim("run " + kMinimal + " --out " + dir.string() + " --set 'expect={complete: 1}'");
   EXPECT_EQ(ok.code, 0) << ok.output;
   EXPECT_NE(ok.output.find("pass  complete = 1  (measured true)"), std::string::npos) << ok.output;
-  const Result no = formsim("run " + kMinimal + " --out " + dir.string() + " --set 'expect={complete: 0}'");
+  const Result no = formsim("run " + kMinimal + " --force --out " + dir.string() + " --set 'expect={complete: 0}'");
   EXPECT_EQ(no.code, 3) << no.output;
   fs::remove_all(dir);
 }

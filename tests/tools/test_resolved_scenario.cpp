@@ -31,6 +31,7 @@ void expectSame(const Vec2& a, const Vec2& b, const std::string& what) {
 void expectSameSpec(const ScenarioSpec& a, const ScenarioSpec& b) {
   EXPECT_EQ(a.name, b.name);
   EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.seed_given, b.seed_given);
   expectSame(a.sim.dt, b.sim.dt, "sim.dt");
   expectSame(a.sim.duration, b.sim.duration, "sim.duration");
   EXPECT_EQ(a.sim.velocity_iterations, b.sim.velocity_iterations);
@@ -81,6 +82,23 @@ void expectSameSpec(const ScenarioSpec& a, const ScenarioSpec& b) {
     EXPECT_EQ(a.controller.params->given(d.name), b.controller.params->given(d.name)) << d.name;
     expectSame(a.controller.params->number(d.name), b.controller.params->number(d.name), "controller." + d.name);
     EXPECT_EQ(a.controller.params->word(d.name), b.controller.params->word(d.name)) << d.name;
+  }
+  const SafetyConfig &sa = a.controller.safety, &sb = b.controller.safety;
+  EXPECT_EQ(sa.enabled, sb.enabled);
+  if (sa.enabled) {
+    expectSame(sa.margin, sb.margin, "controller.safety.margin");
+    expectSame(sa.range, sb.range, "controller.safety.range");
+    expectSame(sa.decel, sb.decel, "controller.safety.decel");
+    EXPECT_EQ(sa.horizon, sb.horizon);
+  }
+  const EscapeConfig &ea = a.controller.escape, &eb = b.controller.escape;
+  EXPECT_EQ(ea.enabled, eb.enabled);
+  if (ea.enabled) {
+    expectSame(ea.margin, eb.margin, "controller.escape.margin");
+    expectSame(ea.lookahead, eb.lookahead, "controller.escape.lookahead");
+    expectSame(ea.replan_period, eb.replan_period, "controller.escape.replan_period");
+    expectSame(ea.blocked_timeout, eb.blocked_timeout, "controller.escape.blocked_timeout");
+    EXPECT_EQ(ea.circle_segments, eb.circle_segments);
   }
 
   ASSERT_EQ(a.leader.waypoints.size(), b.leader.waypoints.size());

@@ -224,8 +224,11 @@ TEST(SafetyLayer, ResultsDoNotDependOnRobotOrder) {
   const std::vector<double> rh(headings.rbegin(), headings.rend());
   // Over 1 s: later, rounding differences of the QP (constraints in another order) grow where
   // a robot sits on a constraint's boundary (docs/safety.md §4).
-  Simulation a(load(scenario(starts, headings, places, 0.05, 1, "", true)));
-  Simulation b(load(scenario(rs, rh, rp, 0.05, 1, "", true)));
+  // Simulation keeps a reference to its spec: the specs must outlive it.
+  const ScenarioSpec spec_a = load(scenario(starts, headings, places, 0.05, 1, "", true));
+  const ScenarioSpec spec_b = load(scenario(rs, rh, rp, 0.05, 1, "", true));
+  Simulation a(spec_a);
+  Simulation b(spec_b);
   const std::size_t n = starts.size();
   double worst = 0;
   while (!a.finished()) {

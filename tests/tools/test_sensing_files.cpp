@@ -114,12 +114,14 @@ TEST(SensingFiles, NotWrittenUnlessAskedAndTheOtherFilesAreTheSameBytes) {
   const fs::path with = test::freshDir("sensing", "with");
   ASSERT_EQ(test::runQuiet(spec, with), kExitOk);
   spec.output.sensing = false;
-  // Into the same folder: the earlier run's sensing files go.
+  // Into a folder holding an earlier run's sensing files, with --force: they go.
   const fs::path without = test::freshDir("sensing", "without");
   fs::create_directories(without);
   fs::copy_file(with / "rays.csv", without / "rays.csv");
   fs::copy_file(with / "sensed.csv", without / "sensed.csv");
-  ASSERT_EQ(test::runQuiet(spec, without), kExitOk);
+  EXPECT_ANY_THROW(test::runQuiet(spec, without));  // refused without --force: another run's files
+  EXPECT_TRUE(fs::exists(without / "sensed.csv"));
+  ASSERT_EQ(test::runQuiet(spec, without, true), kExitOk);
   EXPECT_FALSE(fs::exists(without / "sensed.csv"));
   EXPECT_FALSE(fs::exists(without / "rays.csv"));
   for (const char* name : {"trajectory.csv", "leader.csv", "series.csv"}) {

@@ -10,7 +10,7 @@ gtest_discover_tests(test_view)
 
 set(formsim_view_run ${CMAKE_CURRENT_BINARY_DIR}/browser_run)
 add_test(NAME view.browser_run
-         COMMAND formsim run ${PROJECT_SOURCE_DIR}/scenarios/fig5_6_passage.yaml --quiet --view
+         COMMAND formsim run ${PROJECT_SOURCE_DIR}/scenarios/fig5_6_passage.yaml --quiet --force --view
                  --out ${formsim_view_run})
 set_tests_properties(view.browser_run PROPERTIES FIXTURES_SETUP formsim_view_run LABELS browser)
 # The browser is Debian's chromium (a separate, uninstrumented process: the ASan build runs

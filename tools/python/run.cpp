@@ -23,7 +23,7 @@ namespace {
 
 /// (exit code, interrupting signal or 0). The GIL is released during the run.
 py::tuple run(const py::module_& m, const Spec& spec, const std::string& out_dir, bool quiet, py::object controller,
-              const std::string& name, double nearby_radius) {
+              const std::string& name, double nearby_radius, bool force) {
   std::shared_ptr<const ScenarioSpec> s =
       controller.is_none() ? spec.spec : withPythonLaw(*spec.spec, controller, name, nearby_radius);
   // The `expect:` checks are evaluated by formsim.run on metrics.json (checkExpectations, the
@@ -48,6 +48,7 @@ py::tuple run(const py::module_& m, const Spec& spec, const std::string& out_dir
     RunOptions options;
     options.out_dir = out_dir;
     options.quiet = quiet;
+    options.force = force;
     code = runScenario(*s, options);
     if (s->output.plots && (code == kExitOk || code == kExitExpectationFailed)) {
       PlotOptions po;
@@ -69,9 +70,11 @@ void bindRun(py::module_& m) {
   m.def(
       "_run",
       [m](const Spec& spec, const std::string& out_dir, bool quiet, py::object controller, const std::string& name,
-          double nearby_radius) { return run(m, spec, out_dir, quiet, std::move(controller), name, nearby_radius); },
+          double nearby_radius, bool force) {
+        return run(m, spec, out_dir, quiet, std::move(controller), name, nearby_radius, force);
+      },
       py::arg("spec"), py::arg("out"), py::arg("quiet"), py::arg("controller"), py::arg("name"),
-      py::arg("nearby_radius"));
+      py::arg("nearby_radius"), py::arg("force") = false);
   m.def(
       "_check_expectations",
       [](const Spec& spec, const std::string& metrics_json) {

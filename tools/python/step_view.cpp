@@ -136,7 +136,7 @@ py::object StepView::build(const std::string& n) const {
   if (n == "nearby_robot") return entryRobot(r, kNearby);
   if (n == "nearby_id") return entries1<std::int64_t>(r, [](const Observation& o) { return o.nearby_id; });
   if (n == "nearby_h") return entries2(r, [](const Observation& o) { return o.nearby_p_WH; });
-  throw std::logic_error("StepView: unknown array " + n);
+  throw std::logic_error("the step has no array named " + n);
 }
 
 py::tuple StepView::lawCommands(const std::string& type, const py::dict& params) const {

@@ -337,7 +337,8 @@ ScenarioSpec readScenario(const Value& top, const LoadOptions& options) {
   spec.start = readStart(robots.require("start"), spec.count, spec.robot, spec.obstacles, spec.seed);
   spec.output = readOutput(sectionOrAbsent(map, "output"), spec.sim);
   spec.expect = readExpect(sectionOrAbsent(map, "expect"), spec);
-  warnUseless(spec, map.has("seed") || options.seed.has_value());
+  spec.seed_given = map.has("seed") || options.seed.has_value();
+  warnUseless(spec, spec.seed_given);
   return spec;
 }
 

@@ -64,6 +64,11 @@ std::vector<MetricName> metricNames(const ScenarioSpec& spec) {
                                {"blocked.robots." + robots + ".where.[2]", MetricKind::Number},
                                {"blocked.robots." + robots + ".goal.[2]", MetricKind::Number}});
   }
+  // The safety layer's counts (controller.safety): only when it is on.
+  if (spec.controller.safety.enabled)
+    names.insert(names.end(), {{"safety.active_robot_steps", MetricKind::Number},
+                               {"safety.active_steps", MetricKind::Number},
+                               {"safety.infeasible_robot_steps", MetricKind::Number}});
   return names;
 }
 

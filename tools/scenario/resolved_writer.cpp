@@ -37,7 +37,7 @@ constexpr std::size_t fieldCount() {
 }
 // A failure here means a field was added to (or removed from) the struct: write it in the
 // section below (or say there why it is not written), then update the count.
-static_assert(fieldCount<ScenarioSpec>() == 18, "ScenarioSpec changed: write the new field in resolvedScenarioYaml");
+static_assert(fieldCount<ScenarioSpec>() == 19, "ScenarioSpec changed: write the new field in resolvedScenarioYaml");
 static_assert(fieldCount<SimSpec>() == 5, "SimSpec changed: write the new field in writeSim");
 static_assert(fieldCount<RobotBodyDef>() == 8, "RobotBodyDef changed: write the new field in writeRobot");
 static_assert(fieldCount<RobotParams>() == 4, "RobotParams changed: write the new field in writeRobot");
@@ -47,7 +47,9 @@ static_assert(fieldCount<UnicycleState>() == 4, "UnicycleState changed: write th
 static_assert(fieldCount<FormationSpec>() == 4, "FormationSpec changed: write the new field in writeFormation");
 static_assert(fieldCount<Formation>() == 2, "Formation changed: write the new field in writeFormation");
 static_assert(fieldCount<Edge>() == 3, "Edge changed: write the new field in writeFormation");
-static_assert(fieldCount<ControllerSpec>() == 4, "ControllerSpec changed: write the new field in writeController");
+static_assert(fieldCount<ControllerSpec>() == 6, "ControllerSpec changed: write the new field in writeController");
+static_assert(fieldCount<SafetyConfig>() == 5, "SafetyConfig changed: write the new field in writeController");
+static_assert(fieldCount<EscapeConfig>() == 6, "EscapeConfig changed: write the new field in writeController");
 static_assert(fieldCount<LeaderPath>() == 3, "LeaderPath changed: write the new field in writeLeader");
 static_assert(fieldCount<LeaderPacing>() == 3, "LeaderPacing changed: write the new field in writeLeader");
 static_assert(fieldCount<LeaderPlanSpec>() == 3, "LeaderPlanSpec changed: write the new field in writeLeader");
@@ -113,17 +115,22 @@ void writeRobots(std::ostream& y, const ScenarioSpec& spec) {
     throw NotWritableError("the spec has " + std::to_string(spec.start.states.size()) + " start states for " +
                            std::to_string(spec.count) + " robots");
   y << "robots:\n  count: " << spec.count << "\n";
+  std::string indent = "    ";
   if (spec.start.random) {
-    // The region the starts were drawn from, for the reader; the starts below are the draws.
-    y << "  # drawn with seed " << spec.seed << " from random: {region: [" << point(spec.start.region_min) << ", "
-      << point(spec.start.region_max) << "], min_separation: " << yamlNumber(spec.start.min_separation)
+    // Still random starts (the seed keeps its meaning), with the draws written out: `drawn`
+    // replaces the draws when the file is read (docs/scenario-format.md).
+    y << "  start:\n    random: {region: [" << point(spec.start.region_min) << ", " << point(spec.start.region_max)
+      << "], min_separation: " << yamlNumber(spec.start.min_separation)
       << ", heading: " << (spec.start.heading ? yamlNumber(*spec.start.heading) : std::string("random")) << "}\n";
+    y << "    drawn:  # what seed " << spec.seed << " drew: [x, y, theta] per robot [m, m, rad]\n";
+    indent = "      ";
+  } else {
+    y << "  start:  # [x, y, theta] per robot [m, m, rad]\n";
   }
-  y << "  start:  # [x, y, theta] per robot [m, m, rad]\n";
   for (const UnicycleState& s : spec.start.states) {
     if (s.v != 0.0 || s.omega != 0.0)
       throw NotWritableError("a start with a speed or turn rate (the file's starts are at rest)");
-    y << "    - [" << yamlNumber(s.p_WA.x()) << ", " << yamlNumber(s.p_WA.y()) << ", " << yamlNumber(s.theta) << "]\n";
+    y << indent << "- [" << yamlNumber(s.p_WA.x()) << ", " << yamlNumber(s.p_WA.y()) << ", " << yamlNumber(s.theta) << "]\n";
   }
 }
 
@@ -191,6 +198,15 @@ void writeController(std::ostream& y, const ControllerSpec& c) {
         << (given || !any ? "" : "  (default)") << "\n";
     }
   }
+  // The layers behind the law, written only when on: off is their default, and an off layer's
+  // other values have no effect (the loader's warning about them is not carried over).
+  if (const SafetyConfig& s = c.safety; s.enabled)
+    y << "  safety: {enabled: true, margin: " << yamlNumber(s.margin) << ", range: " << yamlNumber(s.range)
+      << ", decel: " << yamlNumber(s.decel) << ", horizon: " << boolean(s.horizon) << "}\n";
+  if (const EscapeConfig& e = c.escape; e.enabled)
+    y << "  escape: {enabled: true, margin: " << yamlNumber(e.margin) << ", lookahead: " << yamlNumber(e.lookahead)
+      << ", replan_period: " << yamlNumber(e.replan_period) << ", blocked_timeout: " << yamlNumber(e.blocked_timeout)
+      << ", circle_segments: " << e.circle_segments << "}\n";
 }
 
 void writeLeader(std::ostream& y, const ScenarioSpec& spec) {
@@ -306,8 +322,13 @@ std::string resolvedScenarioYaml(const ScenarioSpec& spec, const std::string& he
   std::istringstream lines(header);
   for (std::string line; std::getline(lines, line);) y << "# " << line << "\n";
   // source: the file it came from, not a key; warnings: recomputed by the loader.
-  y << "name: " << yamlString(spec.name) << "\n"
-    << "seed: " << spec.seed << "  # the sensor noise is drawn from it\n";
+  y << "name: " << yamlString(spec.name) << "\n";
+  // The seed as the input had it: given (a seed nothing uses is warned about, as it was), or
+  // the default left implicit.
+  if (spec.seed_given)
+    y << "seed: " << spec.seed << "  # random starts and the sensor noise are drawn from it\n";
+  else
+    y << "# seed: " << spec.seed << " (default)\n";
   writeSim(y, spec.sim);
   writeRobot(y, spec.robot);
   writeRobots(y, spec);

@@ -138,6 +138,7 @@ struct ScenarioSpec {
   std::string name;
   std::string source;                ///< the file it came from (for messages)
   std::uint64_t seed = 1;
+  bool seed_given = false;           ///< the file or --seed gave the seed (a seed nothing uses is warned about)
   SimSpec sim;
   RobotBodyDef robot;                ///< defaults for every robot (initial state unused)
   int count = 0;                     ///< number of robots, 1..kMaxRobots

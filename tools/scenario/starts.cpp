@@ -181,8 +181,13 @@ StartSpec readStart(const Value& start, int count, const RobotBodyDef& robot, co
   const double r = chassisBoundingRadius(robot);
   if (start.isList()) return explicitStarts(start, count, r, obstacles);
   if (!start.isMap()) start.expected("a list of starts [x, y, theta], or random: {region: ...}");
-  MapReader map = start.map({"random"});
-  return randomStarts(map.require("random"), count, r, obstacles, seed);
+  MapReader map = start.map({"random", "drawn"});
+  StartSpec spec = randomStarts(map.require("random"), count, r, obstacles, seed);
+  // `drawn`: the starts a run's seed drew, written out by formsim in a run's resolved.yaml so
+  // that the file says them while the starts stay random ones (the seed keeps its meaning,
+  // and its warnings are the input's). They replace the draws, checked as explicit starts.
+  if (auto drawn = map.find("drawn")) spec.states = explicitStarts(*drawn, count, r, obstacles).states;
+  return spec;
 }
 
 }  // namespace formsim::scenario_yaml

@@ -87,6 +87,8 @@ class Simulation {
   /// Throws std::invalid_argument for inconsistent groups (sizes, indices, pacing or the
   /// graph controller with groups) or threads outside 1..64.
   explicit Simulation(const ScenarioSpec& spec);
+  /// The spec is kept by reference and must outlive the Simulation: a temporary would not.
+  explicit Simulation(ScenarioSpec&&) = delete;
 
   /// Phases 1–2 (sense, control) for the current time: fills snapshot(). Idempotent for a
   /// given step; advance() calls it if it was not called.

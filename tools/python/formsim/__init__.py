@@ -126,9 +126,10 @@ def read_trajectory(path):
 
 
 def run(spec, out, frames=False, video=False, plots=False, controller=None, name=None, nearby_radius=0.0,
-        trajectory=False, quiet=True, set=None):
-    """Runs the scenario as `formsim run SPEC --out OUT [--frames] [--video] [--plots]` does, with
-    the same files. controller: a Python law for this run (else the scenario's controller.type).
+        trajectory=False, quiet=True, set=None, force=False):
+    """Runs the scenario as `formsim run SPEC --out OUT [--frames] [--video] [--plots] [--force]`
+    does, with the same files: a folder that holds another run is refused (RunError) unless
+    force=True, which removes that run's files first. controller: a Python law for this run (else the scenario's controller.type).
     Returns a RunResult (the expect: checks' report in .expectations, not printed unless
     quiet=False). A failed run (diverged physics) returns status "failed"; an exception
     in the law marks the run failed, flushes its outputs and is raised again here. Raises
@@ -146,7 +147,7 @@ def run(spec, out, frames=False, video=False, plots=False, controller=None, name
     spec = spec.with_overrides(extra)
     out = _os.fspath(out)
     code, sig, plot_code = _formsim._run(spec, out, quiet, controller, _law_name(controller, name) if controller else "",
-                                         float(nearby_radius))
+                                         float(nearby_radius), bool(force))
     if sig == _signal.SIGINT:
         raise KeyboardInterrupt
     metrics_path = _os.path.join(out, "metrics.json")
