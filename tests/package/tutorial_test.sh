@@ -16,8 +16,17 @@ cmake --install "$build_dir" --prefix "$work/prefix" > "$work/install.log" 2>&1 
   { tail -20 "$work/install.log" >&2; echo "docs.tutorial: cmake --install failed" >&2; exit 1; }
 # What a user's CMake reads from the environment at the first configure.
 export CMAKE_PREFIX_PATH="$work/prefix" CXX="$cxx" CXXFLAGS="$cxx_flags" LDFLAGS="$ld_flags"
-# The blocks: lines between "```sh" and the next "```".
-awk '/^```sh$/ {inside = 1; n++; print "# ---- block " n; next} /^```/ {inside = 0; next} inside' "$tutorial" > "$work/tutorial.sh"
+# The Python module, when this build has it (FORMSIM_PYTHON; the sanitizer build has not).
+python_dir=$(find "$work/prefix" -path '*/dist-packages/formsim' -type d 2>/dev/null | head -n 1)
+if [[ -n $python_dir ]]; then
+  export PYTHONPATH="$(dirname "$python_dir")"
+  fence='^```(sh|sh-python)$'
+else
+  echo "docs.tutorial: this build has no Python module; the sh-python blocks are not run" >&2
+  fence='^```sh$'
+fi
+# The blocks: lines between "```sh" (and "```sh-python" with the module) and the next "```".
+awk -v fence="$fence" '$0 ~ fence {inside = 1; n++; print "# ---- block " n; next} /^```/ {inside = 0; next} inside' "$tutorial" > "$work/tutorial.sh"
 blocks=$(grep -c '^# ---- block ' "$work/tutorial.sh" || true)
 [[ $blocks -ge 10 ]] || { echo "docs.tutorial: only $blocks sh blocks found in $tutorial" >&2; exit 1; }
 cd "$work"
@@ -41,4 +50,9 @@ grep -q '"robot_robot": 0$' out/my_law/metrics.json && grep -q '"robot_obstacle"
   { echo "docs.tutorial: the tutorial's own law touched something" >&2; exit 1; }
 grep -q '"converged_time": null' out/my_law/metrics.json &&
   { echo "docs.tutorial: the tutorial's own law did not form at the corner" >&2; exit 1; }
+if [[ -n $python_dir ]]; then
+  grep -q '"status": "complete"' out/my_law_py/metrics.json
+  grep -q '"robot_robot": 0$' out/my_law_py/metrics.json && grep -q '"robot_obstacle": 0,' out/my_law_py/metrics.json ||
+    { echo "docs.tutorial: the tutorial's Python law touched something" >&2; exit 1; }
+fi
 echo "docs.tutorial: $blocks blocks ran"
