@@ -10,3 +10,7 @@ foreach(file IN LISTS challenge_files)
   set_tests_properties(challenge.validate.${name} PROPERTIES LABELS challenge)
 endforeach()
 # ---- end of the escape layer --------------------------------------------------------------
+# One run per folder for `formsim challenge`: refused without --force, replaced with it.
+add_test(NAME challenge.one_run_per_folder
+         COMMAND ${CMAKE_COMMAND} -DFORMSIM=$<TARGET_FILE:formsim> -DSCENARIO=${PROJECT_SOURCE_DIR}/tests/scenarios_good/minimal.yaml
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/challenge_folder -P ${CMAKE_CURRENT_SOURCE_DIR}/check_challenge_folder.cmake)

@@ -23,6 +23,7 @@ Subcommand addChallengeCommand(CLI::App& app) {
   cmd->add_option("--seeds", o->seeds, "seeds 1..N of every file and configuration")->check(CLI::Range(1, 10000))->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "runs at once (1..64)")->check(CLI::Range(1, 64))->capture_default_str();
   cmd->add_flag("--quiet", o->quiet, "no progress on stderr");
+  cmd->add_flag("--force", o->force, "replace the runs of an earlier challenge in DIR (else such a DIR is refused)");
   return {cmd, [o] {
             if (o->scenario_dir.empty()) {
               std::string looked_in;

@@ -19,6 +19,7 @@
 #include "scenario/error.hpp"
 #include "scenario/loader.hpp"
 #include "sim/run.hpp"
+#include "sim/run_folder.hpp"
 
 namespace formsim {
 namespace {
@@ -111,8 +112,14 @@ std::string challengeTable(const ChallengeOptions& o) {
             }
           }
         }
+        // The table reads metrics.json only: the files' expect: claims (for their safe
+        // configuration) are not checked here, so 640 runs do not print their reports.
+        if (j.spec) j.spec->expect.clear();
         jobs.push_back(std::move(j));
       }
+  // One run per folder: every run folder is checked before the first run starts.
+  for (const Job& j : jobs)
+    if (j.spec) checkRunFolder(j.dir, o.force, {files[j.scenario].string()});
 
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex print;
@@ -124,8 +131,16 @@ std::string challengeTable(const ChallengeOptions& o) {
         RunOptions ro;
         ro.out_dir = j.dir;
         ro.quiet = true;
-        j.code = runScenario(*j.spec, ro);
-        j.metrics = json::parse(readText(fs::path(j.dir) / "metrics.json"), nullptr, false);
+        ro.force = o.force;
+        try {
+          j.code = runScenario(*j.spec, ro);
+          j.metrics = json::parse(readText(fs::path(j.dir) / "metrics.json"), nullptr, false);
+        } catch (const std::exception& e) {
+          // A run that could not start (its folder changed under us): counted as failed.
+          j.code = 2;
+          std::lock_guard<std::mutex> lock(print);
+          std::fprintf(stderr, "formsim: challenge: %s: %s\n", j.dir.c_str(), e.what());
+        }
       }
       const std::size_t k = ++done;
       if (!o.quiet) {

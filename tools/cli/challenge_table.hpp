@@ -25,10 +25,12 @@ struct ChallengeOptions {
   int seeds = 10;            ///< seeds 1..seeds per scenario and configuration, >= 1
   int jobs = 2;              ///< runs at once, >= 1
   bool quiet = false;
+  bool force = false;        ///< replace the runs of an earlier challenge in out_dir (--force)
 };
 
 /// Runs everything and returns the table in Markdown (with its footnotes). Throws
-/// std::runtime_error when the folder holds no scenario file.
+/// std::runtime_error when the folder holds no scenario file, and RunFolderError (before any
+/// run) when a run folder holds an earlier run and !force (one run per folder, docs/outputs.md).
 std::string challengeTable(const ChallengeOptions& options);
 
 }  // namespace formsim
