@@ -31,7 +31,10 @@ echo "Depends: $depends"
 # A package named in Depends (each entry "name" or "name (>= version)").
 has_dep() { tr ',' '\n' <<< "$depends" | sed 's/^ *//; s/ .*//' | grep -Fxq -- "$1"; }
 has_dep fonts-dejavu-core || fail "Depends lacks fonts-dejavu-core"
-dpkg-deb -c "$deb" | grep -q '/usr/include/' && fail "the .deb holds headers (only the runtime component belongs in it)"
+# Listings go to files first: under pipefail, a reader that stops early (grep -q, awk's exit,
+# head) can end its writer with SIGPIPE, which fails the pipeline at random.
+dpkg-deb -c "$deb" > "$work/contents.txt"
+grep -q '/usr/include/' "$work/contents.txt" && fail "the .deb holds headers (only the runtime component belongs in it)"
 
 # 2. Unpacked.
 root=$work/root
@@ -45,10 +48,11 @@ for f in "$exe" "$data/scenarios/fig5_1_diamond.yaml" "$data/scenarios/beyond/co
   [[ -e $f ]] || fail "not in the package: ${f#$root}"
 done
 # Every linked library comes from a package the .deb depends on.
+ldconfig -p > "$work/ldconfig.txt"
 while read -r lib; do
-  path=$(ldconfig -p | awk -v l="$lib" '$1 == l {print $NF; exit}')
+  path=$(awk -v l="$lib" '$1 == l && !found {print $NF; found = 1}' "$work/ldconfig.txt")
   [[ -n $path ]] || continue
-  pkg=$(dpkg -S "$(readlink -f "$path")" 2>/dev/null | head -1 | cut -d: -f1) || true
+  pkg=$(dpkg -S "$(readlink -f "$path")" 2>/dev/null | sed -n '1s/:.*//p') || true
   [[ -n $pkg ]] || continue
   has_dep "$pkg" || fail "formsim links $lib ($pkg) but Depends lacks $pkg"
 done < <(readelf -d "$exe" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p')

@@ -17,7 +17,8 @@ cmake --install "$build_dir" --prefix "$work/prefix" > "$work/install.log" 2>&1 
 # What a user's CMake reads from the environment at the first configure.
 export CMAKE_PREFIX_PATH="$work/prefix" CXX="$cxx" CXXFLAGS="$cxx_flags" LDFLAGS="$ld_flags"
 # The Python module, when this build has it (FORMSIM_PYTHON; the sanitizer build has not).
-python_dir=$(find "$work/prefix" -path '*/dist-packages/formsim' -type d 2>/dev/null | head -n 1)
+# (find's -print -quit, not | head: under pipefail head's early exit can SIGPIPE find.)
+python_dir=$(find "$work/prefix" -path '*/dist-packages/formsim' -type d -print -quit 2>/dev/null)
 if [[ -n $python_dir ]]; then
   export PYTHONPATH="$(dirname "$python_dir")"
   fence='^```(sh|sh-python)$'

@@ -39,7 +39,7 @@ for c in $commands; do
   [[ $(cat out.txt) == "$help_text" ]] || fail "formsim $c --help differs from formsim help $c"
   grep -q '^Exit codes: 0 success, 1 failure while running, 2 bad input (nothing simulated),$' out.txt ||
     fail "formsim $c --help: no exit codes"
-  grep -A1 '^Example:$' out.txt | grep -q "^  formsim $c " || fail "formsim $c --help: no example"
+  [[ $(grep -A1 '^Example:$' out.txt) == *$'\n'"  formsim $c "* ]] || fail "formsim $c --help: no example"
 done
 
 # unknown commands
