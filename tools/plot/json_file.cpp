@@ -1,8 +1,49 @@
 #include "plot/json_file.hpp"
 
+#include <locale>
+#include <sstream>
+
 namespace formsim {
 
 using nlohmann::json;
+
+std::vector<std::pair<int, int>> readFormationLinks(const JsonFile& f, const json& formation, bool places, int count) {
+  auto robotIndex = [&](const json& v, const std::string& name) {
+    const int i = f.integer(v, name);
+    if (i < 0 || i >= count) f.fail(name, "robot index " + std::to_string(i) + " out of range 0.." + std::to_string(count - 1));
+    return i;
+  };
+  std::vector<std::pair<int, int>> links;
+  if (places) {
+    const json& neighbors = f.array(f.get(formation, "neighbors", "formation.neighbors"), "formation.neighbors");
+    if (static_cast<int>(neighbors.size()) != count) {
+      f.fail("formation.neighbors", "expected one list per robot (" + std::to_string(count) + "), found " +
+                                        std::to_string(neighbors.size()));
+    }
+    for (int i = 0; i < count; ++i) {
+      const std::string name = "formation.neighbors[" + std::to_string(i) + "]";
+      const json& list = f.array(neighbors[static_cast<std::size_t>(i)], name);
+      for (std::size_t k = 0; k < list.size(); ++k) links.emplace_back(i, robotIndex(list[k], name + "[" + std::to_string(k) + "]"));
+    }
+  } else {
+    const json& edges = f.array(f.get(formation, "edges", "formation.edges"), "formation.edges");
+    for (std::size_t k = 0; k < edges.size(); ++k) {
+      const std::string name = "formation.edges[" + std::to_string(k) + "]";
+      const json& e = edges[k];
+      if (!e.is_array() || e.size() != 3) f.fail(name, "expected [i, j, distance], found " + e.dump());
+      links.emplace_back(robotIndex(e[0], name + "[0]"), robotIndex(e[1], name + "[1]"));
+    }
+  }
+  return links;
+}
+
+std::string shortNumber(double v) {
+  std::ostringstream s;
+  s.imbue(std::locale::classic());
+  s.precision(10);
+  s << v;
+  return s.str();
+}
 
 Obstacle readObstacle(const JsonFile& f, const json& o, const std::string& name) {
   if (!o.is_object()) f.fail(name, "expected an object, found " + o.dump());

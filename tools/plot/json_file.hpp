@@ -9,6 +9,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -94,6 +95,16 @@ class JsonFile {
   std::string path_;
   json root_;
 };
+
+/// The formation links of scenario.json's "formation" object, in file order: every entry of
+/// every neighbour set when `places` (formation.neighbors, one list per robot), else every
+/// edge's pair (formation.edges, [i, j, distance]). Self-links and repeats are kept; an index
+/// outside 0..count-1 is the file's error.
+std::vector<std::pair<int, int>> readFormationLinks(const JsonFile& f, const nlohmann::json& formation, bool places,
+                                                    int count);
+
+/// A time or value for a message: up to 10 significant digits, "C" locale ("12.5", not "12,5").
+std::string shortNumber(double v);
 
 /// One obstacle of scenario.json's "obstacles" (tools/sim/run_spec_json.hpp); `name` is its
 /// key path in messages ("obstacles[3]").

@@ -57,35 +57,8 @@ void readScenario(const std::string& path, RunInfo& info) {
   // that the .dat files are the same bytes for the same folder.
   std::set<std::pair<int, int>> links;
   const json& formation = f.get(r, "formation", "formation");
-  auto robotIndex = [&](const json& v, const std::string& name) {
-    const int i = f.integer(v, name);
-    if (i < 0 || i >= info.count) f.fail(name, "robot index " + std::to_string(i) + " out of range 0.." + std::to_string(info.count - 1));
-    return i;
-  };
-  if (info.places) {
-    const json& neighbors = f.array(f.get(formation, "neighbors", "formation.neighbors"), "formation.neighbors");
-    if (static_cast<int>(neighbors.size()) != info.count) {
-      f.fail("formation.neighbors", "expected one list per robot (" + std::to_string(info.count) + "), found " +
-                                        std::to_string(neighbors.size()));
-    }
-    for (int i = 0; i < info.count; ++i) {
-      const std::string name = "formation.neighbors[" + std::to_string(i) + "]";
-      const json& list = f.array(neighbors[static_cast<std::size_t>(i)], name);
-      for (std::size_t k = 0; k < list.size(); ++k) {
-        const int j = robotIndex(list[k], name + "[" + std::to_string(k) + "]");
-        if (j != i) links.insert({std::min(i, j), std::max(i, j)});
-      }
-    }
-  } else {
-    const json& edges = f.array(f.get(formation, "edges", "formation.edges"), "formation.edges");
-    for (std::size_t k = 0; k < edges.size(); ++k) {
-      const std::string name = "formation.edges[" + std::to_string(k) + "]";
-      const json& e = edges[k];
-      if (!e.is_array() || e.size() != 3) f.fail(name, "expected [i, j, distance], found " + e.dump());
-      const int i = robotIndex(e[0], name + "[0]");
-      const int j = robotIndex(e[1], name + "[1]");
-      if (i != j) links.insert({std::min(i, j), std::max(i, j)});
-    }
+  for (const auto& [i, j] : readFormationLinks(f, formation, info.places, info.count)) {
+    if (i != j) links.insert({std::min(i, j), std::max(i, j)});
   }
   info.links.assign(links.begin(), links.end());
 }
@@ -109,14 +82,6 @@ void readMetrics(const std::string& path, RunInfo& info) {
                                                 "min_obstacle_clearance_time");
   }
   info.robot_distance_horizon = f.optionalNumber(r, "robot_distance_horizon", "robot_distance_horizon");
-}
-
-std::string shortNumber(double v) {
-  std::ostringstream s;
-  s.imbue(std::locale::classic());
-  s.precision(10);
-  s << v;
-  return s.str();
 }
 
 }  // namespace

@@ -17,14 +17,6 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-std::string shortNumber(double v) {
-  std::ostringstream s;
-  s.imbue(std::locale::classic());
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 bool regularFile(const fs::path& p) {
   std::error_code ec;
   return !fs::is_symlink(p, ec) && fs::is_regular_file(p, ec);
@@ -87,32 +79,8 @@ void readScenario(const std::string& path, RecordedRun& run) {
     run.leader_frame = name == "leader";
   }
   // The links as the live frames draw them: every entry of every neighbour set (places), or
-  // every edge; an index out of range is the file's error.
-  auto robotIndex = [&](const json& v, const std::string& name) {
-    const int i = f.integer(v, name);
-    if (i < 0 || i >= s.count) f.fail(name, "robot index " + std::to_string(i) + " out of range 0.." + std::to_string(s.count - 1));
-    return i;
-  };
-  if (s.places) {
-    const json& neighbors = f.array(f.get(formation, "neighbors", "formation.neighbors"), "formation.neighbors");
-    if (static_cast<int>(neighbors.size()) != s.count) {
-      f.fail("formation.neighbors", "expected one list per robot (" + std::to_string(s.count) + "), found " +
-                                        std::to_string(neighbors.size()));
-    }
-    for (int i = 0; i < s.count; ++i) {
-      const std::string name = "formation.neighbors[" + std::to_string(i) + "]";
-      const json& list = f.array(neighbors[static_cast<std::size_t>(i)], name);
-      for (std::size_t k = 0; k < list.size(); ++k) s.links.push_back({i, robotIndex(list[k], name + "[" + std::to_string(k) + "]")});
-    }
-  } else {
-    const json& edges = f.array(f.get(formation, "edges", "formation.edges"), "formation.edges");
-    for (std::size_t k = 0; k < edges.size(); ++k) {
-      const std::string name = "formation.edges[" + std::to_string(k) + "]";
-      const json& e = edges[k];
-      if (!e.is_array() || e.size() != 3) f.fail(name, "expected [i, j, distance], found " + e.dump());
-      s.links.push_back({robotIndex(e[0], name + "[0]"), robotIndex(e[1], name + "[1]")});
-    }
-  }
+  // every edge.
+  for (const auto& [i, j] : readFormationLinks(f, formation, s.places, s.count)) s.links.push_back({i, j});
 
   const json& start = f.array(f.get(r, "start", "start"), "start");
   for (std::size_t i = 0; i < start.size(); ++i) {

@@ -12,6 +12,7 @@
 #include "os/dir.hpp"
 #include "os/signals.hpp"
 #include "plot/error.hpp"
+#include "plot/json_file.hpp"
 #include "replay/recorded_run.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/frame_recorder.hpp"
@@ -22,14 +23,6 @@ namespace formsim {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string text(double v) {
-  std::ostringstream s;
-  s.imbue(std::locale::classic());
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 
 /// The request's settings over the run's own (scenario.json's output), checked with the
 /// ranges of the scenario format (docs/scenario-format.md, `output`).
@@ -50,15 +43,15 @@ void applyRequest(const RenderRequest& r, const RecordedRun& run, FrameSetup& se
       throw RenderInputError("--size: the " + std::string(name) + " must be an even number of pixels in 64..7680, found " +
                              std::to_string(v));
   }
-  if (!(o.fps > 0 && o.fps <= 240)) throw RenderInputError("--fps: expected a number in (0, 240], found " + text(o.fps));
+  if (!(o.fps > 0 && o.fps <= 240)) throw RenderInputError("--fps: expected a number in (0, 240], found " + shortNumber(o.fps));
   if (!(o.speedup > 0) || !std::isfinite(o.speedup))
-    throw RenderInputError("--speedup: expected a finite number > 0, found " + text(o.speedup));
+    throw RenderInputError("--speedup: expected a finite number > 0, found " + shortNumber(o.speedup));
   if (!(o.trail_seconds >= 0) || !std::isfinite(o.trail_seconds))
-    throw RenderInputError("--trail: expected a finite number >= 0 (seconds), found " + text(o.trail_seconds));
+    throw RenderInputError("--trail: expected a finite number >= 0 (seconds), found " + shortNumber(o.trail_seconds));
   const double frames = std::floor(setup.duration * o.fps / o.speedup + 1e-9) + 1.0;
   if (!(frames <= OutputSpec::kMaxFrames))
-    throw RenderInputError("expected at most " + text(OutputSpec::kMaxFrames) + " frames (duration × fps / speedup + 1), found " +
-                           text(setup.duration) + " s × " + text(o.fps) + " / " + text(o.speedup) + " + 1 = " + text(frames));
+    throw RenderInputError("expected at most " + shortNumber(OutputSpec::kMaxFrames) + " frames (duration × fps / speedup + 1), found " +
+                           shortNumber(setup.duration) + " s × " + shortNumber(o.fps) + " / " + shortNumber(o.speedup) + " + 1 = " + shortNumber(frames));
   if (r.from) {
     if (!std::isfinite(*r.from)) throw RenderInputError("--from: expected a finite time in seconds");
     setup.from = *r.from;
@@ -68,7 +61,7 @@ void applyRequest(const RenderRequest& r, const RecordedRun& run, FrameSetup& se
     setup.to = *r.to;
   }
   if (setup.from > setup.to)
-    throw RenderInputError("--from " + text(setup.from) + " is after --to " + text(setup.to) + ": no frame to draw");
+    throw RenderInputError("--from " + shortNumber(setup.from) + " is after --to " + shortNumber(setup.to) + ": no frame to draw");
   (void)run;
 }
 
