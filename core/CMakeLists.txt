@@ -10,6 +10,7 @@ add_library(formsim_core STATIC
   consensus_controller.cpp
   controller.cpp
   controller_registry.cpp
+  convex_region.cpp
   escape.cpp
   escape_roadmap.cpp
   graph_controller.cpp

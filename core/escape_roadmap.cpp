@@ -7,14 +7,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/convex_region.hpp"
 #include "core/path_planner.hpp"
 
 namespace formsim {
 namespace {
 
-// As core/path_planner.cpp: a point counts as inside only deeper than this [m], so paths may
-// run along hull edges and through hull vertices.
-constexpr double kInsideEps = 1e-9;
 // pushOut steps this far past the boundary [m], so the result is free, not on the boundary.
 constexpr double kPushPast = 1e-6;
 
@@ -28,18 +26,9 @@ EscapeRoadMap::EscapeRoadMap(const std::vector<Obstacle>& obstacles, double clea
   config.circle_segments = circle_segments;  // checked by inflatedObstacles (8..256)
   for (std::vector<Vec2>& v : inflatedObstacles(obstacles, clearance, config)) {
     if (v.size() < 3) continue;
-    Hull h;
-    h.v = std::move(v);
-    h.lo = h.hi = h.v.front();
-    for (std::size_t k = 0; k < h.v.size(); ++k) {
-      const Vec2 e = h.v[(k + 1) % h.v.size()] - h.v[k];
-      h.n.push_back(Vec2(-e.y(), e.x()).normalized());
-      h.lo = h.lo.cwiseMin(h.v[k]);
-      h.hi = h.hi.cwiseMax(h.v[k]);
-    }
-    hulls_.push_back(std::move(h));
+    hulls_.push_back(makeConvexRegion(std::move(v)));
   }
-  for (const Hull& h : hulls_)
+  for (const ConvexRegion& h : hulls_)
     for (const Vec2& v : h.v)
       if (isFree(v)) nodes_.push_back(v);
   adjacency_.resize(nodes_.size());
@@ -54,39 +43,13 @@ EscapeRoadMap::EscapeRoadMap(const std::vector<Obstacle>& obstacles, double clea
 }
 
 bool EscapeRoadMap::isFree(const Vec2& p) const {
-  for (const Hull& h : hulls_) {
-    if (p.x() <= h.lo.x() || p.x() >= h.hi.x() || p.y() <= h.lo.y() || p.y() >= h.hi.y()) continue;
-    bool inside = true;
-    for (std::size_t k = 0; k < h.v.size() && inside; ++k) inside = h.n[k].dot(p - h.v[k]) > kInsideEps;
-    if (inside) return false;
-  }
+  for (const ConvexRegion& h : hulls_)
+    if (strictlyInside(h, p)) return false;
   return true;
 }
 
-// Cyrus–Beck clipping against the hull's half-planes shrunk by kInsideEps (as the planner).
-bool EscapeRoadMap::entersInterior(const Hull& h, const Vec2& a, const Vec2& b) const {
-  if (std::max(a.x(), b.x()) < h.lo.x() || std::min(a.x(), b.x()) > h.hi.x() || std::max(a.y(), b.y()) < h.lo.y() ||
-      std::min(a.y(), b.y()) > h.hi.y())
-    return false;
-  const Vec2 d = b - a;
-  double t0 = 0.0, t1 = 1.0;
-  for (std::size_t k = 0; k < h.v.size(); ++k) {
-    const double num = kInsideEps - h.n[k].dot(a - h.v[k]);
-    const double den = h.n[k].dot(d);
-    if (den == 0.0) {
-      if (num >= 0.0) return false;
-    } else if (den > 0.0) {
-      t0 = std::max(t0, num / den);
-    } else {
-      t1 = std::min(t1, num / den);
-    }
-    if (t0 >= t1) return false;
-  }
-  return (t1 - t0) * d.norm() > kInsideEps;
-}
-
 bool EscapeRoadMap::visible(const Vec2& a, const Vec2& b) const {
-  for (const Hull& h : hulls_)
+  for (const ConvexRegion& h : hulls_)
     if (entersInterior(h, a, b)) return false;
   return true;
 }
@@ -94,7 +57,7 @@ bool EscapeRoadMap::visible(const Vec2& a, const Vec2& b) const {
 double EscapeRoadMap::firstEntry(const Vec2& a, const Vec2& b) const {
   double first = 1.0;
   const Vec2 d = b - a;
-  for (const Hull& h : hulls_) {
+  for (const ConvexRegion& h : hulls_) {
     if (!entersInterior(h, a, b)) continue;
     // Entry parameter: the largest t of the half-planes the segment enters (den > 0).
     double t0 = 0.0;
@@ -113,11 +76,9 @@ double EscapeRoadMap::firstEntry(const Vec2& a, const Vec2& b) const {
 Vec2 EscapeRoadMap::pushOut(const Vec2& p) const {
   Vec2 q = p;
   for (int round = 0; round < 4; ++round) {
-    const Hull* in = nullptr;
-    for (const Hull& h : hulls_) {
-      bool inside = !(q.x() <= h.lo.x() || q.x() >= h.hi.x() || q.y() <= h.lo.y() || q.y() >= h.hi.y());
-      for (std::size_t k = 0; k < h.v.size() && inside; ++k) inside = h.n[k].dot(q - h.v[k]) > kInsideEps;
-      if (inside) {
+    const ConvexRegion* in = nullptr;
+    for (const ConvexRegion& h : hulls_) {
+      if (strictlyInside(h, q)) {
         in = &h;
         break;
       }

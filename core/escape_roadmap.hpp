@@ -12,6 +12,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/convex_region.hpp"
 #include "core/geometry.hpp"
 #include "core/types.hpp"
 
@@ -42,15 +43,8 @@ class EscapeRoadMap {
   std::optional<std::vector<Vec2>> path(const Vec2& start, const Vec2& goal) const;
 
  private:
-  struct Hull {
-    std::vector<Vec2> v;  ///< counter-clockwise
-    std::vector<Vec2> n;  ///< n[k]: inward unit normal of edge v[k] → v[k+1]
-    Vec2 lo, hi;          ///< bounding box
-  };
-  bool entersInterior(const Hull& h, const Vec2& a, const Vec2& b) const;
-
   double clearance_;
-  std::vector<Hull> hulls_;
+  std::vector<ConvexRegion> hulls_;
   std::vector<Vec2> nodes_;
   std::vector<std::vector<std::pair<int, double>>> adjacency_;  ///< (node, length), ascending node
 };

@@ -9,13 +9,12 @@
 #include <string>
 #include <type_traits>
 
+#include "core/convex_region.hpp"
+
 namespace formsim {
 
 namespace {
 
-// A point counts as inside a hull only when it is deeper than this [m]: points on the boundary
-// (the path runs along hull edges and through hull vertices) must not count.
-constexpr double kInsideEps = 1e-9;
 // Zero-thickness walls still block at clearance 0: they are inflated by at least this [m].
 constexpr double kMinInflation = 1e-6;
 
@@ -43,57 +42,7 @@ std::vector<Vec2> convexHull(std::vector<Vec2> pts) {
   return hull;
 }
 
-// One inflated obstacle: a CCW convex polygon with unit inward normals per edge and a box.
-struct Hull {
-  std::vector<Vec2> v;
-  std::vector<Vec2> n;  // n[k]: unit normal of edge v[k] → v[k+1], pointing inside
-  Vec2 lo, hi;
-};
-
-Hull makeHull(std::vector<Vec2> v) {
-  Hull h;
-  h.v = std::move(v);
-  h.lo = h.hi = h.v.front();
-  for (std::size_t k = 0; k < h.v.size(); ++k) {
-    const Vec2 e = h.v[(k + 1) % h.v.size()] - h.v[k];
-    h.n.push_back(Vec2(-e.y(), e.x()).normalized());  // left of a CCW edge = inside
-    h.lo = h.lo.cwiseMin(h.v[k]);
-    h.hi = h.hi.cwiseMax(h.v[k]);
-  }
-  return h;
-}
-
-// p is strictly inside the hull (deeper than kInsideEps from every edge).
-bool strictlyInside(const Hull& h, const Vec2& p) {
-  for (std::size_t k = 0; k < h.v.size(); ++k)
-    if (h.n[k].dot(p - h.v[k]) <= kInsideEps) return false;
-  return true;
-}
-
-// The open segment (a, b) passes through the hull's interior: Cyrus–Beck clipping of the
-// segment against the hull's half-planes shrunk by kInsideEps; a clipped piece of positive
-// length means it enters. Runs along an edge or through a vertex do not count.
-bool entersInterior(const Hull& h, const Vec2& a, const Vec2& b) {
-  if (std::max(a.x(), b.x()) < h.lo.x() || std::min(a.x(), b.x()) > h.hi.x() || std::max(a.y(), b.y()) < h.lo.y() ||
-      std::min(a.y(), b.y()) > h.hi.y())
-    return false;
-  const Vec2 d = b - a;
-  double t0 = 0.0, t1 = 1.0;
-  for (std::size_t k = 0; k < h.v.size(); ++k) {
-    // inside: n·(a + t d − v) > eps  ⇔  t (n·d) > eps − n·(a − v)
-    const double num = kInsideEps - h.n[k].dot(a - h.v[k]);
-    const double den = h.n[k].dot(d);
-    if (den == 0.0) {
-      if (num >= 0.0) return false;  // parallel and outside (or on) this edge's line
-    } else if (den > 0.0) {
-      t0 = std::max(t0, num / den);
-    } else {
-      t1 = std::min(t1, num / den);
-    }
-    if (t0 >= t1) return false;
-  }
-  return (t1 - t0) * d.norm() > kInsideEps;
-}
+using Hull = ConvexRegion;  // one inflated obstacle
 
 void checkConfig(const PlannerConfig& config) {
   if (config.circle_segments < 8 || config.circle_segments > 256)
@@ -144,7 +93,7 @@ std::vector<Hull> inflate(const std::vector<Obstacle>& obstacles, double clearan
         const double a = 2.0 * std::numbers::pi * (k + 0.5) / N;
         pts.push_back(p + r * Vec2(std::cos(a), std::sin(a)));
       }
-    hulls.push_back(makeHull(convexHull(std::move(pts))));
+    hulls.push_back(makeConvexRegion(convexHull(std::move(pts))));
   }
   return hulls;
 }
