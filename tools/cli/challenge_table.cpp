@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/json_path.hpp"
 #include "scenario/error.hpp"
 #include "scenario/loader.hpp"
 #include "sim/run.hpp"
@@ -52,16 +53,6 @@ struct Job {
   json metrics;
   int code = -1;
 };
-
-std::optional<double> numberAt(const json& j, std::initializer_list<const char*> path) {
-  const json* p = &j;
-  for (const char* k : path) {
-    if (!p->is_object() || !p->contains(k)) return std::nullopt;
-    p = &(*p)[k];
-  }
-  if (!p->is_number()) return std::nullopt;
-  return p->get<double>();
-}
 
 std::string fixed(double v, int digits) {
   char buf[64];

@@ -24,6 +24,7 @@
 #include "plot/gnuplot.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/csv_writer.hpp"
+#include "cli/json_path.hpp"
 #include "cli/subcommands.hpp"
 #include "scenario/error.hpp"
 #include "scenario/printable.hpp"
@@ -70,16 +71,6 @@ struct Row {
   std::optional<double> rr, ro, fe_final, fe_max, converged, wall;
   bool success = false;
 };
-
-std::optional<double> numberAt(const json& j, std::initializer_list<const char*> path) {
-  const json* p = &j;
-  for (const char* k : path) {
-    if (!p->is_object() || !p->contains(k)) return std::nullopt;
-    p = &(*p)[k];
-  }
-  if (!p->is_number()) return std::nullopt;
-  return p->get<double>();
-}
 
 Row readRow(const fs::path& run_dir) {
   Row row;
