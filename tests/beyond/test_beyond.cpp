@@ -17,6 +17,8 @@
 #include "sim/run.hpp"
 #include "scenario/error.hpp"
 #include "scenario/loader.hpp"
+#include "tests/common/shell.hpp"
+#include "tests/common/files.hpp"
 
 namespace formsim {
 namespace {
@@ -25,13 +27,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 std::string scenario(const std::string& name) { return std::string(FORMSIM_SCENARIOS) + "/" + name + ".yaml"; }
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Runs a scenario with overrides and a seed in-process; returns its metrics.json.
 json run(const std::string& name, const std::vector<std::string>& overrides, std::uint64_t seed,
@@ -46,7 +41,7 @@ json run(const std::string& name, const std::vector<std::string>& overrides, std
   ro.quiet = true;
   const int code = runScenario(spec, ro);
   EXPECT_TRUE(code == kExitOk || code == kExitExpectationFailed) << name << " exit " << code;
-  return json::parse(readText(fs::path(ro.out_dir) / "metrics.json"));
+  return json::parse(test::readFile(fs::path(ro.out_dir) / "metrics.json"));
 }
 
 // ---- dynamic neighbourhood -----------------------------------------------------------------
@@ -180,20 +175,9 @@ TEST(PlannedLeader, LoaderErrors) {
 }
 
 // ---- formsim sweep ---------------------------------------------------------------------------
-struct Result {
-  int code;
-  std::string output;
-};
+using Result = test::ShellResult;
 
-Result sh(const std::string& command) {
-  std::FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return {-1, "popen failed"};
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+Result sh(const std::string& command) { return test::shell(command); }
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
@@ -218,7 +202,7 @@ TEST(Sweep, RunsEveryCombinationEmitsJobsAndCollectsTheSameSummary) {
                            " --seeds 2 --vary controller.avoid_robots.enabled=false,true --vary sim.duration=5:5:1 --jobs 2";
   const Result r = sh(bin + " sweep " + args + " --quiet --out " + dir.string());
   ASSERT_EQ(r.code, 0) << r.output;
-  const auto rows = lines(readText(dir / "summary.csv"));
+  const auto rows = lines(test::readFile(dir / "summary.csv"));
   ASSERT_EQ(rows.size(), 5u);
   EXPECT_EQ(rows[0],
             "index,controller.avoid_robots.enabled,sim.duration,seed,exit_code,status,collisions_rr,collisions_ro,"
@@ -234,7 +218,7 @@ TEST(Sweep, RunsEveryCombinationEmitsJobsAndCollectsTheSameSummary) {
     EXPECT_EQ(f[4], "0");
     EXPECT_EQ(f[5], "complete");
     // The row's numbers are the run's own metrics.
-    const json m = json::parse(readText(dir / "runs" / f[13] / "metrics.json"));
+    const json m = json::parse(test::readFile(dir / "runs" / f[13] / "metrics.json"));
     EXPECT_EQ(f[6], std::to_string(m["collisions"]["robot_robot"].get<int>()));
     EXPECT_NEAR(std::stod(f[9]), m["formation_error"]["max"].get<double>(), 1e-6);
     EXPECT_DOUBLE_EQ(m["sim_seconds"].get<double>(), 5.0);
@@ -243,11 +227,11 @@ TEST(Sweep, RunsEveryCombinationEmitsJobsAndCollectsTheSameSummary) {
   EXPECT_EQ(fields(rows[1])[13], "0_controller.avoid_robots.enabled=false_sim.duration=5_seed1");
 
   // --collect rebuilds exactly the same summary from the folders.
-  const std::string before = readText(dir / "summary.csv");
+  const std::string before = test::readFile(dir / "summary.csv");
   fs::remove(dir / "summary.csv");
   const Result c = sh(bin + " sweep --quiet --collect " + dir.string());
   ASSERT_EQ(c.code, 0) << c.output;
-  EXPECT_EQ(readText(dir / "summary.csv"), before);
+  EXPECT_EQ(test::readFile(dir / "summary.csv"), before);
 
   // --emit-jobs: one formsim run line per run, same order and folders; running one line
   // reproduces that run's metrics (apart from the wall-clock time).
@@ -256,7 +240,7 @@ TEST(Sweep, RunsEveryCombinationEmitsJobsAndCollectsTheSameSummary) {
   const Result e = sh(bin + " sweep " + args + " --quiet --out " + jobs_dir.string() + " --emit-jobs " +
                       (jobs_dir.string() + ".txt") + " --program formsim");
   ASSERT_EQ(e.code, 0) << e.output;
-  const auto jl = lines(readText(jobs_dir.string() + ".txt"));
+  const auto jl = lines(test::readFile(jobs_dir.string() + ".txt"));
   ASSERT_EQ(jl.size(), 4u);
   for (int k = 0; k < 4; ++k) {
     EXPECT_EQ(jl[k].rfind("formsim run ", 0), 0u) << jl[k];
@@ -267,14 +251,14 @@ TEST(Sweep, RunsEveryCombinationEmitsJobsAndCollectsTheSameSummary) {
   EXPECT_FALSE(fs::exists(jobs_dir / "runs"));  // nothing was run
   const std::string line3 = bin + jl[3].substr(std::string("formsim").size());
   ASSERT_EQ(sh(line3).code, 0);
-  json a = json::parse(readText(dir / "runs" / fields(rows[4])[13] / "metrics.json"));
-  json b = json::parse(readText(jobs_dir / "runs" / fields(rows[4])[13] / "metrics.json"));
+  json a = json::parse(test::readFile(dir / "runs" / fields(rows[4])[13] / "metrics.json"));
+  json b = json::parse(test::readFile(jobs_dir / "runs" / fields(rows[4])[13] / "metrics.json"));
   a.erase("wall_seconds");
   b.erase("wall_seconds");
   EXPECT_EQ(a, b);
   // Collect on the emitted sweep: the one finished run has its row, the others are empty.
   ASSERT_EQ(sh(bin + " sweep --quiet --collect " + jobs_dir.string()).code, 0);
-  const auto cr = lines(readText(jobs_dir / "summary.csv"));
+  const auto cr = lines(test::readFile(jobs_dir / "summary.csv"));
   ASSERT_EQ(cr.size(), 5u);
   EXPECT_EQ(fields(cr[4])[5], "complete");
   EXPECT_EQ(fields(cr[1])[4], "");

@@ -1,5 +1,6 @@
 #pragma once
-// Helpers shared by the tests that run whole scenarios and read their output folders.
+// Helpers shared by the tests that run whole scenarios and read their output folders
+// (readFile and freshDir: tests/common/files.hpp).
 
 #include <filesystem>
 #include <fstream>
@@ -7,24 +8,9 @@
 #include <string>
 
 #include "sim/run.hpp"
+#include "tests/common/files.hpp"
 
 namespace formsim::test {
-
-/// The whole file as bytes ("" when it cannot be read: the comparison that follows fails).
-inline std::string readFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// An empty (removed) folder under the system's temporary directory, named by suite and case
-/// so that tests running in parallel never share one.
-inline std::filesystem::path freshDir(const std::string& suite, const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("formsim_test_" + suite + "_" + name);
-  std::filesystem::remove_all(dir);
-  return dir;
-}
 
 /// runScenario into `dir`, quietly (with force: replacing a run already there, as --force);
 /// returns the exit code.

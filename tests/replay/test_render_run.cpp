@@ -19,6 +19,7 @@
 #include "scenario/loader.hpp"
 #include "sim/run.hpp"
 #include "tests/common/run_files.hpp"
+#include "tests/common/shell.hpp"
 
 namespace fs = std::filesystem;
 using namespace formsim;
@@ -55,22 +56,9 @@ std::vector<std::string> framesOf(const fs::path& dir) {
 
 nlohmann::json metricsOf(const fs::path& dir) { return nlohmann::json::parse(test::readFile(dir / "metrics.json")); }
 
-struct Result {
-  int code;
-  std::string output;  // stdout and stderr together
-};
+using Result = test::ShellResult;
 
-Result runFormsim(const std::string& args) {
-  const std::string cmd = std::string(FORMSIM_BIN) + " " + args + " 2>&1";
-  std::FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return {-1, "popen failed"};
-  std::string out;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+Result runFormsim(const std::string& args) { return test::shell(std::string(FORMSIM_BIN) + " " + args); }
 
 /// The run of kCrash (with `every`) into a fresh folder, recorded once per test binary.
 fs::path recordedCrash(const std::string& name, int every, bool frames, bool sensing = true) {

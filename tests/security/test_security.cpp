@@ -24,28 +24,18 @@
 
 #include "os/process.hpp"
 #include "tests/common/run_files.hpp"
+#include "tests/common/shell.hpp"
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string output;  // stdout and stderr together
-};
+using Result = formsim::test::ShellResult;
 
 // Runs `sh -c CMD` in `cwd`, FORMSIM standing for the binary.
 Result sh(const std::string& cmd, const fs::path& cwd = fs::current_path()) {
-  const std::string full = "cd '" + cwd.string() + "' && FORMSIM='" + FORMSIM_BIN + "'; " + cmd + " 2>&1";
-  std::FILE* pipe = ::popen(full.c_str(), "r");
-  if (!pipe) return {-1, "popen failed"};
-  std::string out;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return formsim::test::shell("cd '" + cwd.string() + "' && FORMSIM='" + FORMSIM_BIN + "'; " + cmd);
 }
 
 fs::path freshDir(const std::string& tag) {

@@ -57,6 +57,7 @@ target_link_libraries(test_sweep_plan PRIVATE formsim_cli GTest::gtest_main form
 gtest_discover_tests(test_sweep_plan)
 add_executable(test_cli test_cli.cpp)
 target_link_libraries(test_cli PRIVATE GTest::gtest_main formsim_warnings)
+target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR})  # tests/common/shell.hpp
 target_compile_definitions(test_cli PRIVATE FORMSIM_BIN="$<TARGET_FILE:formsim>"
                                             FORMSIM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests")
 add_dependencies(test_cli formsim)

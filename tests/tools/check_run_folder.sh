@@ -5,19 +5,8 @@
 # removes the old run's files (stale frames included) and only those; a folder with only a
 # user's files is used beside them; the input scenario is never replaced, whichever path
 # reaches it; rerun, sweep and reproduce follow the same policy.
-set -uo pipefail
-formsim=$1 src=$2
-work=$(mktemp -d "${TMPDIR:-/tmp}/formsim-folder.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-failures=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
-run() {
-  local want=$1; shift
-  "$formsim" "$@" > out.txt 2> err.txt < /dev/null
-  local got=$?
-  [[ $got -eq $want ]] || fail "formsim $*: exit $got, expected $want (stderr: $(head -c 400 err.txt))"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../common/cli_checks.sh" tools.run_folder_policy "$1"
+src=$2
 # Every file under a folder with its checksum and modification time: equal means untouched.
 snapshot() { (cd "$1" && find . -printf '%p %y %T@ %s\n' | sort && find . -type f -exec sha256sum {} + | sort); }
 
@@ -120,8 +109,4 @@ mkdir R2 && cp -r A R2/fig5_1_diamond
 run 2 reproduce --quiet --out R2
 grep -q "^formsim: R2/fig5_1_diamond holds another run" err.txt || fail "reproduce over a run: $(cat err.txt)"
 
-if [[ $failures -gt 0 ]]; then
-  echo "$failures failure(s)" >&2
-  exit 1
-fi
-echo "run folder policy: all checks passed"
+finish

@@ -5,20 +5,8 @@
 # starts with "formsim:"; every --help has its example and the exit codes; validate of several
 # files and of standard input; a run stopped by SIGTERM ends by SIGTERM with metrics.json
 # "interrupted".
-set -uo pipefail
-formsim=$1 tests=$2
-work=$(mktemp -d "${TMPDIR:-/tmp}/formsim-cli.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-failures=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
-# run EXPECTED_EXIT ARGS...: runs formsim, output in out.txt and err.txt.
-run() {
-  local want=$1; shift
-  "$formsim" "$@" > out.txt 2> err.txt < /dev/null
-  local got=$?
-  [[ $got -eq $want ]] || fail "formsim $*: exit $got, expected $want (stderr: $(head -c 300 err.txt))"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../common/cli_checks.sh" tools.cli_conventions "$1"
+tests=$2
 # Every stderr line starts with "formsim:".
 prefixed() { ! grep -qv '^formsim:' err.txt || fail "$1: stderr lines without 'formsim:': $(grep -v '^formsim:' err.txt | head -3)"; }
 
@@ -99,5 +87,4 @@ wait "$pid"; code=$?
 grep -q '"status": "interrupted"' interrupted/metrics.json 2> /dev/null || fail "SIGTERM: metrics.json does not say interrupted"
 grep -q '^formsim: run interrupted: interrupted by SIGTERM' term.err || fail "SIGTERM: stderr $(cat term.err)"
 
-if [[ $failures -gt 0 ]]; then echo "tools.cli_conventions: $failures failures" >&2; exit 1; fi
-echo "tools.cli_conventions: ok"
+finish

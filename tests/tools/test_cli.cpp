@@ -14,26 +14,15 @@
 #include <string>
 #include <vector>
 
+#include "tests/common/shell.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string output;  // stdout and stderr together
-};
+using Result = formsim::test::ShellResult;
 
-Result formsim(const std::string& args) {
-  const std::string cmd = std::string(FORMSIM_BIN) + " " + args + " 2>&1";
-  std::FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return {-1, "popen failed"};
-  std::string out;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+Result runFormsim(const std::string& args) { return formsim::test::shell(std::string(FORMSIM_BIN) + " " + args); }
 
 std::string expectedError(const fs::path& file) {
   std::ifstream in(file);
@@ -62,7 +51,7 @@ TEST_P(BadScenario, ValidateExitsTwoWithTheDocumentedMessage) {
   const fs::path file = GetParam();
   const std::string expected = expectedError(file);
   ASSERT_FALSE(expected.empty()) << file << " has no '# expect-error:' line";
-  const Result r = formsim("validate " + file.string());
+  const Result r = runFormsim("validate " + file.string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\nfound: " << r.output;
 }
@@ -71,7 +60,7 @@ TEST_P(BadScenario, RunExitsTwoAndWritesNothing) {
   const fs::path file = GetParam();
   const fs::path out = fs::temp_directory_path() / ("formsim_cli_bad_" + file.stem().string());
   fs::remove_all(out);
-  const Result r = formsim("run " + file.string() + " --quiet --out " + out.string());
+  const Result r = runFormsim("run " + file.string() + " --quiet --out " + out.string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_FALSE(fs::exists(out)) << "a rejected scenario must not create its output directory";
 }
@@ -84,25 +73,25 @@ INSTANTIATE_TEST_SUITE_P(AllFiles, BadScenario, ::testing::ValuesIn(badFiles()),
                          });
 
 TEST(Cli, GoodScenarioValidates) {
-  const Result r = formsim("validate " + (fs::path(FORMSIM_TEST_DATA_DIR) / "scenarios_good" / "minimal.yaml").string());
+  const Result r = runFormsim("validate " + (fs::path(FORMSIM_TEST_DATA_DIR) / "scenarios_good" / "minimal.yaml").string());
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("valid"), std::string::npos);
 }
 
 TEST(Cli, BadArgumentsExitTwo) {
   const std::string good = (fs::path(FORMSIM_TEST_DATA_DIR) / "scenarios_good" / "minimal.yaml").string();
-  EXPECT_EQ(formsim("").code, 2);
-  EXPECT_EQ(formsim("frobnicate").code, 2);
-  EXPECT_EQ(formsim("run " + good).code, 2);  // --out missing
-  EXPECT_EQ(formsim("run " + good + " --out /tmp/formsim_cli_x --size 12x").code, 2);
-  EXPECT_EQ(formsim("run " + good + " --out /tmp/formsim_cli_x --fps abc").code, 2);
-  EXPECT_EQ(formsim("run " + good + " --out /tmp/formsim_cli_x --seed -3").code, 2);
-  EXPECT_EQ(formsim("validate /nonexistent/scenario.yaml").code, 2);
-  const Result typo = formsim("validate " + good + " --set controller.k_VL=0.1");
+  EXPECT_EQ(runFormsim("").code, 2);
+  EXPECT_EQ(runFormsim("frobnicate").code, 2);
+  EXPECT_EQ(runFormsim("run " + good).code, 2);  // --out missing
+  EXPECT_EQ(runFormsim("run " + good + " --out /tmp/formsim_cli_x --size 12x").code, 2);
+  EXPECT_EQ(runFormsim("run " + good + " --out /tmp/formsim_cli_x --fps abc").code, 2);
+  EXPECT_EQ(runFormsim("run " + good + " --out /tmp/formsim_cli_x --seed -3").code, 2);
+  EXPECT_EQ(runFormsim("validate /nonexistent/scenario.yaml").code, 2);
+  const Result typo = runFormsim("validate " + good + " --set controller.k_VL=0.1");
   EXPECT_EQ(typo.code, 2);
   EXPECT_NE(typo.output.find("did you mean 'k_vl'"), std::string::npos) << typo.output;
-  EXPECT_EQ(formsim("run " + good + " --out /tmp/formsim_cli_x --fps 0").code, 2);
-  EXPECT_EQ(formsim("--help").code, 0);
+  EXPECT_EQ(runFormsim("run " + good + " --out /tmp/formsim_cli_x --fps 0").code, 2);
+  EXPECT_EQ(runFormsim("--help").code, 0);
 }
 
 // ---- issue 16: validate everything before writing anything; no abort, ever ---------------
@@ -149,7 +138,7 @@ void refusedAndUntouched(const std::string& name, const std::string& args, const
   const auto before = snapshot(dir);
   std::string command = args;
   for (std::size_t at; (at = command.find("OUT")) != std::string::npos;) command.replace(at, 3, dir.string());
-  const Result r = formsim(command);
+  const Result r = runFormsim(command);
   EXPECT_EQ(r.code, 2) << command << "\n" << r.output;
   EXPECT_NE(r.output.find("formsim: "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(message), std::string::npos) << "expected: " << message << "\nfound: " << r.output;
@@ -209,7 +198,7 @@ TEST(CliUntouched, SeedBeyondUint64IsARangeErrorNotAClamp) {
                       "--seed: expected an integer in 0..18446744073709551615, found '18446744073709551616'");
   refusedAndUntouched("seed_neg", "run " + kMinimal + " --quiet --seed -1 --out OUT",
                       "--seed: expected an integer in 0..18446744073709551615, found '-1'");
-  const Result top = formsim("validate " + kMinimal + " --seed 18446744073709551615");
+  const Result top = runFormsim("validate " + kMinimal + " --seed 18446744073709551615");
   EXPECT_EQ(top.code, 0) << top.output;
 }
 
@@ -221,14 +210,14 @@ TEST(CliUntouched, TagsAndNonUtf8FromTheCommandLine) {
 }
 
 TEST(CliNoAbort, EndlessFileIsRefusedWithTheLimit) {
-  const Result r = formsim("validate /dev/zero");
+  const Result r = runFormsim("validate /dev/zero");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("formsim: /dev/zero: the file is larger than 16777216 bytes (16 MiB)"), std::string::npos)
       << r.output;
 }
 
 TEST(CliNoAbort, BenchJsonOnAFullDiskFails) {
-  const Result r = formsim("bench --robots 1 --threads 1 --steps 1 --warmup 0 --repeats 1 --no-render --no-memory "
+  const Result r = runFormsim("bench --robots 1 --threads 1 --steps 1 --warmup 0 --repeats 1 --no-render --no-memory "
                            "--json /dev/full");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("formsim: bench: cannot write /dev/full: No space left on device"), std::string::npos)
@@ -239,7 +228,7 @@ TEST(CliNoAbort, SweepFailuresAreExitCodesWithMessages) {
   const fs::path dir = fs::temp_directory_path() / "formsim_cli_sweep_noabort";
   fs::remove_all(dir);
   // --emit-jobs into a folder that does not exist: the write fails after the plan.
-  Result r = formsim("sweep " + kMinimal + " --quiet --out " + dir.string() + " --emit-jobs " +
+  Result r = runFormsim("sweep " + kMinimal + " --quiet --out " + dir.string() + " --emit-jobs " +
                      (dir / "missing" / "jobs.txt").string());
   EXPECT_TRUE(r.code == 1 || r.code == 2) << r.output;
   EXPECT_EQ(r.output.find("terminate"), std::string::npos) << r.output;
@@ -248,7 +237,7 @@ TEST(CliNoAbort, SweepFailuresAreExitCodesWithMessages) {
   fs::create_directories(dir / "runs" / "a");
   std::ofstream(dir / "sweep.json") << R"({"scenario": "x.yaml", "axes": [], "runs": [{"index": 0, "name": "a", "values": [], "seed": 1}]})";
   std::ofstream(dir / "runs" / "a" / "metrics.json") << R"({"status": 5, "collisions": "many"})";
-  r = formsim("sweep --quiet --collect " + dir.string());
+  r = runFormsim("sweep --quiet --collect " + dir.string());
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(r.output.find("terminate"), std::string::npos) << r.output;
   fs::remove_all(dir);
@@ -257,7 +246,7 @@ TEST(CliNoAbort, SweepFailuresAreExitCodesWithMessages) {
 TEST(CliExact, FpsAndSpeedupReachTheScenarioUnrounded) {
   const fs::path dir = fs::temp_directory_path() / "formsim_cli_exact_fps";
   fs::remove_all(dir);
-  const Result r = formsim("run " + kMinimal + " --quiet --set sim.duration=0.05 --fps 29.97002997002997 --speedup 0.0000001234 --out " +
+  const Result r = runFormsim("run " + kMinimal + " --quiet --set sim.duration=0.05 --fps 29.97002997002997 --speedup 0.0000001234 --out " +
                            dir.string());
   ASSERT_EQ(r.code, 0) << r.output;
   std::ifstream in(dir / "scenario.json");
@@ -279,7 +268,7 @@ TEST(CliUntouched, ExpectNamingAnUnknownMetricIsRefusedBeforeTheRun) {
   // From an override too: the check is the loader's, whatever brought the key.
   refusedAndUntouched("expect_set", "run " + kMinimal + " --quiet --out OUT --set 'expect={min_robot_distanse: {min: 1}}'",
                       "no metric 'min_robot_distanse' in metrics.json; did you mean 'min_robot_distance'?");
-  const Result v = formsim("validate " + kMinimal + " --set 'expect={procrustes_eror.final: {max: 0.1}}'");
+  const Result v = runFormsim("validate " + kMinimal + " --set 'expect={procrustes_eror.final: {max: 0.1}}'");
   EXPECT_EQ(v.code, 2) << v.output;
   EXPECT_NE(v.output.find("did you mean 'procrustes_error.final'?"), std::string::npos) << v.output;
   EXPECT_EQ(v.output.find("valid ("), std::string::npos) << v.output;
@@ -289,10 +278,10 @@ TEST(Cli, ExpectOnABooleanMetricComparesOneOrZero) {
   const fs::path dir = fs::temp_directory_path() / "formsim_cli_expect_boolean";
   fs::remove_all(dir);
   // Six robots already around a fixed leader form in the 60 s: complete is 1.
-  const Result ok = formsim("run " + kMinimal + " --out " + dir.string() + " --set 'expect={complete: 1}'");
+  const Result ok = runFormsim("run " + kMinimal + " --out " + dir.string() + " --set 'expect={complete: 1}'");
   EXPECT_EQ(ok.code, 0) << ok.output;
   EXPECT_NE(ok.output.find("pass  complete = 1  (measured true)"), std::string::npos) << ok.output;
-  const Result no = formsim("run " + kMinimal + " --force --out " + dir.string() + " --set 'expect={complete: 0}'");
+  const Result no = runFormsim("run " + kMinimal + " --force --out " + dir.string() + " --set 'expect={complete: 0}'");
   EXPECT_EQ(no.code, 3) << no.output;
   fs::remove_all(dir);
 }
@@ -311,11 +300,11 @@ TEST(Cli, WarningsGoToStderrAndIntoMetricsJson) {
                            "seed gives the same run";
   const std::string duration = "sim.duration 2 s ends before the leader reaches the end of its path (at 10 s: start_time "
                                "0 s + 10 m at 1 m/s); it stops 8 m short";
-  const Result v = formsim("validate " + yaml);
+  const Result v = runFormsim("validate " + yaml);
   EXPECT_EQ(v.code, 0) << v.output;  // warnings, not errors
   EXPECT_NE(v.output.find("formsim: warning: " + yaml + ": " + seed), std::string::npos) << v.output;
   EXPECT_NE(v.output.find("formsim: warning: " + yaml + ": " + duration), std::string::npos) << v.output;
-  const Result r = formsim("run " + yaml + " --quiet --out " + dir.string());
+  const Result r = runFormsim("run " + yaml + " --quiet --out " + dir.string());
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("formsim: warning: " + yaml + ": " + seed), std::string::npos) << r.output;
   std::ifstream in(dir / "metrics.json");

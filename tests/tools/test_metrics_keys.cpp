@@ -19,19 +19,13 @@
 #include "scenario/loader.hpp"
 #include "scenario/metric_names.hpp"
 #include "sim/run.hpp"
+#include "tests/common/files.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace formsim {
 namespace {
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void collectKeys(const json& j, const std::string& prefix, std::set<std::string>& keys) {
   if (j.is_object()) {
@@ -54,12 +48,12 @@ json runMetrics(const std::string& name, const ScenarioSpec& spec, int expected_
   o.out_dir = dir.string();
   o.quiet = true;
   EXPECT_EQ(runScenario(spec, o), expected_code) << name;
-  return json::parse(readText(dir / "metrics.json"));
+  return json::parse(test::readFile(dir / "metrics.json"));
 }
 
 /// The keys in the first column of the table under "## metrics.json".
 std::set<std::string> documentedKeys() {
-  const std::string doc = readText(fs::path(FORMSIM_SOURCE_DIR) / "docs" / "outputs.md");
+  const std::string doc = test::readFile(fs::path(FORMSIM_SOURCE_DIR) / "docs" / "outputs.md");
   const auto start = doc.find("\n## metrics.json\n");
   EXPECT_NE(start, std::string::npos) << "docs/outputs.md has no '## metrics.json' section";
   const auto end = doc.find("\n## ", start + 1);

@@ -98,6 +98,24 @@ void antipodal(int n, double radius, std::vector<Vec2>& starts, std::vector<doub
   }
 }
 
+struct Layout {
+  std::vector<Vec2> starts, places;
+  std::vector<double> headings;
+};
+
+// side × side robots: starts on a grid `gap` apart from (origin, origin), places on a grid
+// `place_gap` apart from (place_origin, place_origin), robot k (row-major) heading k·turn.
+Layout grid(int side, double gap, double origin, double place_gap, double place_origin, double turn) {
+  Layout l;
+  for (int r = 0; r < side; ++r)
+    for (int c = 0; c < side; ++c) {
+      l.starts.push_back(Vec2(gap * c + origin, gap * r + origin));
+      l.places.push_back(Vec2(place_gap * c + place_origin, place_gap * r + place_origin));
+      l.headings.push_back(turn * (r * side + c));
+    }
+  return l;
+}
+
 }  // namespace
 
 TEST(SafetyLayer, HeadOnPairCollidesWithoutAndNeverTouchesWith) {
@@ -160,14 +178,7 @@ TEST(SafetyLayer, RobotsDrivenAtObstacles) {
 TEST(SafetyLayer, RobotsPushedTogetherByTheirLaw) {
   // A 5 × 5 grid 2 m apart whose places are a grid 0.5 m apart: the law packs the chassis
   // (0.8 m wide) into each other; the layer keeps them `margin` apart instead.
-  std::vector<Vec2> starts, places;
-  std::vector<double> headings;
-  for (int r = 0; r < 5; ++r)
-    for (int c = 0; c < 5; ++c) {
-      starts.push_back(Vec2(2.0 * c - 4, 2.0 * r - 4));
-      places.push_back(Vec2(0.5 * c - 1, 0.5 * r - 1));
-      headings.push_back(0.3 * (r * 5 + c));
-    }
+  const auto [starts, places, headings] = grid(5, 2.0, -4, 0.5, -1, 0.3);
   for (double dt : {0.02, 0.1}) {
     const std::string what = "dt " + std::to_string(dt);
     const Outcome off = runAndMeasure(load(scenario(starts, headings, places, dt, 20, "", false)));
@@ -179,14 +190,7 @@ TEST(SafetyLayer, RobotsPushedTogetherByTheirLaw) {
 
 TEST(SafetyLayer, SameBytesForAnyThreadCount) {
   // 400 robots (four chunks of 100 at four threads) pushed together, with obstacles.
-  std::vector<Vec2> starts, places;
-  std::vector<double> headings;
-  for (int r = 0; r < 20; ++r)
-    for (int c = 0; c < 20; ++c) {
-      starts.push_back(Vec2(2.0 * c - 19, 2.0 * r - 19));
-      places.push_back(Vec2(1.1 * c - 10, 1.1 * r - 10));
-      headings.push_back(0.7 * (r * 20 + c));
-    }
+  const auto [starts, places, headings] = grid(20, 2.0, -19, 1.1, -10, 0.7);
   const std::string obstacles = "  - {circle: {center: [0, 0], radius: 0.8}}\n  - {wall: {points: [[-25, 21], [25, 21]]}}\n";
   const std::string yaml = scenario(starts, headings, places, 0.05, 3, obstacles, true);
   std::vector<std::vector<UnicycleState>> runs;

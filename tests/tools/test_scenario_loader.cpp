@@ -15,6 +15,7 @@
 #include "core/shapes.hpp"
 #include "scenario/loader.hpp"
 #include "scenario/printable.hpp"
+#include "tests/common/files.hpp"
 
 namespace formsim {
 namespace {
@@ -74,11 +75,6 @@ std::string errorOf(const std::string& yaml, std::vector<std::string> overrides 
 }
 
 std::string baseErrorOf(std::vector<std::string> overrides) { return errorOf(kBase, std::move(overrides)); }
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 // ----------------------------------------------------------------------- valid files
 
@@ -550,7 +546,7 @@ TEST(ScenarioLoader, MissingFileIsAnErrorNamingIt) {
 
 // The ```yaml blocks of docs/scenario-format.md that are whole scenarios (begin with name:).
 std::vector<std::string> docExamples() {
-  const std::string doc = readFile(kDataDir.parent_path() / "docs" / "scenario-format.md");
+  const std::string doc = test::readFile(kDataDir.parent_path() / "docs" / "scenario-format.md");
   std::vector<std::string> blocks;
   const std::string open = "```yaml\n", close = "```";
   for (std::size_t at = doc.find(open); at != std::string::npos; at = doc.find(open, at)) {
@@ -568,7 +564,7 @@ TEST(ScenarioFormatDoc, ExamplesLoadAndTheCompleteOneIsTheTestedFile) {
   ASSERT_GE(blocks.size(), 2u);
   for (const std::string& block : blocks) EXPECT_NO_THROW(loadScenarioString(block, "doc.yaml")) << block;
   // The complete example is full.yaml below its comment lines, so its tested values are the doc's.
-  const std::string full = readFile(kDataDir / "scenarios_good" / "full.yaml");
+  const std::string full = test::readFile(kDataDir / "scenarios_good" / "full.yaml");
   EXPECT_EQ(full.substr(full.find("name: passage_full")), blocks[0]);
 }
 
@@ -591,7 +587,7 @@ class BadScenario : public testing::TestWithParam<std::string> {};
 
 TEST_P(BadScenario, FailsWithTheExpectedMessage) {
   const fs::path path = kDataDir / "scenarios_bad" / GetParam();
-  const std::string text = readFile(path);
+  const std::string text = test::readFile(path);
   const std::string marker = "# expect-error: ";
   ASSERT_EQ(text.rfind(marker, 0), 0u) << "the file must begin with '" << marker << "<substring>'";
   const std::size_t end = text.find('\n');

@@ -21,19 +21,13 @@
 #include "core/procrustes.hpp"
 #include "scenario/loader.hpp"
 #include "sim/run.hpp"
+#include "tests/common/files.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace formsim {
 namespace {
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 constexpr double kHandle = 0.2;  // robot.handle_length of the scenarios below [m]
 
@@ -68,7 +62,7 @@ json run(const std::string& name, const std::string& yaml) {
   o.out_dir = dir.string();
   o.quiet = true;
   EXPECT_EQ(runScenario(spec, o), kExitOk);
-  return json::parse(readText(dir / "metrics.json"));
+  return json::parse(test::readFile(dir / "metrics.json"));
 }
 
 /// p reflected across the line through a and b.
@@ -149,7 +143,7 @@ TEST(ShapeMetrics, MirroredCorrectVIsConvergedButNotReformed) {
 TEST(ShapeMetrics, SeriesCsvEndsWithTheProcrustesColumns) {
   const ScenarioSpec v = probeV();
   run("series", scenarioWithHandles(v.formation.formation.offsets));
-  const std::string text = readText(fs::path(::testing::TempDir()) / "formsim_shape_series" / "series.csv");
+  const std::string text = test::readFile(fs::path(::testing::TempDir()) / "formsim_shape_series" / "series.csv");
   const std::string header = text.substr(0, text.find('\n'));
   EXPECT_EQ(header,
             "t,formation_error,shape_error,min_robot_distance,min_obstacle_clearance,procrustes_error,"

@@ -18,19 +18,13 @@
 
 #include "view/page_writer.hpp"
 #include "view/view_data.hpp"
+#include "tests/common/files.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace formsim::view;
 
 namespace {
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string unbase64(const std::string& text) {
   std::string out;
@@ -76,7 +70,7 @@ int runFormsim(const std::string& args) {
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
-std::string lastErr() { return readFile(fs::temp_directory_path() / "formsim_view_test.err"); }
+std::string lastErr() { return formsim::test::readFile(fs::temp_directory_path() / "formsim_view_test.err"); }
 
 struct Row {
   double t, x, y, theta, v, omega;
@@ -135,7 +129,7 @@ TEST_F(ViewRun, PageHoldsEveryRecordedPoseWithinTheQuantizationStep) {
   ASSERT_EQ(runFormsim("view " + dir_.string()), 0) << lastErr();
   EXPECT_NE(lastErr().find("formsim: wrote "), std::string::npos) << lastErr();
   EXPECT_NE(lastErr().find("no rays recorded"), std::string::npos) << lastErr();
-  const std::string page = readFile(dir_ / "view.html");
+  const std::string page = formsim::test::readFile(dir_ / "view.html");
   EXPECT_EQ(page.find("{{"), std::string::npos) << "a template token was left";
   EXPECT_NE(page.find("Content-Security-Policy"), std::string::npos);
   EXPECT_EQ(page.find("http://"), std::string::npos);
@@ -177,7 +171,7 @@ TEST_F(ViewRun, PageHoldsEveryRecordedPoseWithinTheQuantizationStep) {
 
 TEST_F(ViewRun, DecimatesToTheLimitKeepingTheFirstAndLastStep) {
   ASSERT_EQ(runFormsim("view --quiet --max-poses 120 " + dir_.string()), 0) << lastErr();
-  const std::string page = readFile(dir_ / "view.html");
+  const std::string page = formsim::test::readFile(dir_ / "view.html");
   const json meta = json::parse(element(page, "formsim-meta"));
   const auto times = blob<double>(page, "formsim-times");
   const std::vector<Row> rows = trajectory(dir_);
@@ -198,12 +192,12 @@ TEST_F(ViewRun, SensedPointsAndContactsOfTheFolderAreInThePage) {
     std::ofstream s(copy / "sensed.csv");
     s << "t,robot,x,y\n" << rows[0].t << ",3,1.25,-2.5\n" << rows[0].t << ",5,7.5,0.125\n" << rows.back().t << ",0,-1,1\n";
   }
-  json metrics = json::parse(readFile(copy / "metrics.json"));
+  json metrics = json::parse(formsim::test::readFile(copy / "metrics.json"));
   metrics["collisions"]["events"] = json::array({json{{"time", 1.5}, {"kind", "robot_obstacle"}, {"robot_obstacle", {4, 1}}}});
   std::ofstream(copy / "metrics.json") << metrics.dump();
   ASSERT_EQ(runFormsim("view " + copy.string()), 0) << lastErr();
   EXPECT_NE(lastErr().find("no rays recorded"), std::string::npos) << lastErr();
-  const std::string page = readFile(copy / "view.html");
+  const std::string page = formsim::test::readFile(copy / "view.html");
   const json meta = json::parse(element(page, "formsim-meta"));
   EXPECT_TRUE(meta["sensed"]["recorded"].get<bool>());
   EXPECT_FALSE(meta["rays"]["recorded"].get<bool>());
@@ -233,7 +227,7 @@ TEST(ViewCommand, MissingFolderIsBadInputAndWritesNothing) {
 TEST(ViewCommand, HelpNamesTheLayersThatNeedSensing) {
   const std::string out = (fs::temp_directory_path() / "formsim_view_help.txt").string();
   ASSERT_EQ(std::system((std::string(FORMSIM_BIN) + " view --help > " + out).c_str()), 0);
-  const std::string help = readFile(out);
+  const std::string help = formsim::test::readFile(out);
   EXPECT_NE(help.find("output.sensing: true"), std::string::npos) << help;
   EXPECT_NE(help.find("sensed.csv"), std::string::npos) << help;
 }
