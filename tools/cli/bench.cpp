@@ -111,10 +111,9 @@ struct PipelineMedians {
   std::vector<double> total_repeats;                                 ///< [ms/step]
   double filter = 0;                                                 ///< [ms/step]
 };
-PipelineMedians runPipelineRepeats(const ScenarioSpec& spec, const BenchOptions& options, const std::string& dir) {
+PipelineMedians mediansOf(const std::vector<PipelineTimes>& runs) {
   std::vector<double> total, sense, control, physics, record, filter;
-  for (int r = 0; r < options.repeats; ++r) {
-    const PipelineTimes t = runPipeline(spec, options.warmup, options.steps, dir);
+  for (const PipelineTimes& t : runs) {
     filter.push_back(t.filter);
     total.push_back(t.total);
     sense.push_back(t.sense);
@@ -127,6 +126,12 @@ PipelineMedians runPipelineRepeats(const ScenarioSpec& spec, const BenchOptions&
   for (double& t : m.total_repeats) t *= 1e3;
   m.filter = 1e3 * median(filter);
   return m;
+}
+
+PipelineMedians runPipelineRepeats(const ScenarioSpec& spec, const BenchOptions& options, const std::string& dir) {
+  std::vector<PipelineTimes> runs;
+  for (int r = 0; r < options.repeats; ++r) runs.push_back(runPipeline(spec, options.warmup, options.steps, dir));
+  return mediansOf(runs);
 }
 
 /// The floor: the same world (bodies, obstacles, start poses) stepped by Box2D alone with a
@@ -373,18 +378,31 @@ int runBench(const BenchOptions& options) {
     def.threads = options.threads.front();
     ScenarioSpec spec = benchScenario(def);
     TempDir dir;
-    const PipelineMedians off = runPipelineRepeats(spec, options, dir.path);
-    spec.controller.safety.enabled = true;
-    const PipelineMedians on = runPipelineRepeats(spec, options, dir.path);
-    std::printf("%-16s %5s %3s | %8s %7s %7s | %6s\n", "safety", "robots", "thr", "ms/step", "control", "filter", "ratio");
-    std::printf("%-16s %5d %3d | %8.3f %7.3f %7.3f | %6s\n", "off", def.robots, def.threads, off.total, off.control,
-                off.filter, "1.00");
-    std::printf("%-16s %5d %3d | %8.3f %7.3f %7.3f | %6.2f\n", "on", def.robots, def.threads, on.total, on.control,
-                on.filter, on.total / off.total);
+    // Off and on alternate within each repeat and the ratio is the median of the repeats' own
+    // ratios: a shared machine's load drifts over seconds, and pairs see the same load.
+    ScenarioSpec safe = spec;
+    safe.controller.safety.enabled = true;
+    std::vector<PipelineTimes> off_runs, on_runs;
+    std::vector<double> ratios;
+    for (int r = 0; r < options.repeats; ++r) {
+      off_runs.push_back(runPipeline(spec, options.warmup, options.steps, dir.path));
+      on_runs.push_back(runPipeline(safe, options.warmup, options.steps, dir.path));
+      ratios.push_back(on_runs.back().total / off_runs.back().total);
+    }
+    const PipelineMedians off = mediansOf(off_runs), on = mediansOf(on_runs);
+    const double ratio = median(ratios);
+    std::printf("%-16s %5s %3s | %8s %7s %7s %7s %7s %7s | %6s\n", "safety", "robots", "thr", "ms/step", "sense",
+                "control", "filter", "physics", "record", "ratio");
+    auto row = [&](const char* name, const PipelineMedians& m, double r) {
+      std::printf("%-16s %5d %3d | %8.3f %7.3f %7.3f %7.3f %7.3f %7.3f | %6.2f\n", name, def.robots, def.threads, m.total,
+                  m.sense, m.control, m.filter, m.physics, m.record, r);
+    };
+    row("off", off, 1.0);
+    row("on", on, ratio);
     std::fflush(stdout);
     doc["safety"] = {{"robots", def.robots}, {"threads", def.threads}, {"off_ms_per_step", off.total},
-                     {"on_ms_per_step", on.total}, {"filter_ms", on.filter}, {"ratio", on.total / off.total},
-                     {"off_repeats", off.total_repeats}, {"on_repeats", on.total_repeats}};
+                     {"on_ms_per_step", on.total}, {"filter_ms", on.filter}, {"ratio", ratio},
+                     {"ratio_repeats", ratios}, {"off_repeats", off.total_repeats}, {"on_repeats", on.total_repeats}};
   }
   if (options.render) {
     const nlohmann::json r = renderBench(options);
