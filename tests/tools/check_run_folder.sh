@@ -43,6 +43,21 @@ grep -q '"status": "complete"' A/metrics.json || fail "the forced run is not com
 run 0 run "$scenario" --quiet --out B --frames --size 64x64 --fps 10
 run 0 run "$scenario" --quiet --out B --force
 [[ ! -e B/frames ]] || fail "--force left the old run's empty frames/ folder"
+# formsim render's default output (DIR/render: frames/ and video) belongs to the run it drew:
+# --force removes it with the run; a user's file in it stays, and so does the folder then.
+run 0 render B --frames --size 64x64 --fps 5
+ls B/render/frames/frame_*.png > /dev/null 2>&1 || fail "render wrote no frames into B/render/frames"
+run 0 run "$scenario" --quiet --out B --force
+[[ ! -e B/render ]] || fail "--force left the old run's render/ ($(ls -R B/render 2>&1 | head -c 200))"
+run 0 render B --frames --size 64x64 --fps 5
+echo "mine" > B/render/frames/notes.txt
+run 0 run "$scenario" --quiet --out B --force
+[[ -f B/render/frames/notes.txt && $(ls B/render/frames | grep -c '^frame_') -eq 0 ]] ||
+  fail "--force: render/ should keep only the user's file: $(ls -R B/render 2>&1 | head -c 200)"
+# A folder holding only a render of a run still holds formsim's files: refused without --force.
+mkdir -p renderonly/render/frames && printf png > renderonly/render/frames/frame_000000.png
+run 2 run "$scenario" --quiet --out renderonly
+grep -q "renderonly holds another run (render/)" err.txt || fail "a folder with a render/: $(cat err.txt)"
 
 # 3. A non-empty folder with no run in it is used as it is: the user's files stay.
 mkdir C && echo "data" > C/data.txt && mkdir C/sub && echo x > C/sub/x

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <optional>
 
 #include "scenario/printable.hpp"
 
@@ -74,34 +75,69 @@ bool isPlotFile(const std::string& n) {
   return false;
 }
 
+/// The formsim folders inside a run folder and what of theirs is formsim's.
+enum class SubFolder { Frames, Plots, Render };
+
+bool subFolderOf(const std::string& name, SubFolder& kind) {
+  if (name == "frames") kind = SubFolder::Frames;
+  else if (name == "plots") kind = SubFolder::Plots;
+  else if (name == "render") kind = SubFolder::Render;
+  else return false;
+  return true;
+}
+
+void collect(int fd, const std::string& path, const std::string& prefix, int depth, std::vector<Entry>& entries);
+
+/// The entries of the formsim folder `name` (opened below fd, never through a link), files
+/// first, then the folder itself (or a link in its place).
+void collectFolder(int fd, const std::string& path, const std::string& prefix, const Entry& folder, SubFolder kind,
+                   std::vector<Entry>& entries) {
+  const std::string name = folder.name.substr(prefix.size());
+  if (S_ISDIR(folder.st.st_mode)) {
+    const int sub = ::openat(fd, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (sub < 0) throw os::FileError("cannot open " + path + "/" + name + ": " + std::strerror(errno));
+    struct Closer {
+      int fd;
+      ~Closer() { ::close(fd); }
+    } closer{sub};
+    const std::string sub_path = path + "/" + name;
+    if (kind == SubFolder::Render) {
+      // formsim render's default output, DIR/render: its video and its frames/.
+      collect(sub, sub_path, folder.name + "/", 1, entries);
+    } else {
+      for (const std::string& inner : listNames(sub, sub_path)) {
+        if (!(kind == SubFolder::Frames ? isFrameFile(inner) : isPlotFile(inner))) continue;
+        Entry f;
+        f.name = folder.name + "/" + inner;
+        if (::fstatat(sub, inner.c_str(), &f.st, AT_SYMLINK_NOFOLLOW) == 0 && !S_ISDIR(f.st.st_mode))
+          entries.push_back(f);
+      }
+    }
+  }
+  entries.push_back(folder);  // after its files
+}
+
+/// formsim's entries of the folder fd (named prefix inside the run folder; depth 0 is the run
+/// folder, 1 is render/ with only a video and frames/).
+void collect(int fd, const std::string& path, const std::string& prefix, int depth, std::vector<Entry>& entries) {
+  for (const std::string& name : listNames(fd, path)) {
+    Entry e;
+    e.name = prefix + name;
+    if (::fstatat(fd, name.c_str(), &e.st, AT_SYMLINK_NOFOLLOW) != 0) continue;  // gone meanwhile
+    SubFolder kind;
+    const bool ours_file = depth == 0 ? isTopLevelRunFile(name) : isOrTempOf(name, "video.mp4");
+    if (ours_file) {
+      entries.push_back(e);
+    } else if (subFolderOf(name, kind) && (depth == 0 || kind == SubFolder::Frames)) {
+      collectFolder(fd, path, prefix, e, kind, entries);
+    }
+  }
+}
+
 /// formsim's entries in the folder (files before the folders that hold them).
 std::vector<Entry> runEntries(int fd, const std::string& path) {
   std::vector<Entry> entries;
-  for (const std::string& name : listNames(fd, path)) {
-    Entry e;
-    e.name = name;
-    if (::fstatat(fd, name.c_str(), &e.st, AT_SYMLINK_NOFOLLOW) != 0) continue;  // gone meanwhile
-    if (isTopLevelRunFile(name)) {
-      entries.push_back(e);
-    } else if (name == "frames" || name == "plots") {
-      if (S_ISDIR(e.st.st_mode)) {
-        const int sub = ::openat(fd, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-        if (sub < 0) throw os::FileError("cannot open " + path + "/" + name + ": " + std::strerror(errno));
-        struct Closer {
-          int fd;
-          ~Closer() { ::close(fd); }
-        } closer{sub};
-        for (const std::string& inner : listNames(sub, path + "/" + name)) {
-          if (!(name == "frames" ? isFrameFile(inner) : isPlotFile(inner))) continue;
-          Entry f;
-          f.name = name + "/" + inner;
-          if (::fstatat(sub, inner.c_str(), &f.st, AT_SYMLINK_NOFOLLOW) == 0 && !S_ISDIR(f.st.st_mode))
-            entries.push_back(f);
-        }
-      }
-      entries.push_back(e);  // the folder (or a link in its place) after its files
-    }
-  }
+  collect(fd, path, "", 0, entries);
   return entries;
 }
 
@@ -160,15 +196,22 @@ void claimRunFolder(const os::Dir& folder, bool force, const std::vector<std::st
   check(folder.fd(), folder.path(), entries, force, inputs, flag);
   // force: remove them, files first; a folder only when nothing else is left in it.
   for (const Entry& e : entries) {
-    const std::size_t slash = e.name.find('/');
+    // The folder that holds the entry, opened one name at a time (never through a link).
+    const std::size_t slash = e.name.rfind('/');
+    std::optional<os::Dir> parent;
+    for (std::size_t from = 0, next; slash != std::string::npos && from < slash; from = next + 1) {
+      next = e.name.find('/', from);
+      const std::string part = e.name.substr(from, next - from);
+      parent = (parent ? *parent : folder).subdir(part, /*create=*/false);
+    }
+    const os::Dir& in = parent ? *parent : folder;
+    const std::string leaf = slash == std::string::npos ? e.name : e.name.substr(slash + 1);
     if (S_ISDIR(e.st.st_mode)) {
-      if (::unlinkat(folder.fd(), e.name.c_str(), AT_REMOVEDIR) != 0 && errno != ENOTEMPTY && errno != EEXIST &&
+      if (::unlinkat(in.fd(), leaf.c_str(), AT_REMOVEDIR) != 0 && errno != ENOTEMPTY && errno != EEXIST &&
           errno != ENOENT)
         throw os::FileError("cannot remove " + folder.pathOf(e.name) + ": " + std::strerror(errno));
-    } else if (slash == std::string::npos) {
-      folder.remove(e.name);  // a file or a link, never followed
     } else {
-      folder.subdir(e.name.substr(0, slash), /*create=*/false).remove(e.name.substr(slash + 1));
+      in.remove(leaf);  // a file or a link, never followed
     }
   }
 }

@@ -36,8 +36,8 @@ std::vector<std::string> runEntriesIn(const os::Dir& folder);
 /// Applies the policy to the opened (and locked) folder: throws RunFolderError when an input
 /// (a path, as given) is among formsim's entries in it, or when it holds a run and !force;
 /// with force, removes formsim's entries (files of formsim's names and their temporaries,
-/// frames/frame_*.png, plots/ files of plot's kinds; each of the two folders itself when it
-/// is then empty). `flag` names the option in messages ("--force").
+/// frames/frame_*.png, plots/ files of plot's kinds, render/video.mp4 and
+/// render/frames/frame_*.png; each of those folders itself when it is then empty). `flag` names the option in messages ("--force").
 void claimRunFolder(const os::Dir& folder, bool force, const std::vector<std::string>& inputs,
                     const std::string& flag = "--force");
 
