@@ -16,6 +16,9 @@ gtest_discover_tests(test_resolved_scenario)
 # ---- end of scenario loader tests --------------------------------------------------------
 
 # ---- run loop tests (owner: runner) -------------------------------------------------------
+add_executable(test_run_folder test_run_folder.cpp)
+target_link_libraries(test_run_folder PRIVATE formsim_sim GTest::gtest_main formsim_warnings)
+gtest_discover_tests(test_run_folder)
 add_executable(test_runner test_runner.cpp)
 target_link_libraries(test_runner PRIVATE formsim_sim formsim_scenario GTest::gtest_main formsim_warnings)
 # Its frames test loads the GL module from the build tree (render/gl_module.hpp).

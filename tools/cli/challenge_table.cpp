@@ -111,6 +111,12 @@ std::string challengeTable(const ChallengeOptions& o) {
   // One run per folder: every run folder is checked before the first run starts.
   for (const Job& j : jobs)
     if (j.spec) checkRunFolder(j.dir, o.force, {files[j.scenario].string()});
+  if (o.force) {
+    // An earlier table's runs that this one does not have (more seeds, other files) go too.
+    std::vector<std::string> keep;
+    for (const Job& j : jobs) keep.push_back(fs::path(j.dir).lexically_relative(o.out_dir).string());
+    removeStaleRuns(o.out_dir, keep, 2);
+  }
 
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex print;

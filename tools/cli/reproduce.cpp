@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -268,6 +269,22 @@ int reproduce(const ReproduceOptions& options) {
   for (std::size_t i = 0; i < runs.size(); ++i)
     checkRunFolder(options.out_dir + "/" + runs[i].folder, options.force,
                    {options.scenario_dir + "/" + runs[i].file});
+  if (!options.force && options.challenge_seeds > 0) {
+    std::error_code ec;
+    const std::filesystem::path challenge = std::filesystem::path(options.out_dir) / "challenge";
+    if (std::filesystem::is_directory(challenge, ec) && !std::filesystem::is_empty(challenge, ec))
+      throw RunFolderError(challenge.string() + " holds an earlier challenge table: use --force to replace it, or "
+                           "another output folder");
+  }
+  if (options.force) {
+    // The runs of an earlier, larger reproduction (more corner starts, a challenge table) go
+    // too: REPORT.md must not sit beside runs it does not list. The challenge table, when
+    // asked for, replaces its own folder.
+    std::vector<std::string> keep;
+    for (const RunEntry& r : runs) keep.push_back(r.folder);
+    if (options.challenge_seeds > 0) keep.push_back("challenge");
+    removeStaleRuns(options.out_dir, keep, 3);
+  }
   std::atomic<std::size_t> next{0};
   std::mutex print;
   auto worker = [&] {
@@ -355,6 +372,7 @@ int reproduce(const ReproduceOptions& options) {
     co.seeds = options.challenge_seeds;
     co.jobs = options.jobs;
     co.quiet = options.quiet;
+    co.force = options.force;  // its folders were checked with the rest before the first run
     md << "\n### The challenge suite\n\nEvery `scenarios/challenge/` file (`formsim challenge` alone makes the same "
           "table), in three configurations: the thesis's law alone, with the safety layer, with safety and the escape "
           "layer (docs/safety.md).\n\n"

@@ -223,4 +223,40 @@ void checkRunFolder(const std::string& path, bool force, const std::vector<std::
   check(folder.fd(), folder.path(), runEntries(folder.fd(), folder.path()), force, inputs, flag);
 }
 
+namespace {
+
+void removeStaleBelow(const os::Dir& dir, const std::string& rel, const std::vector<std::string>& keep, int depth) {
+  for (const std::string& name : listNames(dir.fd(), dir.path())) {
+    struct stat st;
+    if (::fstatat(dir.fd(), name.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0 || !S_ISDIR(st.st_mode)) continue;
+    const std::string path = rel.empty() ? name : rel + "/" + name;
+    bool kept = false, on_the_way = false;
+    for (const std::string& k : keep) {
+      kept = kept || k == path;
+      on_the_way = on_the_way || k.rfind(path + "/", 0) == 0;
+    }
+    if (kept) continue;
+    os::Dir child = dir.subdir(name, /*create=*/false);
+    if (!on_the_way && !runEntries(child.fd(), child.path()).empty()) {
+      child.lock();  // not a folder another formsim is writing
+      claimRunFolder(child, /*force=*/true, {});
+    } else if (on_the_way || depth > 1) {
+      removeStaleBelow(child, path, keep, depth - 1);
+    } else {
+      continue;
+    }
+    if (!on_the_way && ::unlinkat(dir.fd(), name.c_str(), AT_REMOVEDIR) != 0 && errno != ENOTEMPTY &&
+        errno != EEXIST && errno != ENOENT)
+      throw os::FileError("cannot remove " + dir.pathOf(name) + ": " + std::strerror(errno));
+  }
+}
+
+}  // namespace
+
+void removeStaleRuns(const std::string& root, const std::vector<std::string>& keep, int depth) {
+  struct stat st;
+  if (::lstat(root.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) return;  // nothing there yet
+  removeStaleBelow(os::Dir::open(root, /*create=*/false), "", keep, depth);
+}
+
 }  // namespace formsim

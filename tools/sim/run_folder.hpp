@@ -46,4 +46,13 @@ void claimRunFolder(const os::Dir& folder, bool force, const std::vector<std::st
 void checkRunFolder(const std::string& path, bool force, const std::vector<std::string>& inputs,
                     const std::string& flag = "--force");
 
+/// For the commands that write many run folders under one output folder (reproduce,
+/// challenge), with --force: below `root`, every folder that holds a run and is not one of
+/// `keep` (paths relative to root, "beyond_corner/rotation_on_seed3"; a kept folder's whole
+/// subtree is kept) loses formsim's entries as claimRunFolder would remove them, and is
+/// removed itself when nothing is left in it. Folders that hold no run are searched down to
+/// `depth` levels (and removed when that empties them); a user's files are never removed. A
+/// re-run with fewer seeds or scenarios then leaves no stale runs beside the new ones.
+void removeStaleRuns(const std::string& root, const std::vector<std::string>& keep, int depth);
+
 }  // namespace formsim
