@@ -26,6 +26,10 @@ controller:
   k_f: 0.6
   rotate_obstacle_force: false
   saturation: 1.0
+  # The safe configuration, which the expect: claims are for. `formsim challenge` runs
+  # the file with each layer off and on (docs/safety.md, "The challenge table").
+  safety: {enabled: true}
+  escape: {enabled: true}
 leader:
   # East of the cup's bottom, moving further east, then stopping.
   path: [[6, 0], [16, 0]]

@@ -20,6 +20,9 @@ controller:
   type: graph
   u_max: 1.0
   lambda1: 0.4
+  # The safe configuration, which the expect: claims are for. `formsim challenge` runs
+  # the file with each layer off and on (docs/safety.md, "The challenge table").
+  safety: {enabled: true}
 leader: {position: [0, 0]}
 obstacles:
   - circle: {center: [-9, -9], radius: 1.0}

@@ -22,6 +22,9 @@ controller:
   type: graph
   u_max: 1.0
   lambda1: 0.4
+  # The safe configuration, which the expect: claims are for. `formsim challenge` runs
+  # the file with each layer off and on (docs/safety.md, "The challenge table").
+  safety: {enabled: true}
 leader: {position: [0, 0]}
 output: {trajectory_every: 20, convergence_tolerance: 0.1}
 expect:
