@@ -25,9 +25,11 @@ add_library(formsim_core STATIC
   rigidity.cpp
   rng.cpp
   robot_model.cpp
+  safety_box.cpp
   safety_filter.cpp
   saturation.cpp
   shapes.cpp
+  stopping_point_barrier.cpp
   unicycle_integrator.cpp
 )
 add_library(formsim::core ALIAS formsim_core)

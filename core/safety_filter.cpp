@@ -6,6 +6,8 @@
 
 #include "core/braking_barrier.hpp"
 #include "core/geometry.hpp"
+#include "core/safety_box.hpp"
+#include "core/stopping_point_barrier.hpp"
 
 namespace formsim {
 namespace {
@@ -70,8 +72,9 @@ SafetyResult filterHandleAcceleration(const SafetyConfig& config, const SafetyRo
   const Vec2 c = s.v * s.omega * e_perp - L * s.omega * s.omega * e;
   const double a_f = robot.max_force / p.mass;
   const double a_t = L * robot.max_torque / p.inertia;
-  const HalfPlane box[4] = {{e, e.dot(c) - a_f}, {-e, -e.dot(c) - a_f}, {e_perp, e_perp.dot(c) - a_t},
-                            {-e_perp, -e_perp.dot(c) - a_t}};
+  // The motors' box, cut to what the filter may ask for (core/safety_box.hpp).
+  HalfPlane box[4];
+  safetyBox(e, c, a_f, a_t, std::max(config.decel, u_nom.norm()), box);
   // What the motors make of the nominal command (the physics clamps F and T).
   const Vec2 u_box = c + std::clamp(e.dot(u_nom - c), -a_f, a_f) * e + std::clamp(e_perp.dot(u_nom - c), -a_t, a_t) * e_perp;
 
@@ -87,7 +90,10 @@ SafetyResult filterHandleAcceleration(const SafetyConfig& config, const SafetyRo
     if (!(d > 0.0)) continue;  // on the point itself: no direction to keep
     const Vec2 n = dp / d;
     const double w = -n.dot(v);  // approach speed
-    scratch.push_back({n, brakingBound(d - reach - config.margin, -w, backupDecel(a, w, speed), dt)});
+    const double g = d - reach - config.margin;
+    scratch.push_back({n, brakingBound(g, -w, backupDecel(a, w, speed), dt)});
+    // The stopping point stays out of the gap (core/stopping_point_barrier.hpp).
+    if (w > 0.0) scratch.push_back(stoppingPointBound(n, v, g - stopDistance(a, w, speed), a, dt));
   }
   for (const SafetyNeighbor& j : neighbors) {
     const Vec2 dp = h - j.p_WH;
@@ -100,8 +106,11 @@ SafetyResult filterHandleAcceleration(const SafetyConfig& config, const SafetyRo
     // same snapshot, and ℓ_i + ℓ_j = g. Each robot brakes its own motion within its share.
     const double w = -n.dot(v), w_j = n.dot(j.v_WH);
     const double g = d - reach - j.reach - config.margin;
-    const double share = 0.5 * (g + stopDistance(a, w, speed) - stopDistance(a, w_j, j.v_WH.norm()));
+    const double s_i = stopDistance(a, w, speed), s_j = stopDistance(a, w_j, j.v_WH.norm());
+    const double share = 0.5 * (g + s_i - s_j);
     scratch.push_back({n, brakingBound(share, -w, backupDecel(a, w, speed), dt)});
+    // Each keeps its stopping point within half of the stopping points' gap G = g − s_i − s_j.
+    if (w > 0.0) scratch.push_back(stoppingPointBound(n, v, 0.5 * (g - s_i - s_j), a, dt));
   }
   if (config.horizon) {
     if (speed > 0.0) {

@@ -13,6 +13,7 @@ add_executable(formsim_core_tests
   test_qp2d.cpp
   test_rng.cpp
   test_robot_model.cpp
+  test_safety_contacts.cpp
   test_safety_filter.cpp
   test_saturation.cpp
   test_shapes.cpp
