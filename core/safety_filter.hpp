@@ -15,6 +15,9 @@
 //     robots (soft):     n_ij·u ≥ a_min(ℓ_ij, −w_ij, A_ij)  for every robot j in range, with
 //                        the share ℓ_ij = (g + s_i − s_j)/2 of the gap (reciprocal: j has the rest);
 //     horizon (soft):    braking along the velocity before the edge of what is sensed;
+//     stopping points (soft, approaching lines): the own stopping point h + ḣ‖ḣ‖/(2a) keeps
+//                        out of its share of the stopping points' gap (core/stopping_point_barrier.hpp);
+//     bound (hard, with the motor box): |e·u|, |e⊥·u| ≤ max(a, ‖u_nom‖) (core/safety_box.hpp);
 //
 // with a_min of core/braking_barrier.hpp, w = −n·ḣ the robot's own approach speed, and
 // A = a·w/‖ḣ‖ the deceleration along n of its backup (braking along its own velocity at
