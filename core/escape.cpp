@@ -25,6 +25,8 @@ void validateEscapeConfig(const EscapeConfig& c) {
           "replan_period must be a finite number > 0 (seconds)");
   require(c.blocked_timeout > 0.0 && std::isfinite(c.blocked_timeout),
           "blocked_timeout must be a finite number > 0 (seconds)");
+  require(c.settle_radius >= 0.0 && std::isfinite(c.settle_radius),
+          "settle_radius must be a finite number >= 0 (metres)");
   require(c.circle_segments >= 8 && c.circle_segments <= 256, "circle_segments must be an integer in 8..256");
 }
 
@@ -105,6 +107,7 @@ void EscapeLayer::adjust(Observation& obs, std::int64_t step) {
     r.path.clear();
     r.blocked_since = std::numeric_limits<double>::quiet_NaN();
     tell(g, false);
+    if (obs.leader.v_WVL.squaredNorm() == 0.0 && (g - h).norm() < config_.settle_radius) obs.obstacle_points_W = {};
     return;
   }
   const bool due = (r.path.empty() && r.mode != EscapeMode::Blocked) || (step + obs.id) % period_steps_ == 0;

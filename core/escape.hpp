@@ -31,6 +31,15 @@
 //      record (since when, where) is kept. A robot blocked for blocked_timeout ends the run
 //      (Simulation::blockedOut()), with the record in metrics.json's `blocked`.
 //
+//   5. Settling (settle_radius > 0, off by default). In Direct mode, when the leader has
+//      stopped (v_VL = 0: the places no longer move) and g is nearer than settle_radius to h,
+//      the law is told no sensed obstacle points. Why: a law whose obstacle
+//      term acts on everything within its sensing range (the thesis's k_ob / d, eq. 3.8–3.9)
+//      holds a place near a wall only off that place, where the term balances the place's pull
+//      (k_vl e ≈ k_ob Σ 1/d_k): the formation stops short of re-forming wherever the leader
+//      ends near an obstacle. On a free straight line to a near goal that term only biases;
+//      the safety layer (meant to be on with this) keeps the chassis off the obstacles.
+//
 // c = the chassis bounding radius + margin. Everything reads only the robot's own snapshot
 // and the (static, known) obstacle map, and writes only the robot's own state: results do not
 // depend on robot order or threads. Replans are staggered by robot id (robot i replans on the
@@ -56,6 +65,9 @@ struct EscapeConfig {
   double replan_period = 1.0;    ///< [s] > 0: a detour is replanned this often
   double blocked_timeout = 20.0; ///< [s] > 0: a robot blocked this long ends the run
   int circle_segments = 12;      ///< N in 8..256: the polygon of each inflated corner
+  /// [m] >= 0: in Direct mode, the leader stopped, within this distance of its goal the law
+  /// is told no sensed obstacle points ("Settling" above); 0 = never. Meant with safety on.
+  double settle_radius = 0.0;
 };
 
 /// Throws std::invalid_argument naming the first parameter out of its documented range.

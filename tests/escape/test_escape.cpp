@@ -201,6 +201,80 @@ TEST(EscapeClosedLoop, AGapNarrowerThanARobotBlocksExactlyTheRobotsBehindIt) {
   EXPECT_EQ(r.robot_obstacle, 0);
 }
 
+// ---- settling (settle_radius) -------------------------------------------------------------
+
+// One robot whose place is `d` from a long wall, at a fixed leader, started 4 m out on the
+// free side: the line to its place is free, so the layer is Direct all the way.
+std::string wallSideScenario(double d) {
+  std::ostringstream s;
+  s << "name: side\nsim: {dt: 0.05, duration: 120}\n" << kLaw << robotsYaml({{-4.0, 4.0}}, 0.0)
+    << "formation: {shape: offsets, offsets: [[0, 0]], neighbors: none}\n"
+    << "leader: {position: [0, " << d << "]}\n"
+    << "obstacles:\n  - wall: {points: [[-10, 0], [10, 0]]}\n";
+  return s.str();
+}
+
+TEST(EscapeSettle, APlaceNearAWallIsHeldOnlyWhenTheFreeLineHidesTheWall) {
+  // The law's obstacle term k_ob / d pushes a robot off a place within its sensing range (3 m
+  // from the axle) until the place's pull k_vl e balances it: e ≈ k_ob Σ 1/d / k_vl, tens of
+  // centimetres here. With settle_radius the law near its free goal (the leader stopped) sees no obstacle points,
+  // so it settles on the place; the safety layer still keeps the chassis off the wall.
+  for (double d : {1.0, 1.6, 2.3}) {
+    const std::string yaml = wallSideScenario(d);
+    const RunResult biased = simulate(yaml, {"controller.safety.enabled=true", "controller.escape.enabled=true"});
+    EXPECT_GT(biased.final_error, 0.1) << "place " << d << " m from the wall";
+    const RunResult settled = simulate(
+        yaml, {"controller.safety.enabled=true", "controller.escape={enabled: true, settle_radius: 2}"});
+    EXPECT_LT(settled.final_error, 0.01) << "place " << d << " m from the wall";
+    EXPECT_EQ(settled.robot_obstacle, 0) << "place " << d << " m from the wall";
+  }
+}
+
+Observation observationAt(const Vec2& h, const Vec2& place, const std::vector<Vec2>& points) {
+  Observation obs;
+  obs.id = 0;
+  obs.dt = 0.05;
+  obs.handle.p_WH = h;
+  obs.place_W = place;
+  obs.leader.p_WVL = place;
+  obs.obstacle_points_W = points;
+  return obs;
+}
+
+TEST(EscapeSettle, HidesObstaclePointsOnlyOnAFreeLineWithinTheRadiusOfAStoppedLeader) {
+  EscapeConfig config;
+  config.enabled = true;
+  config.settle_radius = 2.0;
+  const std::vector<Obstacle> obstacles = {wall({{-10, 0}, {10, 0}}), wall({{5, 2}, {5, 8}})};
+  const std::vector<Vec2> points = {{0, 0}, {1, 0}};
+  EscapeLayer layer(config, obstacles, 0.4, 1, 0.05);
+  // Free line, goal 1.5 m away: hidden.
+  Observation near = observationAt({-1.5, 2}, {0, 2}, points);
+  layer.adjust(near, 0);
+  EXPECT_EQ(layer.mode(0), EscapeMode::Direct);
+  EXPECT_TRUE(near.obstacle_points_W.empty());
+  // Free line, goal 2.5 m away: kept.
+  Observation far = observationAt({-2.5, 2}, {0, 2}, points);
+  layer.adjust(far, 1);
+  EXPECT_EQ(far.obstacle_points_W.size(), 2U);
+  // Goal 1.8 m away behind the wall x = 5: a detour, kept.
+  Observation behind = observationAt({4.1, 5}, {5.9, 5}, points);
+  layer.adjust(behind, 2);
+  EXPECT_EQ(layer.mode(0), EscapeMode::Detour);
+  EXPECT_EQ(behind.obstacle_points_W.size(), 2U);
+  // A moving leader: the places still move, the law keeps its obstacle term.
+  Observation moving = observationAt({-1.5, 2}, {0, 2}, points);
+  moving.leader.v_WVL = Vec2(0.3, 0.0);
+  layer.adjust(moving, 3);
+  EXPECT_EQ(layer.mode(0), EscapeMode::Direct);
+  EXPECT_EQ(moving.obstacle_points_W.size(), 2U);
+  // settle_radius 0 (the default) never hides them.
+  EscapeLayer off(EscapeConfig{.enabled = true}, obstacles, 0.4, 1, 0.05);
+  Observation plain = observationAt({-1.5, 2}, {0, 2}, points);
+  off.adjust(plain, 0);
+  EXPECT_EQ(plain.obstacle_points_W.size(), 2U);
+}
+
 // ---- the key ------------------------------------------------------------------------------
 
 const char* kMinimal =
@@ -211,7 +285,9 @@ TEST(EscapeKey, DefaultsOffAndReadsEveryParameter) {
   const std::string base = std::string(kMinimal) + "controller: {type: potential}\n";
   EXPECT_FALSE(loadScenarioString(base, "a.yaml").controller.escape.enabled);
   LoadOptions lo;
-  lo.overrides = {"controller.escape={margin: 0.2, lookahead: 2, replan_period: 0.5, blocked_timeout: 7, circle_segments: 16}"};
+  lo.overrides = {
+      "controller.escape={margin: 0.2, lookahead: 2, replan_period: 0.5, blocked_timeout: 7, circle_segments: 16, "
+      "settle_radius: 1.5}"};
   const EscapeConfig c = loadScenarioString(base, "a.yaml", lo).controller.escape;
   EXPECT_TRUE(c.enabled);
   EXPECT_EQ(c.margin, 0.2);
@@ -219,6 +295,8 @@ TEST(EscapeKey, DefaultsOffAndReadsEveryParameter) {
   EXPECT_EQ(c.replan_period, 0.5);
   EXPECT_EQ(c.blocked_timeout, 7.0);
   EXPECT_EQ(c.circle_segments, 16);
+  EXPECT_EQ(c.settle_radius, 1.5);
+  EXPECT_EQ(EscapeConfig{}.settle_radius, 0.0);  // off unless asked for
 }
 
 TEST(EscapeKey, ErrorsNameFileLineAndKey) {
@@ -233,6 +311,8 @@ TEST(EscapeKey, ErrorsNameFileLineAndKey) {
   }
   const std::string circles = std::string(kMinimal) + "controller:\n  type: potential\n  escape: {circle_segments: 4}\n";
   EXPECT_THROW(loadScenarioString(circles, "bad.yaml"), ScenarioError);
+  const std::string settle = std::string(kMinimal) + "controller:\n  type: potential\n  escape: {settle_radius: -1}\n";
+  EXPECT_THROW(loadScenarioString(settle, "bad.yaml"), ScenarioError);
   const std::string unknown = std::string(kMinimal) + "controller:\n  type: potential\n  escape: {lookahaed: 1}\n";
   EXPECT_THROW(loadScenarioString(unknown, "bad.yaml"), ScenarioError);
 }

@@ -99,6 +99,7 @@ void expectSameSpec(const ScenarioSpec& a, const ScenarioSpec& b) {
     expectSame(ea.replan_period, eb.replan_period, "controller.escape.replan_period");
     expectSame(ea.blocked_timeout, eb.blocked_timeout, "controller.escape.blocked_timeout");
     EXPECT_EQ(ea.circle_segments, eb.circle_segments);
+    expectSame(ea.settle_radius, eb.settle_radius, "controller.escape.settle_radius");
   }
 
   ASSERT_EQ(a.leader.waypoints.size(), b.leader.waypoints.size());

@@ -39,7 +39,7 @@ const std::vector<Config>& configs() {
       {"thesis", "thesis law", {"controller.safety.enabled=false", "controller.escape.enabled=false"}},
       {"escape_only", "+ escape (no safety)", {"controller.safety.enabled=false", "controller.escape.enabled=true"}},
       {"safety", "+ safety", {"controller.safety.enabled=true", "controller.escape.enabled=false"}},
-      {"escape", "+ safety + escape", {"controller.safety.enabled=true", "controller.escape.enabled=true"}},
+      {"escape", "+ safety + escape", {"controller.safety.enabled=true", "controller.escape.enabled=true", "controller.escape.settle_radius=3"}},
   };
   return list;
 }

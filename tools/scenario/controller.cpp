@@ -55,11 +55,14 @@ std::optional<Value> valueOf(const ControllerInfo& info, const MapReader& map, c
   return top->map(keys).find(subKey(name));
 }
 
-// controller.escape: {enabled, margin, lookahead, replan_period, blocked_timeout, circle_segments}.
+// controller.escape: {enabled, margin, lookahead, replan_period, blocked_timeout, circle_segments,
+// settle_radius}.
 EscapeConfig readEscape(const Value& section, const ControllerInfo& info, std::vector<std::string>& warnings) {
   if (!section.isMap())
-    section.expected("a map with enabled, margin, lookahead, replan_period, blocked_timeout, circle_segments");
-  const std::vector<std::string> others = {"margin", "lookahead", "replan_period", "blocked_timeout", "circle_segments"};
+    section.expected(
+        "a map with enabled, margin, lookahead, replan_period, blocked_timeout, circle_segments, settle_radius");
+  const std::vector<std::string> others = {"margin", "lookahead", "replan_period", "blocked_timeout", "circle_segments",
+                                           "settle_radius"};
   std::vector<std::string> keys = {"enabled"};
   keys.insert(keys.end(), others.begin(), others.end());
   MapReader map = section.map(keys);
@@ -70,6 +73,7 @@ EscapeConfig readEscape(const Value& section, const ControllerInfo& info, std::v
   c.replan_period = map.number("replan_period", c.replan_period, Range::positive());
   c.blocked_timeout = map.number("blocked_timeout", c.blocked_timeout, Range::positive());
   c.circle_segments = static_cast<int>(map.integer("circle_segments", c.circle_segments, 8, 256));
+  c.settle_radius = map.number("settle_radius", c.settle_radius, Range::nonNegative());
   if (c.enabled && info.formation != FormationKind::Places) {
     Value where = map.find("enabled").value_or(section);
     where.fail("the escape layer needs a law that steers each robot to a place around the leader; controller type " +
