@@ -27,7 +27,7 @@ controller:
   # The safe configuration, which the expect: claims are for. `formsim challenge` runs
   # the file with each layer off and on (docs/safety.md, "The challenge table").
   safety: {enabled: true}
-  escape: {enabled: true}
+  escape: {enabled: true, settle_radius: 3.0}  # settle within the sensor range
 leader:
   path: [[-14, 0], [26, 0]]
   speed: 0.3

@@ -29,7 +29,7 @@ controller:
   # The safe configuration, which the expect: claims are for. `formsim challenge` runs
   # the file with each layer off and on (docs/safety.md, "The challenge table").
   safety: {enabled: true}
-  escape: {enabled: true}
+  escape: {enabled: true, settle_radius: 3.0}  # settle within the sensor range
 leader:
   # East of the cup's bottom, moving further east, then stopping.
   path: [[6, 0], [16, 0]]

@@ -29,7 +29,7 @@ controller:
   # The safe configuration, which the expect: claims are for. `formsim challenge` runs
   # the file with each layer off and on (docs/safety.md, "The challenge table").
   safety: {enabled: true}
-  escape: {enabled: true}
+  escape: {enabled: true, settle_radius: 3.0}  # settle within the sensor range
 leader:
   path: [[-12, -4.5], [20, -4.5], [20, 4.5], [-12, 4.5]]
   speed: 0.4

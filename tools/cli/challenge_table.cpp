@@ -32,14 +32,20 @@ struct Config {
   const char* name;
   const char* title;
   std::vector<std::string> overrides;
+  /// controller.escape.settle_radius = the file's own sensor range (docs/safety.md,
+  /// "Settling"): the law's obstacle term acts on what is sensed, so settling is measured for
+  /// goals within that range, whatever the file's geometry; off (0) in the other rows.
+  bool settle = false;
 };
 
 const std::vector<Config>& configs() {
   static const std::vector<Config> list = {
       {"thesis", "thesis law", {"controller.safety.enabled=false", "controller.escape.enabled=false"}},
-      {"escape_only", "+ escape (no safety)", {"controller.safety.enabled=false", "controller.escape.enabled=true"}},
+      {"escape_only",
+       "+ escape (no safety)",
+       {"controller.safety.enabled=false", "controller.escape.enabled=true", "controller.escape.settle_radius=0"}},
       {"safety", "+ safety", {"controller.safety.enabled=true", "controller.escape.enabled=false"}},
-      {"escape", "+ safety + escape", {"controller.safety.enabled=true", "controller.escape.enabled=true"}},
+      {"escape", "+ safety + escape", {"controller.safety.enabled=true", "controller.escape.enabled=true"}, true},
   };
   return list;
 }
@@ -103,6 +109,8 @@ std::string challengeTable(const ChallengeOptions& o) {
             }
           }
         }
+        if (j.spec && configs()[c].settle && j.spec->controller.escape.enabled)
+          j.spec->controller.escape.settle_radius = j.spec->robot.sensor.range;
         // The table reads metrics.json only: the files' expect: claims (for their safe
         // configuration) are not checked here, so 640 runs do not print their reports.
         if (j.spec) j.spec->expect.clear();
