@@ -16,11 +16,13 @@
 #include "core/controller_registry.hpp"
 
 namespace formsim {
-namespace {
-
 // ---- every field written: the number of fields of each struct this file writes ----------
 // An aggregate's field count, found by brace-initialising it from ever more values that
-// convert to anything (the technique of Boost.PFR).
+// convert to anything (the technique of Boost.PFR). A named namespace, not an anonymous one:
+// the conversion is declared only (it is used in unevaluated requires-expressions), and clang
+// warns (-Wundefined-internal, an error with -Werror) about an undefined function of internal
+// linkage.
+namespace resolved_field_count {
 struct AnyField {
   template <class T>
   operator T() const noexcept;  // declared only: used in unevaluated requires-expressions
@@ -35,6 +37,11 @@ constexpr std::size_t fieldCount() {
     return sizeof...(A);
   }
 }
+}  // namespace resolved_field_count
+
+namespace {
+
+using resolved_field_count::fieldCount;
 // A failure here means a field was added to (or removed from) the struct: write it in the
 // section below (or say there why it is not written), then update the count.
 static_assert(fieldCount<ScenarioSpec>() == 19, "ScenarioSpec changed: write the new field in resolvedScenarioYaml");
