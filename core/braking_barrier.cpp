@@ -28,4 +28,11 @@ double brakingBound(double gap, double rate, double A, double dt) {
   return std::min(a_min, A);
 }
 
+bool bindsNoAcceleration(double gap, double rate, double A, double dt, double U) {
+  assert(A > 0.0 && dt > 0.0 && U >= 0.0);
+  if (rate >= 0.0) return 2.0 * A * gap > U * (A + U) * dt * dt;
+  const double w = -rate, k = w + U * dt;
+  return A * (2.0 * gap - 2.0 * w * dt - U * dt * dt) > k * k;
+}
+
 }  // namespace formsim

@@ -25,4 +25,14 @@ namespace formsim {
 /// a_min [m/s²] for gap [m] (any sign), rate [m/s], braking A [m/s²] > 0, step dt [s] > 0.
 double brakingBound(double gap, double rate, double A, double dt);
 
+/// True when no acceleration of size ≤ U can break the bound: brakingBound(gap, rate, A, dt)
+/// < −U, so n·u ≥ that bound holds for every ‖u‖ ≤ U (the safety filter leaves such lines
+/// out; core/safety_filter.cpp). A sufficient test without the square root; U [m/s²] ≥ 0.
+/// With Q = 2 gap + rate dt, a_min = (root − rate)/dt, root = (A dt − √(A²dt² + 4AQ))/2:
+///   rate ≥ 0: root/dt < −U suffices (a_end ≤ root/dt; the dip needs rate < 0), which holds
+///             iff 8A gap > 4U(A + U)dt², as Q ≥ 2 gap;
+///   rate < 0 (w = −rate): a_end < −U ⇔ √(A²dt² + 4AQ) > A dt + 2(w + U dt)
+///             ⇔ A(2 gap − 2w dt − U dt²) > (w + U dt)²; then rate + a_end dt < 0, no dip.
+bool bindsNoAcceleration(double gap, double rate, double A, double dt, double U);
+
 }  // namespace formsim

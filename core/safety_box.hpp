@@ -24,4 +24,10 @@ namespace formsim {
 /// (motor_e = F_max/m, motor_perp = L T_max/J [m/s²]) cut to [−bound, bound] where they meet.
 void safetyBox(const Vec2& e, const Vec2& c, double motor_e, double motor_perp, double bound, HalfPlane out[4]);
 
+/// An upper bound of ‖u‖ over that box, from the drift's components in the robot's frame
+/// (c_e = e·c, c_perp = e⊥·c: no heading needed), raised by a relative and an absolute 1e-9
+/// so that rounding (of those components, and of the box's own) cannot put a point of the
+/// box beyond it. [m/s²]
+double safetyBoxReach(double c_e, double c_perp, double motor_e, double motor_perp, double bound);
+
 }  // namespace formsim

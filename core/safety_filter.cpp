@@ -65,18 +65,12 @@ SafetyResult filterHandleAcceleration(const SafetyConfig& config, const SafetyRo
   const RobotParams& p = robot.params;
   const double L = p.handle_length;
   const UnicycleState& s = robot.state;
-  const Vec2 e(std::cos(s.theta), std::sin(s.theta));
-  const Vec2 e_perp(-e.y(), e.x());
   // ḧ = c + R(θ)[F/m, L T/J]ᵀ with the drift c = v ω e⊥ − L ω² e (core/robot_model.hpp), so the
-  // motors' clamps |F| ≤ F_max, |T| ≤ T_max bound u − c to a box in the robot's frame.
-  const Vec2 c = s.v * s.omega * e_perp - L * s.omega * s.omega * e;
+  // motors' clamps |F| ≤ F_max, |T| ≤ T_max bound u − c to a box in the robot's frame, which
+  // is also cut to what the filter may ask for (core/safety_box.hpp).
   const double a_f = robot.max_force / p.mass;
   const double a_t = L * robot.max_torque / p.inertia;
-  // The motors' box, cut to what the filter may ask for (core/safety_box.hpp).
-  HalfPlane box[4];
-  safetyBox(e, c, a_f, a_t, std::max(config.decel, u_nom.norm()), box);
-  // What the motors make of the nominal command (the physics clamps F and T).
-  const Vec2 u_box = c + std::clamp(e.dot(u_nom - c), -a_f, a_f) * e + std::clamp(e_perp.dot(u_nom - c), -a_t, a_t) * e_perp;
+  const double bound = std::max(config.decel, u_nom.norm());
 
   const Vec2& h = robot.handle.p_WH;
   const Vec2& v = robot.handle.v_WH;
@@ -84,6 +78,20 @@ SafetyResult filterHandleAcceleration(const SafetyConfig& config, const SafetyRo
   const double reach = p.radius + L;
   scratch.clear();
   const double speed = v.norm();
+  // Lines that no u of the box can break are left out: every u the QP can reach, and the
+  // motors' u_box, meet them (core/braking_barrier.hpp, bindsNoAcceleration;
+  // core/stopping_point_barrier.hpp, stoppingPointIdle), and the QP never selects a line its
+  // current point meets, with the hard box first: the result is the same without them. Most
+  // lines are idle: the robots behind and beside a moving robot, every line of a robot at
+  // rest, the horizon of a robot well below its stopping speed. The box's reach U needs only
+  // the drift in the robot's frame, (−L ω², v ω): no heading.
+  const double U = safetyBoxReach(-L * s.omega * s.omega, s.v * s.omega, a_f, a_t, bound);
+  const auto addLine = [&](const Vec2& n, double gap, double w, double A) {
+    if (!bindsNoAcceleration(gap, -w, A, dt, U)) scratch.push_back({n, brakingBound(gap, -w, A, dt)});
+  };
+  const auto addStoppingPoint = [&](const Vec2& n, double w, double slack) {
+    if (!stoppingPointIdle(w, speed, slack, a, dt, U)) scratch.push_back(stoppingPointBound(n, v, slack, a, dt));
+  };
   for (const Vec2& q : surface_points) {
     const Vec2 dp = h - q;
     const double d = dp.norm();
@@ -91,9 +99,9 @@ SafetyResult filterHandleAcceleration(const SafetyConfig& config, const SafetyRo
     const Vec2 n = dp / d;
     const double w = -n.dot(v);  // approach speed
     const double g = d - reach - config.margin;
-    scratch.push_back({n, brakingBound(g, -w, backupDecel(a, w, speed), dt)});
+    addLine(n, g, w, backupDecel(a, w, speed));
     // The stopping point stays out of the gap (core/stopping_point_barrier.hpp).
-    if (w > 0.0) scratch.push_back(stoppingPointBound(n, v, g - stopDistance(a, w, speed), a, dt));
+    if (w > 0.0) addStoppingPoint(n, w, g - stopDistance(a, w, speed));
   }
   for (const SafetyNeighbor& j : neighbors) {
     const Vec2 dp = h - j.p_WH;
@@ -107,20 +115,26 @@ SafetyResult filterHandleAcceleration(const SafetyConfig& config, const SafetyRo
     const double w = -n.dot(v), w_j = n.dot(j.v_WH);
     const double g = d - reach - j.reach - config.margin;
     const double s_i = stopDistance(a, w, speed), s_j = stopDistance(a, w_j, j.v_WH.norm());
-    const double share = 0.5 * (g + s_i - s_j);
-    scratch.push_back({n, brakingBound(share, -w, backupDecel(a, w, speed), dt)});
+    addLine(n, 0.5 * (g + s_i - s_j), w, backupDecel(a, w, speed));
     // Each keeps its stopping point within half of the stopping points' gap G = g − s_i − s_j.
-    if (w > 0.0) scratch.push_back(stoppingPointBound(n, v, 0.5 * (g - s_i - s_j), a, dt));
+    if (w > 0.0) addStoppingPoint(n, w, 0.5 * (g - s_i - s_j));
   }
-  if (config.horizon) {
-    if (speed > 0.0) {
-      // A virtual obstacle at the edge of what is sensed, straight ahead along ḣ.
-      scratch.push_back({-v / speed, brakingBound(safetyHorizonGap(config, p, robot.sensor_range), -speed, a, dt)});
-    }
+  if (config.horizon && speed > 0.0) {
+    // A virtual obstacle at the edge of what is sensed, straight ahead along ḣ.
+    addLine(-v / speed, safetyHorizonGap(config, p, robot.sensor_range), speed, a);
   }
 
   SafetyResult r;
   r.u = u_nom;
+  if (scratch.empty()) return r;  // nothing can bind: the command goes out unchanged
+
+  const Vec2 e(std::cos(s.theta), std::sin(s.theta));
+  const Vec2 e_perp(-e.y(), e.x());
+  const Vec2 c = s.v * s.omega * e_perp - L * s.omega * s.omega * e;
+  HalfPlane box[4];
+  safetyBox(e, c, a_f, a_t, bound, box);
+  // What the motors make of the nominal command (the physics clamps F and T).
+  const Vec2 u_box = c + std::clamp(e.dot(u_nom - c), -a_f, a_f) * e + std::clamp(e_perp.dot(u_nom - c), -a_t, a_t) * e_perp;
   if (satisfiesAll(u_box, scratch)) return r;
   const Qp2dResult qp = projectLeastViolating(u_nom, box, scratch, kTolerance);
   r.u = qp.u;

@@ -19,4 +19,9 @@ HalfPlane stoppingPointBound(const Vec2& n, const Vec2& v, double slack, double 
   return {m / k, b / k};
 }
 
+bool stoppingPointIdle(double w, double speed, double slack, double a, double dt, double U) {
+  assert(a > 0.0 && dt > 0.0 && U >= 0.0);
+  return slack > dt * (w + U * (0.5 * dt + (speed + w) / (2.0 * a)));
+}
+
 }  // namespace formsim

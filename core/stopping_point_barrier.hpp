@@ -33,4 +33,9 @@ namespace formsim {
 /// deceleration a [m/s²] > 0 and the step dt [s] > 0.
 HalfPlane stoppingPointBound(const Vec2& n, const Vec2& v, double slack, double a, double dt);
 
+/// True when no u with ‖u‖ ≤ U [m/s²] can break stoppingPointBound(n, v, slack, a, dt) for an
+/// approach speed w = −n·v > 0 and speed = ‖v‖: its bound b/‖m‖ ≤ (w − slack/dt)/‖m‖, and
+/// ‖m‖ ≤ dt/2 + (‖v‖ + w)/(2a), so slack > dt (w + U (dt/2 + (‖v‖ + w)/(2a))) puts it below −U.
+bool stoppingPointIdle(double w, double speed, double slack, double a, double dt, double U);
+
 }  // namespace formsim

@@ -15,6 +15,7 @@ add_executable(formsim_core_tests
   test_robot_model.cpp
   test_safety_contacts.cpp
   test_safety_filter.cpp
+  test_safety_idle.cpp
   test_saturation.cpp
   test_shapes.cpp
 )

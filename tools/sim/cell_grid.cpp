@@ -40,10 +40,13 @@ void CellGrid::buildPoints(std::span<const Vec2> points, double cell) {
   for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
   // Prefix sums: start_[c] is where cell c begins.
   items_.resize(points.size());
+  points_.resize(points.size());
   // Forward fill in index order (so each cell stays ascending), start_[c] as cell c's cursor.
   for (std::size_t i = 0; i < points.size(); ++i) {
     const auto c = static_cast<std::size_t>(cell_of_[i]);
-    items_[static_cast<std::size_t>(start_[c]++)] = static_cast<int>(i);
+    const auto k = static_cast<std::size_t>(start_[c]++);
+    items_[k] = static_cast<int>(i);
+    points_[k] = points[i];
   }
   // start_[c] now holds the end of cell c, i.e. the start of cell c + 1: shift back.
   for (std::size_t c = start_.size() - 1; c > 0; --c) start_[c] = start_[c - 1];
@@ -60,6 +63,7 @@ void CellGrid::buildBoxes(std::span<const Vec2> lo, std::span<const Vec2> hi, do
   }
   if (!(glo.x() <= ghi.x())) glo = ghi = Vec2::Zero();
   layout(glo, ghi, cell, lo.size());
+  points_.clear();  // boxes have no points: queryPoints is for point grids
   int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // the grid spans every box, so cellRange never misses
   for (std::size_t k = 0; k < lo.size(); ++k) {
     if (!cellRange(lo[k], hi[k], x0, y0, x1, y1)) continue;

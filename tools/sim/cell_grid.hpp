@@ -8,13 +8,16 @@
 // [lo, hi]: a superset of the items whose box overlaps it, which the caller filters by exact
 // distance. A point item is in exactly one cell, so it is reported at most once; a box item
 // once per overlapped cell it spans (query a single point to get each at most once).
-// Within a cell items are in ascending index order.
+// Within a cell items are in ascending index order. A point grid also keeps each point in
+// that order (queryPoints), so a query's distance filter reads memory front to back instead
+// of indexing the caller's array at random.
 //
 // Deterministic and allocation-free once the buffers have grown: the layout depends only on
 // the items. Non-finite coordinates land in cell (0, 0), where exact-distance filters
 // reject them as they would anywhere.
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <span>
 #include <vector>
@@ -44,6 +47,21 @@ class CellGrid {
       }
     }
   }
+  /// query() for a point grid, passing each item's point as well: f(item, point).
+  template <class F>
+  void queryPoints(const Vec2& lo, const Vec2& hi, F&& f) const {
+    if (start_.empty()) return;
+    assert(points_.size() == items_.size());  // built by buildPoints
+    int x0, y0, x1, y1;
+    if (!cellRange(lo, hi, x0, y0, x1, y1)) return;
+    for (int y = y0; y <= y1; ++y) {
+      const auto row = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_);
+      // The cells x0..x1 of a row are contiguous in items_ and points_.
+      const auto first = static_cast<std::size_t>(start_[row + static_cast<std::size_t>(x0)]);
+      const auto last = static_cast<std::size_t>(start_[row + static_cast<std::size_t>(x1) + 1]);
+      for (std::size_t k = first; k < last; ++k) f(items_[k], points_[k]);
+    }
+  }
   double cellSize() const { return cell_; }
 
  private:
@@ -58,6 +76,7 @@ class CellGrid {
   int width_ = 0, height_ = 0;
   std::vector<int> start_;  ///< cell c holds items_[start_[c] .. start_[c + 1])
   std::vector<int> items_;
+  std::vector<Vec2> points_;  ///< buildPoints: points_[k] is the point of items_[k]
   std::vector<int> cell_of_;  ///< scratch of buildPoints: each point's cell
 };
 

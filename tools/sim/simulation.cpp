@@ -113,15 +113,7 @@ Simulation::Simulation(const ScenarioSpec& spec)
     batch_commands_.resize(n);
   }
   grid_cell_ = std::max(1.0, law_->nearbyRadius() + spec.robot.params.handle_length);
-  if (spec.controller.safety.enabled) {
-    ray_hits_.resize(n);
-    // The safety layer searches farther (range + L, 4.2 m by default) than the law's avoidance
-    // and the metrics' closest-pair search: a grid of its own, so that their queries keep
-    // their small cells (one grid of the largest cell made each of them visit ~10x the robots).
-    // Cells of half the reach: the query's box (2 × reach wide) then spans 3–4 cells a side,
-    // whose area is nearer the disc's than with cells of the whole reach (fewer candidates).
-    safety_grid_cell_ = 0.5 * (spec.controller.safety.range + spec.robot.params.handle_length);
-  }
+  if (spec.controller.safety.enabled) ray_hits_.resize(n);
   if (spec.controller.escape.enabled)
     escape_ = std::make_unique<EscapeLayer>(spec.controller.escape, spec.obstacles, spec.robot.params.radius, spec.count,
                                             spec.sim.dt);
@@ -165,7 +157,12 @@ void Simulation::senseAndControl() {
 
   // The robots' neighbour grid of this snapshot (control's avoidance, metrics' distances).
   axle_grid_.buildPoints(p_WA_, grid_cell_);
-  if (safety_grid_cell_ > grid_cell_) safety_grid_.buildPoints(p_WA_, safety_grid_cell_);
+  // The safety layer's own grid, of the handle points it compares: its range (4 m by default)
+  // is far longer than the law's avoidance and the metrics' closest-pair search, whose small
+  // cells the axle grid keeps (one grid of the largest cell made them visit ~10x the robots).
+  // Cells of half the range: the query's box (2 × range wide) spans 3–4 cells a side, whose
+  // area is nearer the disc's than with cells of the whole range (fewer candidates).
+  if (spec_.controller.safety.enabled) safety_grid_.buildPoints(p_WH_, 0.5 * spec_.controller.safety.range);
 
   // Leader pacing reads the same snapshot: the group's lag now sets the leader's pace for
   // this step, and the leader velocity the controllers see is the paced one.
@@ -236,15 +233,14 @@ void Simulation::filterCommand(int i, Scratch& scratch) {
   const Vec2& h = snap.handle.p_WH;
   // Its own rays' hits (scratch.points: the observation's buffer, free again after phase 2).
   safetySurfacePoints(h, ray_hits_[k], spec_.robot.sensor.rays, scratch.points);
-  // The robots whose handle point is within range of h, ascending: their axles are within
-  // range + L of h (any grid finds them: the query box covers that reach).
-  const double reach = config.range + spec_.robot.params.handle_length;
+  // The robots whose handle point is within range of h, ascending (the grid holds the handle
+  // points in its own order, read front to back).
   scratch.ids.clear();
-  const CellGrid& grid = safety_grid_cell_ > grid_cell_ ? safety_grid_ : axle_grid_;
   const double range_sq = config.range * config.range;
-  grid.query(h - Vec2(reach, reach), h + Vec2(reach, reach), [&](int j) {
-    if (j != i && (p_WH_[static_cast<std::size_t>(j)] - h).squaredNorm() < range_sq) scratch.ids.push_back(j);
-  });
+  safety_grid_.queryPoints(h - Vec2(config.range, config.range), h + Vec2(config.range, config.range),
+                           [&](int j, const Vec2& p_WHj) {
+                             if (j != i && (p_WHj - h).squaredNorm() < range_sq) scratch.ids.push_back(j);
+                           });
   std::sort(scratch.ids.begin(), scratch.ids.end());
   scratch.safety_neighbors.clear();
   for (int j : scratch.ids) {

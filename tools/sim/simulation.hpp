@@ -197,8 +197,7 @@ class Simulation {
   std::vector<Vec2> p_WA_, p_WH_, v_WH_, offset_W_, places_;
   CellGrid axle_grid_;
   double grid_cell_ = 1.0;  ///< [m]: the robot-avoidance search radius (>= 1 m)
-  CellGrid safety_grid_;            ///< axles again, for the safety layer's longer reach
-  double safety_grid_cell_ = 0.0;   ///< [m]: safety range + L when the layer is on, else 0
+  CellGrid safety_grid_;  ///< the handle points, for the safety layer (built only when it is on)
   std::vector<std::vector<SensedObstacle>> sensed_;
   std::vector<std::vector<RayHitPoint>> ray_hits_;  ///< every ray's hit, for phase 2b (safety on only)
   SafetyStats safety_stats_;
