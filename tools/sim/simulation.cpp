@@ -160,9 +160,10 @@ void Simulation::senseAndControl() {
   // The safety layer's own grid, of the handle points it compares: its range (4 m by default)
   // is far longer than the law's avoidance and the metrics' closest-pair search, whose small
   // cells the axle grid keeps (one grid of the largest cell made them visit ~10x the robots).
-  // Cells of half the range: the query's box (2 × range wide) spans 3–4 cells a side, whose
-  // area is nearer the disc's than with cells of the whole range (fewer candidates).
-  if (spec_.controller.safety.enabled) safety_grid_.buildPoints(p_WH_, 0.5 * spec_.controller.safety.range);
+  // Cells of a quarter of the range: the query's box (2 × range wide) spans 9–10 cells a side,
+  // about (2 range + cell)² of candidates: 19 % fewer than with cells of half the range, whose
+  // rows are the only overhead (the grid keeps each row's cells contiguous).
+  if (spec_.controller.safety.enabled) safety_grid_.buildPoints(p_WH_, 0.25 * spec_.controller.safety.range);
 
   // Leader pacing reads the same snapshot: the group's lag now sets the leader's pace for
   // this step, and the leader velocity the controllers see is the paced one.
