@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -17,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/json_path.hpp"
+#include "cli/text_file.hpp"
 #include "scenario/error.hpp"
 #include "scenario/loader.hpp"
 #include "sim/run.hpp"
@@ -66,13 +66,6 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 }  // namespace
 
 std::string challengeTable(const ChallengeOptions& o) {
@@ -97,17 +90,7 @@ std::string challengeTable(const ChallengeOptions& o) {
         try {
           j.spec = loadScenarioFile(files[f].string(), lo);
         } catch (const ScenarioError& e) {
-          j.error = e.what();
-          // A build without the safety layer: "safety off" is what it runs anyway.
-          auto& ov = lo.overrides;
-          const auto off = std::find(ov.begin(), ov.end(), std::string("controller.safety.enabled=false"));
-          if (off != ov.end() && j.error.find("controller.safety: unknown key") != std::string::npos) {
-            ov.erase(off);
-            try {
-              j.spec = loadScenarioFile(files[f].string(), lo);
-            } catch (const ScenarioError&) {
-            }
-          }
+          j.error = e.what();  // the table's cell says why (n/a with a note)
         }
         if (j.spec && configs()[c].settle && j.spec->controller.escape.enabled)
           j.spec->controller.escape.settle_radius = j.spec->robot.sensor.range;
@@ -139,7 +122,7 @@ std::string challengeTable(const ChallengeOptions& o) {
         ro.force = o.force;
         try {
           j.code = runScenario(*j.spec, ro);
-          j.metrics = json::parse(readText(fs::path(j.dir) / "metrics.json"), nullptr, false);
+          j.metrics = json::parse(readTextFile((fs::path(j.dir) / "metrics.json").string()), nullptr, false);
         } catch (const std::exception& e) {
           // A run that could not start (its folder changed under us): counted as failed.
           j.code = 2;
@@ -160,7 +143,6 @@ std::string challengeTable(const ChallengeOptions& o) {
   for (std::thread& t : pool) t.join();
 
   std::ostringstream md;
-  bool fallback_reformed = false;
   std::vector<std::string> notes;
   md << "| Scenario | Configuration | Zero contacts | Re-formed | Mean time through [s] | Smallest clearance [m] | Blocked |\n"
      << "| --- | --- | --- | --- | --- | --- | --- |\n";
@@ -181,13 +163,7 @@ std::string challengeTable(const ChallengeOptions& o) {
         if (!m.is_object()) continue;
         const auto rr = numberAt(m, {"collisions", "robot_robot"}), ro = numberAt(m, {"collisions", "robot_obstacle"});
         if (rr && ro && *rr == 0 && *ro == 0) ++clean;
-        if (m.contains("reformed") && m["reformed"].is_boolean()) {
-          reformed += m["reformed"].get<bool>() ? 1 : 0;
-        } else {
-          fallback_reformed = true;
-          const auto fe = numberAt(m, {"formation_error", "final"}), tol = numberAt(m, {"convergence_tolerance"});
-          if (fe && tol && *fe < *tol) ++reformed;
-        }
+        if (m.contains("reformed") && m["reformed"].is_boolean() && m["reformed"].get<bool>()) ++reformed;
         if (const auto t = numberAt(m, {"converged_time"})) {
           ++through;
           time_sum += *t;
@@ -199,7 +175,7 @@ std::string challengeTable(const ChallengeOptions& o) {
       }
       md << "| " << files[f].stem().string() << " | " << configs()[c].title << " | ";
       if (runs == 0) {
-        // The load error says why (e.g. no safety layer in this build); one note per reason.
+        // The load error says why (e.g. escape with a law of distances); one note per reason.
         if (error.rfind(files[f].string(), 0) == 0)  // the file by its name, not the machine's path
           error = files[f].filename().string() + error.substr(files[f].string().size());
         std::string why = error.substr(0, error.find('\n'));
@@ -219,9 +195,7 @@ std::string challengeTable(const ChallengeOptions& o) {
   }
   md << "\nSeeds 1.." << o.seeds << " of each file (random starts). Zero contacts: no robot–robot and no robot–obstacle "
      << "contact in the run. Re-formed: "
-     << (fallback_reformed ? "formation_error.final under output.convergence_tolerance (this build writes no "
-                             "`reformed`; with the Procrustes shape error it is that error under the tolerance)"
-                           : "metrics.json `reformed` (the Procrustes shape error under output.convergence_tolerance)")
+     << "metrics.json `reformed` (the Procrustes shape error under output.convergence_tolerance)"
      << ". Mean time through: converged_time, averaged over the runs that converged (how many when not all). Smallest "
      << "clearance: the least of min_robot_distance − 2 × chassis radius and min_obstacle_clearance over the runs "
      << "(negative: overlap). Blocked: runs the escape layer ended on a blocked robot.\n";

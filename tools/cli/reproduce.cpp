@@ -5,7 +5,6 @@
 #include <cmath>
 #include <filesystem>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <optional>
@@ -17,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/provenance.hpp"
+#include "cli/text_file.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/run.hpp"
 #include "sim/run_folder.hpp"
@@ -306,12 +306,7 @@ int reproduce(const ReproduceOptions& options) {
         r.metrics = json::object();
         continue;
       }
-      const std::string doc = [&] {
-        std::ifstream in(ro.out_dir + "/metrics.json");
-        std::stringstream s;
-        s << in.rdbuf();
-        return s.str();
-      }();
+      const std::string doc = readTextFile(ro.out_dir + "/metrics.json");
       r.metrics = json::parse(doc);
       checkExpectations(specs[i], doc, r.expectations);
       if (options.plot && i < thesis_runs) r.plotted = options.plot(ro.out_dir);

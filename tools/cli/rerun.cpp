@@ -5,14 +5,13 @@
 #include <sys/stat.h>
 
 #include <cstdio>
-#include <fstream>
 #include <memory>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/provenance.hpp"
 #include "cli/subcommands.hpp"
+#include "cli/text_file.hpp"
 #include "cli/version.hpp"
 #include "scenario/printable.hpp"
 #include "sim/run.hpp"
@@ -30,10 +29,7 @@ std::string madeBy(const std::string& run_dir) {
   struct stat st;
   const std::string path = run_dir + "/run.json";
   if (::lstat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return "";
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+  const nlohmann::json j = nlohmann::json::parse(readTextFile(path), nullptr, /*allow_exceptions=*/false);
   if (!j.is_object() || !j.contains("formsim_version") || !j["formsim_version"].is_string()) return "";
   return j["formsim_version"].get<std::string>();
 }

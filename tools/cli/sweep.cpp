@@ -11,7 +11,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <optional>
@@ -26,6 +25,7 @@
 #include "sim/csv_writer.hpp"
 #include "cli/json_path.hpp"
 #include "cli/subcommands.hpp"
+#include "cli/text_file.hpp"
 #include "scenario/error.hpp"
 #include "scenario/printable.hpp"
 #include "sim/run.hpp"
@@ -38,14 +38,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return {};
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The summaries' numbers in the format of every CSV of formsim (sim/csv_writer.hpp).
 std::string num(double x) { return csvNumber(x); }
@@ -74,8 +66,8 @@ struct Row {
 
 Row readRow(const fs::path& run_dir) {
   Row row;
-  const std::string metrics = readText(run_dir / "metrics.json");
-  const std::string code = readText(run_dir / "exit_code");
+  const std::string metrics = readTextFile((run_dir / "metrics.json").string());
+  const std::string code = readTextFile((run_dir / "exit_code").string());
   json m;
   bool have_metrics = false;
   if (!metrics.empty()) {
@@ -125,7 +117,7 @@ json planJson(const SweepOptions& o, const std::vector<SweepRun>& runs) {
 }
 
 std::optional<Plan> readPlan(const fs::path& dir) {
-  const json j = json::parse(readText(dir / "sweep.json"), nullptr, false);
+  const json j = json::parse(readTextFile((dir / "sweep.json").string()), nullptr, false);
   if (j.is_discarded() || !j.is_object() || !j.contains("runs") || !j.contains("axes")) return std::nullopt;
   Plan p;
   try {
