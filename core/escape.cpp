@@ -27,6 +27,9 @@ void validateEscapeConfig(const EscapeConfig& c) {
           "blocked_timeout must be a finite number > 0 (seconds)");
   require(c.settle_radius >= 0.0 && std::isfinite(c.settle_radius),
           "settle_radius must be a finite number >= 0 (metres)");
+  require(c.open_hold >= 0.0 && std::isfinite(c.open_hold), "open_hold must be a finite number >= 0 (seconds)");
+  require(c.held_speed >= 0.0 && std::isfinite(c.held_speed), "held_speed must be a finite number >= 0 (m/s)");
+  require(c.open_scale_max >= 1.0 && std::isfinite(c.open_scale_max), "open_scale_max must be a finite number >= 1");
   require(c.circle_segments >= 8 && c.circle_segments <= 256, "circle_segments must be an integer in 8..256");
 }
 
@@ -78,8 +81,88 @@ std::pair<Vec2, double> EscapeLayer::carrot(const std::vector<Vec2>& path, const
   return {path.back(), total - s_at};
 }
 
+namespace {
+
+// D: the least distance two robots' protective disks keep between their handle points
+// (2 (r + L) + margin, core/safety_filter.hpp's D_rr with the escape margin).
+double disksApart(const Observation& obs, double margin) {
+  return 2.0 * (obs.params.radius + obs.params.handle_length) + margin;
+}
+
+}  // namespace
+
+double EscapeLayer::open(Observation& obs, Robot& r, std::int64_t step) {
+  r.applied_scale = 1.0;
+  if (config_.open_hold <= 0.0 || obs.swarm == nullptr || obs.leader.v_WVL.squaredNorm() != 0.0) return 1.0;
+  if (r.open_scale == 0.0) {
+    // s from the places' least distance (pairs closer than a micrometre are one place, e.g.
+    // two groups' offsets): room for one robot, D from each, between any two.
+    const auto& o = obs.swarm->offset_W;
+    double d_min = std::numeric_limits<double>::infinity();
+    for (std::size_t a = 0; a < o.size(); ++a)
+      for (std::size_t b = a + 1; b < o.size(); ++b) {
+        const double d = (o[a] - o[b]).norm();
+        if (d > 1e-6) d_min = std::min(d_min, d);
+      }
+    const double need = 2.0 * disksApart(obs, config_.margin) + config_.margin;
+    r.open_scale = std::isfinite(d_min) ? std::clamp(need / d_min, 1.0, config_.open_scale_max) : 1.0;
+  }
+  // Every robot's record of the previous step (written in slot (step − 1) mod 2; this step's
+  // records go to the other slot): the same set for every robot, in any order or thread.
+  if (step >= 1) {
+    const std::int64_t prev = step - 1;
+    for (const Robot& other : robots_)
+      if (other.held_at[prev & 1] == prev) {
+        r.open_until = obs.t + config_.open_hold;
+        break;
+      }
+  }
+  if (!(obs.t < r.open_until) || r.open_scale <= 1.0) return 1.0;
+  const double s = r.open_scale;
+  obs.offset_W *= s;
+  obs.place_W = obs.leader.p_WVL + obs.offset_W;
+  r.neighbor_offset.assign(obs.neighbor_offset_W.begin(), obs.neighbor_offset_W.end());
+  for (Vec2& v : r.neighbor_offset) v *= s;
+  r.neighbor_distance.assign(obs.neighbor_distance.begin(), obs.neighbor_distance.end());
+  for (double& d : r.neighbor_distance) d *= s;
+  obs.neighbor_offset_W = r.neighbor_offset;
+  obs.neighbor_distance = r.neighbor_distance;
+  r.applied_scale = s;
+  return s;
+}
+
+void EscapeLayer::recordHeld(const Observation& obs, Robot& r, const Vec2& h, const Vec2& goal, const Vec2& aim,
+                             std::int64_t step) const {
+  bool held = false;
+  const double D = disksApart(obs, config_.margin);
+  if (config_.open_hold > 0.0 && obs.swarm != nullptr && (goal - h).norm() > D &&
+      obs.handle.v_WH.norm() < config_.held_speed) {
+    // Another robot's handle point within D of the first leg, ahead of h.
+    const Vec2 d = aim - h;
+    const double len2 = d.squaredNorm();
+    const auto& p = obs.swarm->p_WH;
+    for (std::size_t j = 0; j < p.size() && len2 > 0.0; ++j) {
+      if (static_cast<int>(j) == obs.id) continue;
+      const double t = (p[j] - h).dot(d) / len2;
+      if (t <= 0.0) continue;
+      if ((h + std::min(t, 1.0) * d - p[j]).norm() < D) {
+        held = true;
+        break;
+      }
+    }
+  }
+  r.held_at[step & 1] = held ? step : -1;
+}
+
+bool EscapeLayer::held(int i, std::int64_t step) const {
+  return step >= 0 && robots_[static_cast<std::size_t>(i)].held_at[step & 1] == step;
+}
+
 void EscapeLayer::adjust(Observation& obs, std::int64_t step) {
   Robot& r = robots_[static_cast<std::size_t>(obs.id)];
+  // Held records are about a stopped leader's places (decided before `tell` rewrites it).
+  const bool stopped = obs.leader.v_WVL.squaredNorm() == 0.0;
+  open(obs, r, step);
   const Vec2 h = obs.handle.p_WH;
   const Vec2 start = map_->pushOut(h);
   const Vec2 g = goalOf(obs);
@@ -108,6 +191,8 @@ void EscapeLayer::adjust(Observation& obs, std::int64_t step) {
     r.blocked_since = std::numeric_limits<double>::quiet_NaN();
     tell(g, false);
     if (obs.leader.v_WVL.squaredNorm() == 0.0 && (g - h).norm() < config_.settle_radius) obs.obstacle_points_W = {};
+    if (stopped) recordHeld(obs, r, h, g, g, step);
+    else r.held_at[step & 1] = -1;
     return;
   }
   const bool due = (r.path.empty() && r.mode != EscapeMode::Blocked) || (step + obs.id) % period_steps_ == 0;
@@ -123,6 +208,7 @@ void EscapeLayer::adjust(Observation& obs, std::int64_t step) {
   if (r.mode == EscapeMode::Blocked && r.path.empty()) {
     if (std::isnan(r.blocked_since)) r.blocked_since = obs.t;
     r.where = h;
+    r.held_at[step & 1] = -1;  // held by obstacles, not by robots
     tell(h, true);
     return;
   }
@@ -130,6 +216,8 @@ void EscapeLayer::adjust(Observation& obs, std::int64_t step) {
   r.blocked_since = std::numeric_limits<double>::quiet_NaN();
   r.path.back() = g;
   const auto [aim, remaining] = carrot(r.path, h);
+  if (stopped) recordHeld(obs, r, h, g, aim, step);
+  else r.held_at[step & 1] = -1;
   const Vec2 d = aim - h;
   const double n = d.norm();
   tell(n > 0.0 ? Vec2(h + d * (remaining / n)) : g, true);

@@ -40,6 +40,20 @@
 //      ends near an obstacle. On a free straight line to a near goal that term only biases;
 //      the safety layer (meant to be on with this) keeps the chassis off the obstacles.
 //
+//   6. Opening (open_hold > 0). For robots held by robots: once the leader has stopped, a robot
+//      is *held* when it is farther than D from its goal, slower than held_speed, and the first
+//      leg of its way (the segment to its goal, or to its detour's aim) passes ahead of it
+//      within D of another robot's handle point (D = 2 (r + L) + margin, the distance two
+//      protective disks keep, r and L the robot's radius and handle length). Each robot records
+//      at step k whether it is held (in a slot of its own for step k); at step k + 1 every robot
+//      reads the records of step k, so all robots see the same set, whatever their order or
+//      thread. While some robot was held within the last open_hold seconds and the leader is
+//      still at rest, every offset is scaled by s = min(open_scale_max, max(1, (2 D + margin) /
+//      d_min)), d_min the least distance between two places: the places move apart until any two
+//      leave room for a robot between them, the held robot passes, and open_hold after the last
+//      held record the offsets return to scale 1 (a contraction about the leader keeps who is
+//      inside and who outside). The neighbours the law is told have their offsets scaled too.
+//
 // c = the chassis bounding radius + margin. Everything reads only the robot's own snapshot
 // and the (static, known) obstacle map, and writes only the robot's own state: results do not
 // depend on robot order or threads. Replans are staggered by robot id (robot i replans on the
@@ -68,6 +82,13 @@ struct EscapeConfig {
   /// [m] >= 0: in Direct mode, the leader stopped, within this distance of its goal the law
   /// is told no sensed obstacle points ("Settling" above); 0 = never. Meant with safety on.
   double settle_radius = 0.0;
+  /// [s] >= 0: the formation stays open this long after the last held robot ("Opening"
+  /// above); 0 = never open.
+  double open_hold = 20.0;
+  /// [m/s] >= 0: a robot slower than this (handle point speed) can be held.
+  double held_speed = 0.05;
+  /// [-] >= 1: the largest scale the opening applies to the offsets.
+  double open_scale_max = 2.0;
 };
 
 /// Throws std::invalid_argument naming the first parameter out of its documented range.
@@ -99,6 +120,10 @@ class EscapeLayer {
   std::vector<BlockedRobot> blocked() const;
   /// True when some robot has been blocked for at least blocked_timeout at time t [s].
   bool timedOut(double t) const;
+  /// True when robot i recorded itself held at step `step` ("Opening" above).
+  bool held(int i, std::int64_t step) const;
+  /// The scale robot i applied to the offsets at its last adjust (1: closed).
+  double scale(int i) const { return robots_[static_cast<std::size_t>(i)].applied_scale; }
   const EscapeConfig& config() const { return config_; }
   const EscapeRoadMap& roadMap() const { return *map_; }
 
@@ -109,7 +134,20 @@ class EscapeLayer {
     EscapeMode mode = EscapeMode::Direct;
     double blocked_since = std::numeric_limits<double>::quiet_NaN();
     Vec2 where = Vec2::Zero(), goal = Vec2::Zero();
+    /// Opening: the steps at which this robot was held, one slot per step parity (robot i
+    /// writes slot k mod 2 at step k while the others read slot (k − 1) mod 2: no race).
+    std::int64_t held_at[2] = {-1, -1};
+    double open_until = -std::numeric_limits<double>::infinity();  ///< [s] this robot's copy
+    double open_scale = 0.0;    ///< s, computed at the robot's first adjust (0: not yet)
+    double applied_scale = 1.0;
+    std::vector<Vec2> neighbor_offset;   ///< the scaled neighbour offsets the law is told
+    std::vector<double> neighbor_distance;
   };
+  /// Applies the opening's scale to obs (offsets, place, neighbours); returns the scale.
+  double open(Observation& obs, Robot& r, std::int64_t step);
+  /// Records whether robot r is held at `step` (h its handle point, aim its first leg's end).
+  void recordHeld(const Observation& obs, Robot& r, const Vec2& h, const Vec2& goal, const Vec2& aim,
+                  std::int64_t step) const;
   Vec2 goalOf(const Observation& obs) const;
   /// The point `lookahead` along the path beyond h's projection, and the length left to the end.
   std::pair<Vec2, double> carrot(const std::vector<Vec2>& path, const Vec2& h) const;

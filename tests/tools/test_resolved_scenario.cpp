@@ -100,6 +100,9 @@ void expectSameSpec(const ScenarioSpec& a, const ScenarioSpec& b) {
     expectSame(ea.blocked_timeout, eb.blocked_timeout, "controller.escape.blocked_timeout");
     EXPECT_EQ(ea.circle_segments, eb.circle_segments);
     expectSame(ea.settle_radius, eb.settle_radius, "controller.escape.settle_radius");
+    expectSame(ea.open_hold, eb.open_hold, "controller.escape.open_hold");
+    expectSame(ea.held_speed, eb.held_speed, "controller.escape.held_speed");
+    expectSame(ea.open_scale_max, eb.open_scale_max, "controller.escape.open_scale_max");
   }
 
   ASSERT_EQ(a.leader.waypoints.size(), b.leader.waypoints.size());

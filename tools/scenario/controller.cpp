@@ -56,13 +56,14 @@ std::optional<Value> valueOf(const ControllerInfo& info, const MapReader& map, c
 }
 
 // controller.escape: {enabled, margin, lookahead, replan_period, blocked_timeout, circle_segments,
-// settle_radius}.
+// settle_radius, open_hold, held_speed, open_scale_max}.
 EscapeConfig readEscape(const Value& section, const ControllerInfo& info, std::vector<std::string>& warnings) {
   if (!section.isMap())
     section.expected(
-        "a map with enabled, margin, lookahead, replan_period, blocked_timeout, circle_segments, settle_radius");
+        "a map with enabled, margin, lookahead, replan_period, blocked_timeout, circle_segments, settle_radius, "
+        "open_hold, held_speed, open_scale_max");
   const std::vector<std::string> others = {"margin", "lookahead", "replan_period", "blocked_timeout", "circle_segments",
-                                           "settle_radius"};
+                                           "settle_radius", "open_hold", "held_speed", "open_scale_max"};
   std::vector<std::string> keys = {"enabled"};
   keys.insert(keys.end(), others.begin(), others.end());
   MapReader map = section.map(keys);
@@ -74,6 +75,9 @@ EscapeConfig readEscape(const Value& section, const ControllerInfo& info, std::v
   c.blocked_timeout = map.number("blocked_timeout", c.blocked_timeout, Range::positive());
   c.circle_segments = static_cast<int>(map.integer("circle_segments", c.circle_segments, 8, 256));
   c.settle_radius = map.number("settle_radius", c.settle_radius, Range::nonNegative());
+  c.open_hold = map.number("open_hold", c.open_hold, Range::nonNegative());
+  c.held_speed = map.number("held_speed", c.held_speed, Range::nonNegative());
+  c.open_scale_max = map.number("open_scale_max", c.open_scale_max, Range::closed(1.0, std::numeric_limits<double>::infinity()));
   if (c.enabled && info.formation != FormationKind::Places) {
     Value where = map.find("enabled").value_or(section);
     where.fail("the escape layer needs a law that steers each robot to a place around the leader; controller type " +
