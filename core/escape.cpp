@@ -29,6 +29,7 @@ void validateEscapeConfig(const EscapeConfig& c) {
           "settle_radius must be a finite number >= 0 (metres)");
   require(c.open_hold >= 0.0 && std::isfinite(c.open_hold), "open_hold must be a finite number >= 0 (seconds)");
   require(c.held_speed >= 0.0 && std::isfinite(c.held_speed), "held_speed must be a finite number >= 0 (m/s)");
+  require(c.held_delay >= 0.0 && std::isfinite(c.held_delay), "held_delay must be a finite number >= 0 (seconds)");
   require(c.open_scale_max >= 1.0 && std::isfinite(c.open_scale_max), "open_scale_max must be a finite number >= 1");
   require(c.circle_segments >= 8 && c.circle_segments <= 256, "circle_segments must be an integer in 8..256");
 }
@@ -151,7 +152,14 @@ void EscapeLayer::recordHeld(const Observation& obs, Robot& r, const Vec2& h, co
       }
     }
   }
-  r.held_at[step & 1] = held ? step : -1;
+  if (!held) r.held_since = std::numeric_limits<double>::quiet_NaN();
+  else if (std::isnan(r.held_since)) r.held_since = obs.t;
+  r.held_at[step & 1] = held && obs.t - r.held_since >= config_.held_delay - 1e-9 ? step : -1;
+}
+
+void EscapeLayer::clearHeld(Robot& r, std::int64_t step) {
+  r.held_at[step & 1] = -1;
+  r.held_since = std::numeric_limits<double>::quiet_NaN();
 }
 
 bool EscapeLayer::held(int i, std::int64_t step) const {
@@ -192,7 +200,7 @@ void EscapeLayer::adjust(Observation& obs, std::int64_t step) {
     tell(g, false);
     if (obs.leader.v_WVL.squaredNorm() == 0.0 && (g - h).norm() < config_.settle_radius) obs.obstacle_points_W = {};
     if (stopped) recordHeld(obs, r, h, g, g, step);
-    else r.held_at[step & 1] = -1;
+    else clearHeld(r, step);
     return;
   }
   const bool due = (r.path.empty() && r.mode != EscapeMode::Blocked) || (step + obs.id) % period_steps_ == 0;
@@ -208,7 +216,7 @@ void EscapeLayer::adjust(Observation& obs, std::int64_t step) {
   if (r.mode == EscapeMode::Blocked && r.path.empty()) {
     if (std::isnan(r.blocked_since)) r.blocked_since = obs.t;
     r.where = h;
-    r.held_at[step & 1] = -1;  // held by obstacles, not by robots
+    clearHeld(r, step);  // held by obstacles, not by robots
     tell(h, true);
     return;
   }
@@ -217,7 +225,7 @@ void EscapeLayer::adjust(Observation& obs, std::int64_t step) {
   r.path.back() = g;
   const auto [aim, remaining] = carrot(r.path, h);
   if (stopped) recordHeld(obs, r, h, g, aim, step);
-  else r.held_at[step & 1] = -1;
+  else clearHeld(r, step);
   const Vec2 d = aim - h;
   const double n = d.norm();
   tell(n > 0.0 ? Vec2(h + d * (remaining / n)) : g, true);

@@ -44,7 +44,9 @@
 //      is *held* when it is farther than D from its goal, slower than held_speed, and the first
 //      leg of its way (the segment to its goal, or to its detour's aim) passes ahead of it
 //      within D of another robot's handle point (D = 2 (r + L) + margin, the distance two
-//      protective disks keep, r and L the robot's radius and handle length). Each robot records
+//      protective disks keep, r and L the robot's radius and handle length), all three without a
+//      break for held_delay seconds (a formation that has just closed is at rest for a moment
+//      with every goal moved: that is no hold). Each robot records
 //      at step k whether it is held (in a slot of its own for step k); at step k + 1 every robot
 //      reads the records of step k, so all robots see the same set, whatever their order or
 //      thread. While some robot was held within the last open_hold seconds and the leader is
@@ -87,6 +89,8 @@ struct EscapeConfig {
   double open_hold = 20.0;
   /// [m/s] >= 0: a robot slower than this (handle point speed) can be held.
   double held_speed = 0.05;
+  /// [s] >= 0: how long a robot must meet the held conditions before it records itself held.
+  double held_delay = 3.0;
   /// [-] >= 1: the largest scale the opening applies to the offsets.
   double open_scale_max = 2.0;
 };
@@ -138,6 +142,7 @@ class EscapeLayer {
     /// writes slot k mod 2 at step k while the others read slot (k − 1) mod 2: no race).
     std::int64_t held_at[2] = {-1, -1};
     double open_until = -std::numeric_limits<double>::infinity();  ///< [s] this robot's copy
+    double held_since = std::numeric_limits<double>::quiet_NaN();  ///< [s] held conditions met since
     double open_scale = 0.0;    ///< s, computed at the robot's first adjust (0: not yet)
     double applied_scale = 1.0;
     std::vector<Vec2> neighbor_offset;   ///< the scaled neighbour offsets the law is told
@@ -148,6 +153,7 @@ class EscapeLayer {
   /// Records whether robot r is held at `step` (h its handle point, aim its first leg's end).
   void recordHeld(const Observation& obs, Robot& r, const Vec2& h, const Vec2& goal, const Vec2& aim,
                   std::int64_t step) const;
+  static void clearHeld(Robot& r, std::int64_t step);
   Vec2 goalOf(const Observation& obs) const;
   /// The point `lookahead` along the path beyond h's projection, and the length left to the end.
   std::pair<Vec2, double> carrot(const std::vector<Vec2>& path, const Vec2& h) const;

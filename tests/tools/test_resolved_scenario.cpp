@@ -102,6 +102,7 @@ void expectSameSpec(const ScenarioSpec& a, const ScenarioSpec& b) {
     expectSame(ea.settle_radius, eb.settle_radius, "controller.escape.settle_radius");
     expectSame(ea.open_hold, eb.open_hold, "controller.escape.open_hold");
     expectSame(ea.held_speed, eb.held_speed, "controller.escape.held_speed");
+    expectSame(ea.held_delay, eb.held_delay, "controller.escape.held_delay");
     expectSame(ea.open_scale_max, eb.open_scale_max, "controller.escape.open_scale_max");
   }
 
