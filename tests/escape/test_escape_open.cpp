@@ -91,6 +91,40 @@ TEST(EscapeOpen, ARobotOutsideARingReachesTheCentreOnlyWhenTheRingOpens) {
   }
 }
 
+// 260 robots (two chunks of robots with two threads: tools/sim/simulation.cpp's kMinChunk is
+// 128) from random starts onto a 20 × 13 grid 2 m apart at a leader at rest: some robots end up
+// held, the records open the grid, and one thread or two give the same motion bit for bit.
+TEST(EscapeOpen, TheSameMotionOnOneAndTwoThreadsWhileOpening) {
+  const std::string yaml =
+      "name: big\nseed: 1\nsim: {dt: 0.05, duration: 40}\n"
+      "robot: {radius: 0.4, mass: 1.0, handle_length: 0.2, sensor: {rays: 16, range: 3.0}}\n"
+      "robots: {count: 260, start: {random: {region: [[-22, -16], [22, 16]], min_separation: 1.6}}}\n"
+      "formation: {shape: grid, spacing: 2.0, columns: 20, frame: world}\n"
+      "controller: {type: potential, k_vl: 0.1, k_iv: 0.05, k_ob: 1.0, k_f: 0.6, rotate_obstacle_force: false, "
+      "saturation: 1.0, safety: {enabled: true}, escape: {enabled: true, held_delay: 1.0}}\n"
+      "leader: {position: [0, 0]}\n";
+  std::vector<std::vector<Vec2>> finals;
+  for (const char* threads : {"sim.threads=1", "sim.threads=2"}) {
+    LoadOptions lo;
+    lo.overrides = {threads};
+    const ScenarioSpec spec = loadScenarioString(yaml, "big.yaml", lo);
+    Simulation sim(spec);
+    bool opened = false;
+    for (;;) {
+      sim.senseAndControl();
+      opened = opened || sim.escape()->scale(0) > 1.0;
+      if (sim.finished()) break;
+      sim.advance();
+    }
+    EXPECT_TRUE(opened) << threads;
+    std::vector<Vec2> h;
+    for (const RobotSnapshot& r : sim.snapshot()) h.push_back(r.handle.p_WH);
+    finals.push_back(h);
+  }
+  ASSERT_EQ(finals[0].size(), finals[1].size());
+  for (std::size_t i = 0; i < finals[0].size(); ++i) EXPECT_EQ(finals[0][i], finals[1][i]) << "robot " << i;
+}
+
 // ---- the decision on a hand-made snapshot --------------------------------------------------
 
 // Six ring places of radius 2 round a centre place at a leader at rest at the origin: the ring's
