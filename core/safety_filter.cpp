@@ -114,6 +114,9 @@ SafetyResult filterHandleAcceleration(const SafetyConfig& config, const SafetyRo
     // same snapshot, and ℓ_i + ℓ_j = g. Each robot brakes its own motion within its share.
     const double w = -n.dot(v), w_j = n.dot(j.v_WH);
     const double g = d - reach - j.reach - config.margin;
+    // Receding, and idle even if j's stopping distance were its largest, ‖v_j‖²/(2a) ≥ s_j:
+    // the line below would be left out anyway (no square root for ‖v_j‖).
+    if (w <= 0.0 && bindsNoAcceleration(0.5 * (g - j.v_WH.squaredNorm() / (2.0 * a)), 0.0, a, dt, U)) continue;
     const double s_i = stopDistance(a, w, speed), s_j = stopDistance(a, w_j, j.v_WH.norm());
     addLine(n, 0.5 * (g + s_i - s_j), w, backupDecel(a, w, speed));
     // Each keeps its stopping point within half of the stopping points' gap G = g − s_i − s_j.

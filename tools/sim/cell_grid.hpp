@@ -54,12 +54,15 @@ class CellGrid {
     assert(points_.size() == items_.size());  // built by buildPoints
     int x0, y0, x1, y1;
     if (!cellRange(lo, hi, x0, y0, x1, y1)) return;
+    // Local copies: f may write memory the compiler cannot tell apart from the members.
+    const int* const items = items_.data();
+    const Vec2* const points = points_.data();
     for (int y = y0; y <= y1; ++y) {
       const auto row = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_);
       // The cells x0..x1 of a row are contiguous in items_ and points_.
       const auto first = static_cast<std::size_t>(start_[row + static_cast<std::size_t>(x0)]);
       const auto last = static_cast<std::size_t>(start_[row + static_cast<std::size_t>(x1) + 1]);
-      for (std::size_t k = first; k < last; ++k) f(items_[k], points_[k]);
+      for (std::size_t k = first; k < last; ++k) f(items[k], points[k]);
     }
   }
   double cellSize() const { return cell_; }
