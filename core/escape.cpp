@@ -1,6 +1,7 @@
 #include "core/escape.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -92,32 +93,40 @@ double disksApart(const Observation& obs, double margin) {
 
 }  // namespace
 
-double EscapeLayer::open(Observation& obs, Robot& r, std::int64_t step) {
-  r.applied_scale = 1.0;
-  if (config_.open_hold <= 0.0 || obs.swarm == nullptr || obs.leader.v_WVL.squaredNorm() != 0.0) return 1.0;
-  if (r.open_scale == 0.0) {
-    // s from the places' least distance (pairs closer than a micrometre are one place, e.g.
-    // two groups' offsets): room for one robot, D from each, between any two.
-    const auto& o = obs.swarm->offset_W;
-    double d_min = std::numeric_limits<double>::infinity();
-    for (std::size_t a = 0; a < o.size(); ++a)
-      for (std::size_t b = a + 1; b < o.size(); ++b) {
-        const double d = (o[a] - o[b]).norm();
-        if (d > 1e-6) d_min = std::min(d_min, d);
-      }
-    const double need = 2.0 * disksApart(obs, config_.margin) + config_.margin;
-    r.open_scale = std::isfinite(d_min) ? std::clamp(need / d_min, 1.0, config_.open_scale_max) : 1.0;
-  }
+void EscapeLayer::beginStep(std::int64_t step, std::span<const Vec2> offset_W, bool leader_stopped) {
   // Every robot's record of the previous step (written in slot (step − 1) mod 2; this step's
-  // records go to the other slot): the same set for every robot, in any order or thread.
+  // records go to the other slot): one answer for every robot, in any order or thread.
+  held_before_ = false;
   if (step >= 1) {
     const std::int64_t prev = step - 1;
     for (const Robot& other : robots_)
       if (other.held_at[prev & 1] == prev) {
-        r.open_until = obs.t + config_.open_hold;
+        held_before_ = true;
         break;
       }
   }
+  if (config_.open_hold <= 0.0 || !leader_stopped || !std::isnan(place_gap_)) return;
+  // d_min, once: the places' least distance (pairs closer than a micrometre are one place,
+  // e.g. two groups' offsets).
+  double d_min = std::numeric_limits<double>::infinity();
+  for (std::size_t a = 0; a < offset_W.size(); ++a)
+    for (std::size_t b = a + 1; b < offset_W.size(); ++b) {
+      const double d = (offset_W[a] - offset_W[b]).norm();
+      if (d > 1e-6) d_min = std::min(d_min, d);
+    }
+  place_gap_ = d_min;
+}
+
+double EscapeLayer::open(Observation& obs, Robot& r) {
+  r.applied_scale = 1.0;
+  if (config_.open_hold <= 0.0 || obs.swarm == nullptr || obs.leader.v_WVL.squaredNorm() != 0.0) return 1.0;
+  assert(!std::isnan(place_gap_) && "beginStep computes d_min when a leader has stopped");
+  if (r.open_scale == 0.0) {
+    // s: room for one robot, D from each, between any two places.
+    const double need = 2.0 * disksApart(obs, config_.margin) + config_.margin;
+    r.open_scale = std::isfinite(place_gap_) ? std::clamp(need / place_gap_, 1.0, config_.open_scale_max) : 1.0;
+  }
+  if (held_before_) r.open_until = obs.t + config_.open_hold;
   if (!(obs.t < r.open_until) || r.open_scale <= 1.0) return 1.0;
   const double s = r.open_scale;
   obs.offset_W *= s;
@@ -170,7 +179,7 @@ void EscapeLayer::adjust(Observation& obs, std::int64_t step) {
   Robot& r = robots_[static_cast<std::size_t>(obs.id)];
   // Held records are about a stopped leader's places (decided before `tell` rewrites it).
   const bool stopped = obs.leader.v_WVL.squaredNorm() == 0.0;
-  open(obs, r, step);
+  open(obs, r);
   const Vec2 h = obs.handle.p_WH;
   const Vec2 start = map_->pushOut(h);
   const Vec2 g = goalOf(obs);

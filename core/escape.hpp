@@ -65,6 +65,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "core/controller.hpp"
@@ -115,6 +116,11 @@ class EscapeLayer {
   EscapeLayer(const EscapeConfig& config, const std::vector<Obstacle>& obstacles, double chassis_radius, int count,
               double dt);
 
+  /// Once per step, serially, before any robot's adjust: what the opening reads of the whole
+  /// swarm, decided once instead of by every robot. Whether some robot recorded itself held at
+  /// step − 1 ("Opening" above), and, the first time a leader has stopped (leader_stopped),
+  /// the least distance between two places of offset_W [m] (the formation's, for the scale).
+  void beginStep(std::int64_t step, std::span<const Vec2> offset_W, bool leader_stopped);
   /// Rewrites robot obs.id's observation for this step (goal, detour or hold, as above).
   /// Writes only that robot's state: safe to call for different robots on different threads.
   void adjust(Observation& obs, std::int64_t step);
@@ -149,7 +155,7 @@ class EscapeLayer {
     std::vector<double> neighbor_distance;
   };
   /// Applies the opening's scale to obs (offsets, place, neighbours); returns the scale.
-  double open(Observation& obs, Robot& r, std::int64_t step);
+  double open(Observation& obs, Robot& r);
   /// Records whether robot r is held at `step` (h its handle point, aim its first leg's end).
   void recordHeld(const Observation& obs, Robot& r, const Vec2& h, const Vec2& goal, const Vec2& aim,
                   std::int64_t step) const;
@@ -162,6 +168,8 @@ class EscapeLayer {
   std::unique_ptr<EscapeRoadMap> map_;
   std::vector<Robot> robots_;
   std::int64_t period_steps_ = 1;
+  bool held_before_ = false;  ///< beginStep: some robot recorded itself held at the previous step
+  double place_gap_ = std::numeric_limits<double>::quiet_NaN();  ///< beginStep: d_min [m] (NaN: not yet)
 };
 
 }  // namespace formsim

@@ -16,6 +16,7 @@
 #include "scenario/error.hpp"
 #include "scenario/loader.hpp"
 #include "sim/simulation.hpp"
+#include "tests/escape/closed_loop.hpp"
 
 namespace formsim {
 namespace {
@@ -27,24 +28,10 @@ struct RunResult {
 };
 
 RunResult simulate(const std::string& yaml, const std::vector<std::string>& overrides) {
-  LoadOptions lo;
-  lo.overrides = overrides;
-  const ScenarioSpec spec = loadScenarioString(yaml, "test.yaml", lo);
-  Simulation sim(spec);
   RunResult r;
-  for (;;) {
-    sim.senseAndControl();
-    if (sim.finished()) break;
-    sim.advance();
-    r.contacts += static_cast<int>(sim.newContacts().size());
-  }
-  double sq = 0;
-  for (const RobotSnapshot& s : sim.snapshot()) {
-    const double e = (s.handle.p_WH - s.place_W).norm();
-    sq += e * e;
-    r.worst = std::max(r.worst, e);
-  }
-  r.final_error = std::sqrt(sq / static_cast<double>(sim.snapshot().size()));
+  const ClosedLoop run =
+      runToEnd(yaml, overrides, [&](std::span<const ContactEvent> contacts) { r.contacts += static_cast<int>(contacts.size()); });
+  r.final_error = finalPlaceError(*run.sim, &r.worst);
   return r;
 }
 
@@ -163,12 +150,14 @@ struct Snapshot {
 std::vector<Vec2> placesTold(EscapeLayer& layer, const Snapshot& s, const std::vector<int>& order, int steps,
                              const Vec2& leader_velocity = Vec2::Zero()) {
   std::vector<Vec2> told(s.p.size());
-  for (int k = 0; k < steps; ++k)
+  for (int k = 0; k < steps; ++k) {
+    layer.beginStep(k, s.offsets, leader_velocity.squaredNorm() == 0.0);  // as Simulation does, once per step
     for (int i : order) {
       Observation obs = s.observe(i, 0.05 * k, leader_velocity);
       layer.adjust(obs, k);
       told[static_cast<std::size_t>(i)] = obs.place_W;
     }
+  }
   return told;
 }
 

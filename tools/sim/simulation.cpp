@@ -173,6 +173,12 @@ void Simulation::senseAndControl() {
     pacing_factor_ = formsim::pacingFactor(spec_.pacing, groupLag(p_WH_, places_));
     leaders_[0].v_WVL *= pacing_factor_;
   }
+  // The escape layer's whole-swarm reads of this snapshot, once (core/escape.hpp, beginStep).
+  if (escape_) {
+    const bool stopped =
+        std::any_of(leaders_.begin(), leaders_.end(), [](const LeaderSample& l) { return l.v_WVL.squaredNorm() == 0.0; });
+    escape_->beginStep(step_, offset_W_, stopped);
+  }
   const Clock::time_point t1 = timing_ ? Clock::now() : Clock::time_point{};
 
   // Phase 2: control, a const function of the snapshot for each robot.
