@@ -1,9 +1,11 @@
 # ---- the escape layer and the challenge suite (issue 14 items 2 and 4) ----------------------
 add_executable(test_escape test_escape.cpp)
 target_link_libraries(test_escape PRIVATE formsim_sim formsim_scenario GTest::gtest_main formsim_warnings)
+target_include_directories(test_escape PRIVATE ${PROJECT_SOURCE_DIR})  # tests/escape/closed_loop.hpp
 gtest_discover_tests(test_escape PROPERTIES LABELS escape)
 add_executable(test_escape_open test_escape_open.cpp)
 target_link_libraries(test_escape_open PRIVATE formsim_sim formsim_scenario GTest::gtest_main formsim_warnings)
+target_include_directories(test_escape_open PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(test_escape_open PROPERTIES LABELS escape)
 # Every challenge file loads (formsim validate: exit 0); the 10-seed table is `formsim challenge`.
 file(GLOB challenge_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/challenge/*.yaml)

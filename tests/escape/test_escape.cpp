@@ -14,6 +14,7 @@
 #include "scenario/error.hpp"
 #include "scenario/loader.hpp"
 #include "sim/simulation.hpp"
+#include "tests/escape/closed_loop.hpp"
 
 namespace formsim {
 namespace {
@@ -93,20 +94,12 @@ struct RunResult {
 };
 
 RunResult simulate(const std::string& yaml, const std::vector<std::string>& overrides) {
-  LoadOptions lo;
-  lo.overrides = overrides;
-  const ScenarioSpec spec = loadScenarioString(yaml, "test.yaml", lo);
-  Simulation sim(spec);
   RunResult r;
-  for (;;) {
-    sim.senseAndControl();
-    if (sim.finished()) break;
-    sim.advance();
-    for (const ContactEvent& e : sim.newContacts()) r.robot_obstacle += e.kind == ContactKind::RobotObstacle ? 1 : 0;
-  }
-  double sq = 0;
-  for (const RobotSnapshot& s : sim.snapshot()) sq += (s.handle.p_WH - s.place_W).squaredNorm();
-  r.final_error = std::sqrt(sq / static_cast<double>(sim.snapshot().size()));
+  const ClosedLoop run = runToEnd(yaml, overrides, [&](std::span<const ContactEvent> contacts) {
+    for (const ContactEvent& e : contacts) r.robot_obstacle += e.kind == ContactKind::RobotObstacle ? 1 : 0;
+  });
+  const Simulation& sim = *run.sim;
+  r.final_error = finalPlaceError(sim);
   r.blocked_out = sim.blockedOut();
   if (sim.escape())
     for (const BlockedRobot& b : sim.escape()->blocked()) r.blocked.push_back(b.id);
