@@ -20,6 +20,7 @@ add_library(formsim_core STATIC
   metrics.cpp
   procrustes.cpp
   path_planner.cpp
+  place_assignment.cpp
   potential_controller.cpp
   qp2d.cpp
   rigidity.cpp

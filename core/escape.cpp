@@ -32,6 +32,8 @@ void validateEscapeConfig(const EscapeConfig& c) {
   require(c.held_speed >= 0.0 && std::isfinite(c.held_speed), "held_speed must be a finite number >= 0 (m/s)");
   require(c.held_delay >= 0.0 && std::isfinite(c.held_delay), "held_delay must be a finite number >= 0 (seconds)");
   require(c.open_scale_max >= 1.0 && std::isfinite(c.open_scale_max), "open_scale_max must be a finite number >= 1");
+  require(c.reassign_period >= 0.0 && std::isfinite(c.reassign_period),
+          "reassign_period must be a finite number >= 0 (seconds)");
   require(c.circle_segments >= 8 && c.circle_segments <= 256, "circle_segments must be an integer in 8..256");
 }
 

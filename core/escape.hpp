@@ -94,6 +94,10 @@ struct EscapeConfig {
   double held_delay = 3.0;
   /// [-] >= 1: the largest scale the opening applies to the offsets.
   double open_scale_max = 2.0;
+  /// [s] >= 0: every this often (from the first step) the places are given anew to the robots,
+  /// by the least sum of squared distances (core/place_assignment.hpp); 0 = robot i holds
+  /// place i for the whole run.
+  double reassign_period = 1.0;
 };
 
 /// Throws std::invalid_argument naming the first parameter out of its documented range.

@@ -66,7 +66,10 @@ TEST(EscapeOpen, ARobotOutsideARingReachesTheCentreOnlyWhenTheRingOpens) {
   for (const Ring& g : {Ring{6, 2.0, 5.0}, Ring{8, 2.6, 6.0}, Ring{5, 1.6, 4.5}}) {
     const std::string yaml = ringScenario(g.n, g.radius, g.outside);
     const std::string what = std::to_string(g.n) + " places of radius " + std::to_string(g.radius);
-    const std::vector<std::string> safe = {"controller.safety.enabled=true", "controller.escape.enabled=true"};
+    // Places by id throughout: the opening alone (reassignment solves this ring another way,
+    // tests/escape/test_place_assignment.cpp).
+    const std::vector<std::string> safe = {"controller.safety.enabled=true", "controller.escape.enabled=true",
+                                           "controller.escape.reassign_period=0"};
     std::vector<std::string> closed = safe;
     closed.push_back("controller.escape.open_hold=0");
     // Never opened: the centre's robot stays outside the ring (at least a disk away).

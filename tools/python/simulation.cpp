@@ -4,6 +4,7 @@
 // metrics sample, advance, the new contacts; so sim.metrics() at the end equals the run's
 // metrics.json (but the wall time), and sim.state() at every step equals trajectory.csv.
 // The GIL is released while C++ steps; a Python law takes it for its own call.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -69,6 +70,15 @@ class PySimulation {
     d["heading"] = l.heading;
     d["s"] = l.s;
     return d;
+  }
+
+  /// (N,): the formation place each robot holds now (escape layer's reassignment; else 0..N−1).
+  py::array_t<int> places() {
+    ensureControlled();
+    const auto place_of = sim_.placeOf();
+    py::array_t<int> a(static_cast<py::ssize_t>(place_of.size()));
+    std::copy(place_of.begin(), place_of.end(), a.mutable_data());
+    return a;
   }
 
   py::list newContacts() const {
@@ -194,6 +204,7 @@ void bindSimulation(py::module_& m) {
       .def("state", &PySimulation::state)
       .def("leader", &PySimulation::leader)
       .def("new_contacts", &PySimulation::newContacts)
+      .def("places", &PySimulation::places)
       .def("sensed", &PySimulation::sensed, py::arg("i"))
       .def("metrics", &PySimulation::metrics)
       .def("apply_force", &PySimulation::applyForce, py::arg("i"), py::arg("f"))

@@ -165,6 +165,8 @@ RecordedRun openRecordedRun(const std::string& dir) {
   }
   run.has_sensed = regularFile(fs::path(dir) / "sensed.csv");
   run.has_rays = regularFile(fs::path(dir) / "rays.csv");
+  if (regularFile(fs::path(dir) / "places.csv"))
+    run.place_changes = readPlaceChanges((fs::path(dir) / "places.csv").string(), run.setup.count);
   return run;
 }
 

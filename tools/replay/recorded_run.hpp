@@ -1,7 +1,7 @@
 #pragma once
 // A run folder (written by `formsim run`, docs/outputs.md) as the source of frames: the
 // FrameSetup from scenario.json, the contacts from metrics.json, and the recorded steps of
-// trajectory.csv, leader.csv, sensed.csv and rays.csv, streamed one time step at a time (a
+// trajectory.csv, leader.csv, sensed.csv and rays.csv (places.csv, small, read whole), streamed one time step at a time (a
 // run of millions of rows is never held in memory).
 
 #include <cstdint>
@@ -13,6 +13,7 @@
 
 #include "core/leader_path.hpp"
 #include "plot/csv_reader.hpp"
+#include "plot/place_changes.hpp"
 #include "sim/frame_recorder.hpp"
 
 namespace formsim {
@@ -33,6 +34,9 @@ struct RecordedRun {
   std::optional<std::vector<ContactEvent>> contacts;
   bool has_sensed = false;    ///< sensed.csv is there (output.sensing)
   bool has_rays = false;      ///< rays.csv is there (output.sensing)
+  /// places.csv's rows (the escape layer gave the places anew), in file order. Empty without
+  /// the file: robot i holds place i.
+  std::vector<PlaceChange> place_changes;
 };
 
 /// Reads and checks DIR/scenario.json and DIR/metrics.json, and that trajectory.csv and

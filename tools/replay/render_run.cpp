@@ -218,6 +218,8 @@ RenderReport renderRecordedRun(const RenderRequest& request, void (*on_notes)(co
   std::vector<Vec2> row_sensed;
   std::vector<std::pair<Vec2, Vec2>> row_rays;
   std::int64_t last_step = -1;
+  std::vector<int> place_of;  // robot -> place (places.csv), applied up to the current step
+  std::size_t next_place = 0;
 
   for (;;) {
     if (os::stopSignal() != 0) break;
@@ -253,10 +255,16 @@ RenderReport renderRecordedRun(const RenderRequest& request, void (*on_notes)(co
       }
       leader_v_heading = heading.at(t, a.leader_v);
     }
-    // Places q_VL + o_i, as the simulation makes them (sim/simulation.cpp, senseRobot).
+    // Places q_VL + o_p, p the place robot i holds at step k (places.csv), as the simulation
+    // makes them (sim/simulation.cpp, senseRobot).
+    next_place = applyPlaceChanges(run.place_changes, *k, next_place, setup.count, place_of);
+    if (run.place_changes.empty())
+      state.place_of.clear();
+    else
+      state.place_of = place_of;
     const double frame_angle = run.leader_frame ? leader_v_heading : 0.0;
     for (std::size_t i = 0; i < state.robots.size(); ++i) {
-      const Vec2& o = setup.offsets[i];
+      const Vec2& o = setup.offsets[static_cast<std::size_t>(place_of[i])];
       state.robots[i].place_W = state.leader + (frame_angle == 0.0 ? o : rotate(o, frame_angle));
     }
 

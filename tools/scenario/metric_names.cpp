@@ -62,7 +62,10 @@ std::vector<MetricName> metricNames(const ScenarioSpec& spec) {
                                {"blocked.robots." + robots + ".id", MetricKind::Number},
                                {"blocked.robots." + robots + ".since", MetricKind::Number},
                                {"blocked.robots." + robots + ".where.[2]", MetricKind::Number},
-                               {"blocked.robots." + robots + ".goal.[2]", MetricKind::Number}});
+                               {"blocked.robots." + robots + ".goal.[2]", MetricKind::Number},
+                               {"places.reassignments", MetricKind::Number},
+                               {"places.robots_moved", MetricKind::Number},
+                               {"places.final." + robots, MetricKind::Number}});
   }
   // The safety layer's counts (controller.safety): only when it is on.
   if (spec.controller.safety.enabled)

@@ -196,6 +196,14 @@ void FrameRecorder::buildScene(const FrameState& state) {
   for (const Mark& m : marks_) scene_.collision_marks.push_back(m.p);
 
   scene_.links = setup_.links;
+  if (!state.place_of.empty()) {
+    holder_.resize(state.place_of.size());
+    for (std::size_t i = 0; i < state.place_of.size(); ++i) holder_[static_cast<std::size_t>(state.place_of[i])] = static_cast<int>(i);
+    for (auto& [a, b] : scene_.links) {
+      a = holder_[static_cast<std::size_t>(a)];
+      b = holder_[static_cast<std::size_t>(b)];
+    }
+  }
 
   scene_.trails.resize(trails_.size());
   for (std::size_t i = 0; i < trails_.size(); ++i) {

@@ -78,6 +78,9 @@ struct FrameState {
   std::vector<Robot> robots;                ///< index = robot, FrameSetup::count of them
   std::vector<Vec2> sensed;                 ///< every robot's sensed obstacle points [m]
   std::vector<std::pair<Vec2, Vec2>> rays;  ///< sensor rays (axle centre, end point) [m]
+  /// The place each robot holds (places.csv; empty: robot i holds place i). The links of
+  /// FrameSetup are between places; they are drawn between the robots that hold them.
+  std::vector<int> place_of;
   /// Contacts that began in the step that led to this one (kinds and indices as
   /// PhysicsWorld's; the time field is not used: the mark's time is t).
   std::vector<ContactEvent> contacts;
@@ -126,6 +129,7 @@ class FrameRecorder {
   std::unique_ptr<VideoEncoder> video_;
   os::Dir frames_dir_;
   render::Scene scene_;
+  std::vector<int> holder_;  ///< buildScene: the robot that holds each place
   render::CameraView fixed_camera_;
   double follow_meters_per_pixel_ = 0.05;
   std::int64_t next_frame_ = 0, total_frames_ = 0, rendered_ = 0;

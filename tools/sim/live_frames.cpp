@@ -12,6 +12,10 @@ void fillFrameState(const Simulation& sim, bool sensing, bool rays, FrameState& 
     state.robots[i] = {r.state.p_WA, r.state.theta, r.handle.p_WH, r.place_W};
   }
   state.contacts.assign(sim.newContacts().begin(), sim.newContacts().end());
+  if (sim.reassignments() > 0)
+    state.place_of.assign(sim.placeOf().begin(), sim.placeOf().end());
+  else
+    state.place_of.clear();
   state.sensed.clear();
   state.rays.clear();
   if (sensing) {

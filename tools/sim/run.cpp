@@ -24,6 +24,7 @@
 #include "sim/run_folder.hpp"
 #include "sim/run_metrics.hpp"
 #include "sim/run_spec_json.hpp"
+#include "sim/places_csv.hpp"
 #include "sim/sensing_csv.hpp"
 #include "sim/simulation.hpp"
 #include "sim/trajectory_csv.hpp"
@@ -172,7 +173,7 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   // the end, so a folder whose process was killed says it is incomplete (docs/outputs.md).
   out.writeAtomically("metrics.json", unfinishedJson(spec, "running", kRunningMessage));
   std::unique_ptr<LiveFrameRecorder> frames;
-  std::unique_ptr<CsvWriter> trajectory, leader, series, sensed, rays;
+  std::unique_ptr<CsvWriter> trajectory, leader, series, sensed, rays, places;
   try {
     out.writeAtomically("scenario.json", runSpecJson(spec).dump(2) + "\n");
     for (const auto& [name, content] : options.files) out.writeAtomically(name, content);
@@ -187,6 +188,7 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
       sensed = std::make_unique<CsvWriter>(out, "sensed.csv", sensingColumns());
       rays = std::make_unique<CsvWriter>(out, "rays.csv", sensingColumns());
     }
+    if (writesPlaces(spec)) places = std::make_unique<CsvWriter>(out, "places.csv", placesColumns());
   } catch (const std::exception& e) {
     // Passed the pre-flight, failed on the disk (full, or changed under us): a failed run.
     std::fprintf(stderr, "formsim: run failed: %s\n", printable(e.what()).c_str());
@@ -208,6 +210,7 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
 
   std::vector<Vec2> ray_ends;
+  std::vector<int> held_places;
   std::string status = "complete", message;
   int code = kExitOk;
   try {
@@ -216,6 +219,7 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
       const std::int64_t k = sim.stepIndex();
       const double t = sim.time();
       const MetricsSample sample = metrics.sample(sim);
+      if (places) writePlaceChanges(*places, sim, held_places);
 
       const auto snap = sim.snapshot();
       for (std::size_t i = 0; i < snap.size(); ++i) {
@@ -254,6 +258,7 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     series->close();
     if (sensed) sensed->close();
     if (rays) rays->close();
+    if (places) places->close();
     if (frames) frames->finish();
   } catch (const std::exception& e) {
     // A failure that follows a stop request (e.g. ffmpeg had to be killed) is the interrupt's.
@@ -262,7 +267,7 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     message = e.what();
     code = kExitRunFailed;
     // Keep what was computed up to this moment.
-    for (CsvWriter* w : {trajectory.get(), leader.get(), series.get(), sensed.get(), rays.get()}) {
+    for (CsvWriter* w : {trajectory.get(), leader.get(), series.get(), sensed.get(), rays.get(), places.get()}) {
       try {
         if (w) w->flush();
       } catch (...) {

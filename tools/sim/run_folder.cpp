@@ -177,10 +177,12 @@ void check(int fd, const std::string& path, const std::vector<Entry>& entries, b
 
 const std::vector<std::string>& runFileNames() {
   // Every file a run writes at the top of its folder: run (tools/sim/run.cpp), its provenance
-  // (tools/cli/provenance.cpp), render's sensing layers and view's page (issue 15).
+  // (tools/cli/provenance.cpp), render's sensing layers and view's page (issue 15), the escape
+  // layer's places (tools/sim/places_csv.hpp).
   static const std::vector<std::string> names = {
       "metrics.json", "scenario.json", "trajectory.csv", "leader.csv", "series.csv", "video.mp4",
-      "run.json",     "resolved.yaml", "input.yaml",     "sensed.csv", "rays.csv",   "view.html"};
+      "run.json",     "resolved.yaml", "input.yaml",     "sensed.csv", "rays.csv",   "view.html",
+      "places.csv"};
   return names;
 }
 

@@ -1,5 +1,7 @@
 #include "sim/run_metrics.hpp"
 
+#include "sim/places_csv.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -188,6 +190,12 @@ json blockedJson(const EscapeLayer& escape, const Simulation& sim) {
     robots.push_back({{"id", b.id}, {"since", b.since}, {"where", vec(b.where)}, {"goal", vec(b.goal)}});
   return {{"ended_run", sim.blockedOut()}, {"time", sim.time()}, {"robots", robots}};
 }
+// Who holds which place (the escape layer's reassignment, docs/outputs.md `places`).
+json placesJson(const Simulation& sim) {
+  json final_places = json::array();
+  for (int p : sim.placeOf()) final_places.push_back(p);
+  return {{"reassignments", sim.reassignments()}, {"robots_moved", sim.reassignedRobots()}, {"final", final_places}};
+}
 }  // namespace
 
 json RunMetrics::toJson(const Simulation& sim, double wall_seconds, const std::string& status,
@@ -222,14 +230,18 @@ json RunMetrics::toJson(const Simulation& sim, double wall_seconds, const std::s
 
   const double rms = samples_ > 0 ? std::sqrt(sum_sq_error_ / static_cast<double>(samples_)) : 0.0;
   j["formation_error"] = {{"final", final_error_}, {"max", max_error_}, {"max_time", max_error_time_}, {"rms", rms},
-                          {"definition", spec_.controller.formation == FormationKind::Places
-                                             ? "RMS over robots of |h_i - (q_VL + o_i)| [m]"
-                                             : "RMS over edges of (|h_i - h_j| - d_ij) [m]"}};
+                          {"definition", spec_.controller.formation != FormationKind::Places
+                                             ? "RMS over edges of (|h_i - h_j| - d_ij) [m]"
+                                         : writesPlaces(spec_)
+                                             ? "RMS over robots of |h_i - (q_VL + o_p)|, p the place robot i holds "
+                                               "(places.final) [m]"
+                                             : "RMS over robots of |h_i - (q_VL + o_i)| [m]"}};
   if (spec_.controller.formation == FormationKind::Places) {
     j["max_robot_error"] = {{"value", max_robot_error_}, {"robot", max_robot_error_robot_}, {"time", max_robot_error_time_}};
   }
   j["leader_pacing"] = spec_.pacing.enabled;
   if (const EscapeLayer* escape = sim.escape()) j["blocked"] = blockedJson(*escape, sim);
+  if (sim.escape()) j["places"] = placesJson(sim);
   j["shape_error"] = {{"final", final_shape_error_}, {"max", max_shape_error_}};
   j["procrustes_error"] = {{"final", final_procrustes_}, {"max", max_procrustes_}};
   j["procrustes_error_mirrored"] = {{"final", final_procrustes_mirrored_}};

@@ -9,6 +9,7 @@
 
 #include "core/leader_pacing.hpp"
 #include "core/metrics.hpp"
+#include "core/place_assignment.hpp"
 #include "core/robot_model.hpp"
 
 namespace formsim {
@@ -71,32 +72,9 @@ Simulation::Simulation(const ScenarioSpec& spec)
   params_.reserve(n);
   for (int i = 0; i < spec.count; ++i) params_.push_back(world_.effectiveParams(i));
 
-  // Flatten the neighbour sets once: J_i for laws of offsets around a leader, the edges
-  // i -> j for distance graphs (both one-way and fixed for the whole run, THESIS-NOTES §2–3).
-  nbr_begin_.assign(n + 1, 0);
-  if (spec.controller.formation == FormationKind::Places) {
-    const auto& neighbors = spec.formation.formation.neighbors;
-    const auto& offsets = spec.formation.formation.offsets;
-    for (std::size_t i = 0; i < n; ++i) {
-      nbr_begin_[i] = static_cast<int>(nbr_.size());
-      if (i >= neighbors.size()) continue;
-      for (int j : neighbors[i]) {
-        nbr_.push_back(j);
-        nbr_distance_.push_back((offsets[static_cast<std::size_t>(j)] - offsets[i]).norm());
-      }
-    }
-  } else {
-    std::vector<std::vector<std::pair<int, double>>> by_robot(n);
-    for (const Edge& e : spec.formation.edges) by_robot[static_cast<std::size_t>(e.i)].push_back({e.j, e.distance});
-    for (std::size_t i = 0; i < n; ++i) {
-      nbr_begin_[i] = static_cast<int>(nbr_.size());
-      for (const auto& [j, d] : by_robot[i]) {
-        nbr_.push_back(j);
-        nbr_distance_.push_back(d);
-      }
-    }
-  }
-  nbr_begin_[n] = static_cast<int>(nbr_.size());
+  place_of_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) place_of_[i] = static_cast<int>(i);
+  buildNeighbors();
 
   snapshot_.resize(n);
   p_WA_.resize(n);
@@ -114,9 +92,81 @@ Simulation::Simulation(const ScenarioSpec& spec)
   }
   grid_cell_ = std::max(1.0, law_->nearbyRadius() + spec.robot.params.handle_length);
   if (spec.controller.safety.enabled) ray_hits_.resize(n);
-  if (spec.controller.escape.enabled)
+  if (spec.controller.escape.enabled) {
     escape_ = std::make_unique<EscapeLayer>(spec.controller.escape, spec.obstacles, spec.robot.params.radius, spec.count,
                                             spec.sim.dt);
+    if (spec.controller.escape.reassign_period > 0.0)
+      reassign_steps_ = std::max<std::int64_t>(1, std::llround(spec.controller.escape.reassign_period / spec.sim.dt));
+  }
+}
+
+void Simulation::buildNeighbors() {
+  // Flatten the neighbour sets: J_i for laws of offsets around a leader, the edges i -> j for
+  // distance graphs (both one-way, THESIS-NOTES §2–3). For offsets, the neighbours belong to
+  // the places: robot i holds place p = place_of_[i], and its neighbours are the robots that
+  // hold the places of J_p, at the distances ‖o_q − o_p‖ (fixed for the run without reassignment).
+  const auto n = static_cast<std::size_t>(spec_.count);
+  nbr_begin_.assign(n + 1, 0);
+  nbr_.clear();
+  nbr_distance_.clear();
+  if (spec_.controller.formation == FormationKind::Places) {
+    const auto& neighbors = spec_.formation.formation.neighbors;
+    const auto& offsets = spec_.formation.formation.offsets;
+    std::vector<int> holder(n);
+    for (std::size_t i = 0; i < n; ++i) holder[static_cast<std::size_t>(place_of_[i])] = static_cast<int>(i);
+    for (std::size_t i = 0; i < n; ++i) {
+      nbr_begin_[i] = static_cast<int>(nbr_.size());
+      const auto p = static_cast<std::size_t>(place_of_[i]);
+      if (p >= neighbors.size()) continue;
+      for (int q : neighbors[p]) {
+        nbr_.push_back(holder[static_cast<std::size_t>(q)]);
+        nbr_distance_.push_back((offsets[static_cast<std::size_t>(q)] - offsets[p]).norm());
+      }
+    }
+  } else {
+    std::vector<std::vector<std::pair<int, double>>> by_robot(n);
+    for (const Edge& e : spec_.formation.edges) by_robot[static_cast<std::size_t>(e.i)].push_back({e.j, e.distance});
+    for (std::size_t i = 0; i < n; ++i) {
+      nbr_begin_[i] = static_cast<int>(nbr_.size());
+      for (const auto& [j, d] : by_robot[i]) {
+        nbr_.push_back(j);
+        nbr_distance_.push_back(d);
+      }
+    }
+  }
+  nbr_begin_[n] = static_cast<int>(nbr_.size());
+}
+
+void Simulation::reassignPlaces() {
+  if (reassign_steps_ == 0 || step_ % reassign_steps_ != 0) return;
+  const auto n = static_cast<std::size_t>(spec_.count);
+  const auto& offsets = spec_.formation.formation.offsets;
+  // Every place in the world, q_VL + o_p (p's group's leader, rotated for leader-frame offsets).
+  // (The same arithmetic as senseRobot, so a robot's place is the same bits either way.)
+  places_.resize(n);
+  place_offsets_.resize(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    const LeaderSample& leader = leaders_[static_cast<std::size_t>(group_[p])];
+    const double frame_angle = spec_.formation.frame == OffsetFrame::Leader ? leader.heading : 0.0;
+    place_offsets_[p] = frame_angle == 0.0 ? offsets[p] : rotate(offsets[p], frame_angle);
+    places_[p] = leader.p_WVL + place_offsets_[p];
+  }
+  std::vector<int> next =
+      assignPlaces(p_WH_, places_, spec_.robot_group.empty() ? std::span<const int>() : std::span<const int>(group_),
+                   place_of_);
+  std::int64_t moved = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (next[i] == place_of_[i]) continue;
+    ++moved;
+    const auto p = static_cast<std::size_t>(next[i]);
+    offset_W_[i] = place_offsets_[p];
+    snapshot_[i].place_W = places_[p];
+  }
+  if (moved == 0) return;
+  place_of_ = std::move(next);
+  buildNeighbors();
+  ++reassignments_;
+  reassigned_robots_ += moved;
 }
 
 void Simulation::forEachChunk(const std::function<void(int, int, int)>& f) const {
@@ -154,6 +204,9 @@ void Simulation::senseAndControl() {
   forEachChunk([this](int, int begin, int end) {
     for (int i = begin; i < end; ++i) senseRobot(i);
   });
+
+  // Phase 1b: the places given anew, from the snapshot just sensed (escape layer only).
+  reassignPlaces();
 
   // The robots' neighbour grid of this snapshot (control's avoidance, metrics' distances).
   axle_grid_.buildPoints(p_WA_, grid_cell_);
@@ -271,7 +324,7 @@ void Simulation::senseRobot(int i) {
   const auto k = static_cast<std::size_t>(i);
   const LeaderSample& leader = leaders_[static_cast<std::size_t>(group_[k])];
   const double frame_angle = spec_.formation.frame == OffsetFrame::Leader ? leader.heading : 0.0;
-  const Vec2& offset = spec_.formation.formation.offsets[k];
+  const Vec2& offset = spec_.formation.formation.offsets[static_cast<std::size_t>(place_of_[k])];
   RobotSnapshot& snap = snapshot_[k];
   snap.state = world_.robotState(i);
   states_[k] = snap.state;

@@ -133,8 +133,15 @@ class Simulation {
   void forEachChunk(const std::function<void(int chunk, int begin, int end)>& f) const;
   /// The pacing factor f(e) in [0, 1] the leader moves with from this step (1 without pacing).
   double pacingFactor() const { return pacing_factor_; }
-  /// World-frame offsets o_i at the current step (rotated with the leader for OffsetFrame::Leader).
+  /// World-frame offsets at the current step, per robot: the offset of the place robot i holds
+  /// (placeOf), rotated with the leader for OffsetFrame::Leader.
   std::span<const Vec2> offsetsW() const { return offset_W_; }
+  /// The formation place robot i holds: i for the whole run, unless the escape layer gives the
+  /// places anew (controller.escape.reassign_period, core/place_assignment.hpp).
+  std::span<const int> placeOf() const { return place_of_; }
+  /// How many steps changed the place of some robot, and how many robot places changed in all.
+  std::int64_t reassignments() const { return reassignments_; }
+  std::int64_t reassignedRobots() const { return reassigned_robots_; }
   std::span<const Vec2> handlePositions() const { return p_WH_; }
   /// Contacts that began during the last advance().
   std::span<const ContactEvent> newContacts() const { return world_.newContacts(); }
@@ -167,6 +174,10 @@ class Simulation {
     std::int64_t safety_active = 0, safety_infeasible = 0;
   };
   void senseRobot(int i);
+  /// The neighbour lists (CSR below) of the places the robots hold (place_of_).
+  void buildNeighbors();
+  /// Phase 1b: gives the places anew from this snapshot when the escape layer says so.
+  void reassignPlaces();
   /// Robot i's Observation of the current snapshot; its spans point into `scratch`.
   void observe(int i, Scratch& scratch, Observation& obs) const;
   /// Phase 3's conversion of robot i's command into wheel inputs (kept in the snapshot).
@@ -185,6 +196,9 @@ class Simulation {
   // Neighbour structure, flattened (CSR): robot i's neighbours are nbr_[nbr_begin_[i] .. nbr_begin_[i+1]).
   std::vector<int> nbr_begin_, nbr_;
   std::vector<double> nbr_distance_;  ///< d_ij per entry (graph edges, or ‖o_j − o_i‖)
+  std::vector<int> place_of_;         ///< robot -> the place it holds (identity unless reassigned)
+  std::int64_t reassign_steps_ = 0;   ///< places are given anew every this many steps (0: never)
+  std::int64_t reassignments_ = 0, reassigned_robots_ = 0;
 
   std::vector<LeaderSample> leaders_;  ///< one per group (one without groups)
   std::vector<int> group_;             ///< robot -> group
@@ -194,7 +208,7 @@ class Simulation {
   double leader_s_ = 0.0;       ///< arc length travelled by a paced leader [m]
   double pacing_factor_ = 1.0;  ///< f(e) of core/leader_pacing.hpp at the current step
   std::vector<RobotSnapshot> snapshot_;
-  std::vector<Vec2> p_WA_, p_WH_, v_WH_, offset_W_, places_;
+  std::vector<Vec2> p_WA_, p_WH_, v_WH_, offset_W_, places_, place_offsets_;
   CellGrid axle_grid_;
   double grid_cell_ = 1.0;  ///< [m]: the robot-avoidance search radius (>= 1 m)
   CellGrid safety_grid_;  ///< the handle points, for the safety layer (built only when it is on)

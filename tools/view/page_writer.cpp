@@ -87,6 +87,10 @@ json metaJson(const ViewData& d) {
   json offsets = json::array();
   for (const Vec2& o : d.offsets) offsets.push_back(vec(o));
   m["offsets"] = offsets;
+  // places.csv: [t, robot, place] (from t on, robot holds place; links join places).
+  json place_changes = json::array();
+  for (const PlaceChange& c : d.place_changes) place_changes.push_back(json::array({c.t, c.robot, c.place}));
+  m["place_changes"] = place_changes;
   json contacts = json::array();
   for (const Contact& c : d.contacts) contacts.push_back(json::array({c.t, c.robot_robot ? 0 : 1, c.a, c.b}));
   m["contacts"] = contacts;  // [t, kind (0 robot–robot, 1 robot–obstacle), a, b]

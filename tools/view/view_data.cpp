@@ -260,6 +260,11 @@ ViewData readViewData(const std::string& dir, const ViewLimits& limits) {
   }
   readPoints(dir, "sensed.csv", d, limits.max_points, d.sensed);
   readPoints(dir, "rays.csv", d, limits.max_points, d.rays);
+  {
+    std::error_code ec;
+    const fs::path places = fs::path(dir) / "places.csv";
+    if (fs::exists(places, ec)) d.place_changes = readPlaceChanges(places.string(), d.info.count);
+  }
   return d;
 }
 

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "plot/place_changes.hpp"
 #include "plot/run_reader.hpp"
 
 namespace formsim::view {
@@ -68,6 +69,7 @@ struct ViewData {
   bool leader_frame = false;         ///< offsets turn with the leader's heading
   std::vector<Vec2> offsets;         ///< o_i [m] (places formations), index = robot
   std::vector<Contact> contacts;     ///< metrics.json collisions.events, in order
+  std::vector<PlaceChange> place_changes;  ///< places.csv (empty without it: robot i holds place i)
   Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();  ///< the world's box [m]: robots, leader, obstacles
 
   std::int64_t recorded_steps = 0;   ///< time steps in trajectory.csv

@@ -178,7 +178,7 @@ class Simulation:
     """A scenario stepped from Python.
 
     sim = Simulation(spec, controller=None); sim.step(n=1); sim.time [s]; sim.done;
-    sim.state() -> (N, 9) array of STATE_COLUMNS; sim.leader(); sim.new_contacts();
+    sim.state() -> (N, 9) array of STATE_COLUMNS; sim.leader(); sim.new_contacts(); sim.places();
     sim.sensed(i); sim.metrics(); sim.apply_force(i, (fx, fy)); sim.set_pose(i, x, y, theta).
     The GIL is released while C++ steps.
     """
@@ -203,6 +203,11 @@ class Simulation:
     def new_contacts(self):
         """Contacts that began in the last step: [(time, "robot_robot" | "robot_obstacle", a, b)]."""
         return self._sim.new_contacts()
+
+    def places(self):
+        """(N,) int array: the formation place each robot holds now. Robot i holds place i unless
+        controller.escape gives the places anew (reassign_period); metrics.json's places.final."""
+        return self._sim.places()
 
     def sensed(self, i):
         """Robot i's sensed obstacle points now: {"points": (M, 2), "obstacle": (M,), "distance": (M,)}."""

@@ -43,9 +43,25 @@
   // contacts: [t, kind (0 robot-robot, 1 robot-obstacle), a, b]
   const contacts = meta.contacts.map((c) => ({ t: c[0], obstacle: c[1] === 1, a: c[2], b: c[3] }));
 
-  // Neighbours of each robot (undirected links).
+  // Neighbours of each place (undirected links; links join places, robot i holds place i
+  // unless places.csv says otherwise).
   const neighbours = Array.from({ length: N }, () => []);
   for (const [a, b] of meta.links) { neighbours[a].push(b); neighbours[b].push(a); }
+  // Who holds which place at the shown time: places.csv's changes [t, robot, place], in order.
+  const placeChanges = meta.place_changes || [];
+  const placeOfRobot = Array.from({ length: N }, (_, i) => i);
+  const holderOfPlace = Array.from({ length: N }, (_, i) => i);
+  let placesApplied = 0, placesT = -Infinity;
+  function updatePlaces(t) {
+    if (t < placesT) { for (let i = 0; i < N; i++) placeOfRobot[i] = i; placesApplied = 0; }
+    placesT = t;
+    // Half a step of slack: a change of step k applies from the time k·dt on.
+    while (placesApplied < placeChanges.length && placeChanges[placesApplied][0] <= t + 0.5 * meta.dt) {
+      const c = placeChanges[placesApplied++];
+      placeOfRobot[c[1]] = c[2];
+    }
+    for (let i = 0; i < N; i++) holderOfPlace[placeOfRobot[i]] = i;
+  }
 
   // ---- colours: render/palette.hpp -----------------------------------------------------
   const C = {
@@ -85,6 +101,7 @@
   const cur = new Float64Array(N * 5);
   let curK = 0;
   function computePoses(t) {
+    if (placeChanges.length) updatePlaces(t);
     const [k, f] = sampleAt(t);
     curK = k;
     const k2 = Math.min(k + 1, S - 1);
@@ -107,7 +124,7 @@
     return [cur[o] + L * c, cur[o + 1] + L * s];
   }
   function placeOf(i) {
-    const [ox, oy] = meta.offsets[i];
+    const [ox, oy] = meta.offsets[placeOfRobot[i]];
     const a = meta.leader_frame ? leaderNow.heading : 0, c = Math.cos(a), s = Math.sin(a);
     return [leaderNow.x + c * ox - s * oy, leaderNow.y + s * ox + c * oy];
   }
@@ -249,7 +266,7 @@
     ctx.strokeStyle = C.link; ctx.lineWidth = 1.5;
     ctx.beginPath();
     for (const [a, b] of meta.links) {
-      const [ax, ay] = handleOf(a), [bx, by] = handleOf(b);
+      const [ax, ay] = handleOf(holderOfPlace[a]), [bx, by] = handleOf(holderOfPlace[b]);
       ctx.moveTo(toX(ax), toY(ay)); ctx.lineTo(toX(bx), toY(by));
     }
     ctx.stroke();
@@ -582,7 +599,9 @@
       if (d < nd) { nd = d; nearest = j; }
     }
     if (nearest >= 0) rows.push(["closest robot", `${nearest} at ${nd.toFixed(3)} m`]);
-    rows.push(["neighbours", neighbours[i].length ? neighbours[i].join(", ") : "none"]);
+    const mates = neighbours[placeOfRobot[i]].map((p) => holderOfPlace[p]);
+    rows.push(["neighbours", mates.length ? mates.join(", ") : "none"]);
+    if (placeChanges.length) rows.push(["place", String(placeOfRobot[i])]);
     const mine = contacts.filter((c) => c.a === i || (!c.obstacle && c.b === i)).length;
     rows.push(["contacts", String(mine)]);
     box.innerHTML = "";
