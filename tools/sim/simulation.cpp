@@ -95,8 +95,17 @@ Simulation::Simulation(const ScenarioSpec& spec)
   if (spec.controller.escape.enabled) {
     escape_ = std::make_unique<EscapeLayer>(spec.controller.escape, spec.obstacles, spec.robot.params.radius, spec.count,
                                             spec.sim.dt);
-    if (spec.controller.escape.reassign_period > 0.0)
+    if (spec.controller.escape.reassign_period > 0.0) {
       reassign_steps_ = std::max<std::int64_t>(1, std::llround(spec.controller.escape.reassign_period / spec.sim.dt));
+      // The least distance between two places of one group (offsets only turn with the leader:
+      // it holds for the whole run). O(N²) once.
+      const auto& offsets = spec.formation.formation.offsets;
+      for (std::size_t a = 0; a < n; ++a) {
+        for (std::size_t b = a + 1; b < n; ++b) {
+          if (group_[a] == group_[b]) place_gap_ = std::min(place_gap_, (offsets[a] - offsets[b]).norm());
+        }
+      }
+    }
   }
 }
 
@@ -140,6 +149,14 @@ void Simulation::buildNeighbors() {
 void Simulation::reassignPlaces() {
   if (reassign_steps_ == 0 || step_ % reassign_steps_ != 0) return;
   const auto n = static_cast<std::size_t>(spec_.count);
+  // Every robot nearer its own place than half the least gap between places: any other
+  // assignment would give some robot a place at least gap − r > r away while every robot's
+  // own is nearer than r, so the current one is the unique optimum and no solve is needed (a
+  // formation that holds its shape costs O(N) here, not O(N³)).
+  const bool settled = std::all_of(snapshot_.begin(), snapshot_.end(), [&](const RobotSnapshot& r) {
+    return (r.handle.p_WH - r.place_W).norm() < 0.5 * place_gap_;
+  });
+  if (settled) return;
   const auto& offsets = spec_.formation.formation.offsets;
   // Every place in the world, q_VL + o_p (p's group's leader, rotated for leader-frame offsets).
   // (The same arithmetic as senseRobot, so a robot's place is the same bits either way.)

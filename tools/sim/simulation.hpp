@@ -32,6 +32,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
@@ -198,6 +199,9 @@ class Simulation {
   std::vector<double> nbr_distance_;  ///< d_ij per entry (graph edges, or ‖o_j − o_i‖)
   std::vector<int> place_of_;         ///< robot -> the place it holds (identity unless reassigned)
   std::int64_t reassign_steps_ = 0;   ///< places are given anew every this many steps (0: never)
+  /// The least distance between two places of one group [m] (reassignment only; infinite for
+  /// one robot per group).
+  double place_gap_ = std::numeric_limits<double>::infinity();
   std::int64_t reassignments_ = 0, reassigned_robots_ = 0;
 
   std::vector<LeaderSample> leaders_;  ///< one per group (one without groups)
