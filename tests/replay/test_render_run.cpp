@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -97,6 +98,52 @@ TEST(Render, EveryStepRecordedGivesTheLiveFramesByteForByte) {
   for (const std::string& name : live) {
     EXPECT_EQ(test::readFile(dir / "frames" / name), test::readFile(out / "frames" / name)) << name << " differs";
   }
+}
+
+TEST(Render, PlacesGivenAnewAreDrawnAsTheRunHadThem) {
+  // kCrash with the escape layer: robots 1 and 2 start on each other's places and robot 0
+  // below the circle, so the first step gives them anew (places.csv; the least sum of squares
+  // sends robot 0 to place 2, 1 to 0, 2 to 1). The one link joins places 0 and 1, held by
+  // robots 1 and 2 from then on. The replay draws it there, as the live frames do.
+  std::string yaml = kCrash;
+  const std::string formation = "formation: {shape: offsets, offsets: [[0, 2], [2.5, 0], [-2.5, 0]]}";
+  yaml.replace(yaml.find(formation), formation.size(),
+               "formation: {shape: offsets, offsets: [[0, 2], [2.5, 0], [-2.5, 0]], neighbors: [[1], [0], []]}");
+  const std::string law = "k_f: 0.4}";
+  yaml.replace(yaml.find(law), law.size(), "k_f: 0.4, escape: {enabled: true}}");
+  ScenarioSpec spec = loadScenarioString(yaml, "crash.yaml");
+  spec.output.frames = true;
+  const fs::path dir = test::freshDir("render", "places_live");
+  ASSERT_EQ(test::runQuiet(spec, dir), kExitOk);
+  ASSERT_EQ(test::readFile(dir / "places.csv"), "step,t,robot,place\n0,0,0,2\n0,0,1,0\n0,0,2,1\n");
+
+  const fs::path out = test::freshDir("render", "places_out");
+  renderInto(dir, out);
+  const auto live = framesOf(dir);
+  ASSERT_EQ(framesOf(out), live);
+  ASSERT_FALSE(live.empty());
+  for (const std::string& name : live)
+    EXPECT_EQ(test::readFile(dir / "frames" / name), test::readFile(out / "frames" / name)) << name << " differs";
+  // Without places.csv the replay draws robot i on place i: the link and places move.
+  fs::remove(dir / "places.csv");
+  const fs::path by_id = test::freshDir("render", "places_by_id");
+  renderInto(dir, by_id);
+  int differing = 0;
+  for (const std::string& name : live)
+    differing += test::readFile(dir / "frames" / name) != test::readFile(by_id / "frames" / name) ? 1 : 0;
+  EXPECT_EQ(differing, static_cast<int>(live.size()));
+}
+
+TEST(Render, ABrokenPlacesFileIsRefusedWithItsLine) {
+  const fs::path dir = recordedCrash("bad_places", 5, /*frames=*/false, /*sensing=*/false);
+  {
+    std::ofstream(dir / "places.csv") << "step,t,robot,place\n0,0,1,2\n";  // place 2 held twice
+  }
+  const Result r = runFormsim("render " + dir.string() + " --out " + (dir / "r").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("places.csv:2: after the rows of step 0, place 1 is held by 0 robots"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir / "r"));
 }
 
 TEST(Render, OtherSettingsAndTimeWindow) {
