@@ -23,3 +23,13 @@ set_tests_properties(view.browser PROPERTIES FIXTURES_REQUIRED formsim_view_run 
 add_test(NAME view.browser_layers
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/view_browser.py ${formsim_view_run} --layers $<TARGET_FILE:formsim>)
 set_tests_properties(view.browser_layers PROPERTIES FIXTURES_REQUIRED formsim_view_run LABELS browser TIMEOUT 90)
+# A run whose places the escape layer gives anew (places.csv): the panel names the place each
+# robot holds and its distance to that place, not to the place of its index.
+set(formsim_view_places_run ${CMAKE_CURRENT_BINARY_DIR}/browser_places_run)
+add_test(NAME view.browser_places_run
+         COMMAND formsim run ${PROJECT_SOURCE_DIR}/scenarios/challenge/passage100.yaml --quiet --force --view
+                 --out ${formsim_view_places_run})
+set_tests_properties(view.browser_places_run PROPERTIES FIXTURES_SETUP formsim_view_places_run LABELS browser)
+add_test(NAME view.browser_places
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/view_browser.py ${formsim_view_places_run})
+set_tests_properties(view.browser_places PROPERTIES FIXTURES_REQUIRED formsim_view_places_run LABELS browser TIMEOUT 90)

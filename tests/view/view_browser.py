@@ -20,10 +20,12 @@ Needs Debian's chromium, chromium-driver, python3-selenium and python3-pil
 import argparse
 import atexit
 import csv
-import shutil
 import io
+import json
+import math
 import os
 import re
+import shutil
 import sys
 import tempfile
 import time
@@ -123,6 +125,33 @@ def robot_pixels(driver, img, rows):
         if 0 <= px < img.width and 0 <= py < img.height and near(img.getpixel((int(px), int(py))), ROBOT_FILL):
             hits += 1
     return hits, points
+
+
+def check_places(run_dir, places_csv, t, info, meta):
+    """A run whose places were given anew: the panel of robot 0 at time t names the place
+    places.csv gives it then, and its distance to that place (leader.csv + the place's offset)."""
+    place = 0
+    with open(places_csv, newline="") as f:
+        for r in csv.DictReader(f):
+            if int(r["robot"]) == 0 and float(r["t"]) <= t + 0.5 * meta["dt"]:
+                place = int(r["place"])
+    scenario = json.load(open(os.path.join(run_dir, "scenario.json")))
+    ox, oy = scenario["formation"]["offsets"][place]
+    with open(os.path.join(run_dir, "leader.csv"), newline="") as f:
+        lx, ly = next((float(r["x"]), float(r["y"])) for r in csv.DictReader(f) if float(r["t"]) == t)
+    with open(os.path.join(run_dir, "trajectory.csv"), newline="") as f:
+        hx, hy = next((float(r["hx"]), float(r["hy"])) for r in csv.DictReader(f)
+                      if float(r["t"]) == t and int(r["robot"]) == 0)
+    check(place != 0, f"robot 0 holds another place than its own at t = {t} s (place {place}: the check could fail)")
+    lines = info.split("\n")
+    shown = next((l[len("place "):] for l in lines if l.startswith("place ")), None)
+    check(shown == str(place), f"the panel names robot 0's place from places.csv ({shown!r}, expected {place})")
+    d = math.hypot(hx - lx - ox, hy - ly - oy)
+    row = next((l for l in lines if l.startswith("‖h − place‖ ")), "")
+    m = re.fullmatch(r"‖h − place‖ ([0-9.]+) m", row)
+    # The page's poses are 16-bit quantized: a few millimetres.
+    check(m and abs(float(m.group(1)) - d) < 0.01,
+          f"the panel's distance is the one to that place ({row!r}, expected {d:.3f} m)")
 
 
 def with_sensing(run_dir, formsim):
@@ -227,6 +256,9 @@ def main():
                                                          int(py - rect["top"] - rect["height"] / 2)).click().perform()
         info = driver.find_element(By.ID, "robot-info").text
         check("robot 0" in info and "speed v" in info, "a click on robot 0 shows its id and state")
+        places_csv = os.path.join(a.run_dir, "places.csv")
+        if os.path.exists(places_csv):
+            check_places(a.run_dir, places_csv, t, info, meta)
 
         if a.layers:
             with open(os.path.join(a.run_dir, "sensed.csv"), newline="") as f:
