@@ -1,6 +1,7 @@
 """formsim.Simulation against `formsim run`: the same bytes for the same scenario."""
 import json
 import math
+import os
 
 import numpy as np
 import pytest
@@ -113,3 +114,32 @@ def test_pose_and_force_are_validated_and_act():
     b.step()
     dv = a.state()[0][3] - b.state()[0][3]
     assert dv == pytest.approx(50.0 * 0.02 / 1.0, rel=0.05)
+
+
+def test_places_are_the_runs_places_csv(tmp_path):
+    """sim.places() at every step follows places.csv and ends at metrics.json's places.final."""
+    path = scenario(os.path.join("challenge", "passage100.yaml"))
+    sets = ["sim.duration=30"]
+    out = tmp_path / "cli"
+    args = ["run", path, "--out", str(out), "--quiet"]
+    for s in sets:
+        args += ["--set", s]
+    formsim_cli(*args)
+    expected = list(range(100))
+    changes = {}
+    with open(out / "places.csv") as f:
+        next(f)
+        for line in f:
+            step, _, robot, place = line.strip().split(",")
+            changes.setdefault(int(step), []).append((int(robot), int(place)))
+    assert changes, "the run gave places anew (the test could fail)"
+    sim = formsim.Simulation(formsim.load(path, set=sets))
+    while True:
+        for robot, place in changes.get(sim.step_index, []):
+            expected[robot] = place
+        assert list(sim.places()) == expected, f"step {sim.step_index}"
+        if sim.done:
+            break
+        sim.step()
+    final = json.loads((out / "metrics.json").read_text())["places"]["final"]
+    assert list(sim.places()) == final
