@@ -56,6 +56,11 @@
 //      held record the offsets return to scale 1 (a contraction about the leader keeps who is
 //      inside and who outside). The neighbours the law is told have their offsets scaled too.
 //
+//   7. Places given anew (reassign_period > 0). Not in this class: the Simulation, before any
+//      robot's adjust, gives the formation's places to the robots by the least sum of squared
+//      distances (core/place_assignment.hpp), so the observation this layer rewrites already
+//      carries the place (offset, neighbours) the robot holds.
+//
 // c = the chassis bounding radius + margin. Everything reads only the robot's own snapshot
 // and the (static, known) obstacle map, and writes only the robot's own state: results do not
 // depend on robot order or threads. Replans are staggered by robot id (robot i replans on the
