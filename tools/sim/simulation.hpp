@@ -4,6 +4,9 @@
 // The step reads top to bottom (like Box2D v3's world step or ARGoS's tick):
 //   1. sense    every robot's state, handle point and range sensor are read from the same
 //               snapshot of the world (nothing is applied yet);
+//   1b. places  only with controller.escape.reassign_period > 0, every that often: the
+//               formation's places given anew to the robots from that snapshot, serially
+//               (core/place_assignment.hpp); robot i then holds place placeOf()[i];
 //   2. control  every robot's command is computed from that snapshot by the scenario's law, a
 //               const Controller (core/controller.hpp) given one Observation per robot (so
 //               results never depend on robot order: RVO2's two-phase step);
