@@ -32,6 +32,7 @@ void validateEscapeConfig(const EscapeConfig& c) {
   require(c.held_speed >= 0.0 && std::isfinite(c.held_speed), "held_speed must be a finite number >= 0 (m/s)");
   require(c.held_delay >= 0.0 && std::isfinite(c.held_delay), "held_delay must be a finite number >= 0 (seconds)");
   require(c.open_scale_max >= 1.0 && std::isfinite(c.open_scale_max), "open_scale_max must be a finite number >= 1");
+  require(c.yield_time >= 0.0 && std::isfinite(c.yield_time), "yield_time must be a finite number >= 0 (seconds)");
   require(c.reassign_period >= 0.0 && std::isfinite(c.reassign_period),
           "reassign_period must be a finite number >= 0 (seconds)");
   require(c.circle_segments >= 8 && c.circle_segments <= 256, "circle_segments must be an integer in 8..256");
@@ -143,34 +144,76 @@ double EscapeLayer::open(Observation& obs, Robot& r) {
   return s;
 }
 
+namespace {
+
+// True when point p lies within D of the leg h → aim, ahead of h (its projection past h).
+bool onLeg(const Vec2& h, const Vec2& aim, const Vec2& p, double D) {
+  const Vec2 d = aim - h;
+  const double len2 = d.squaredNorm();
+  if (!(len2 > 0.0)) return false;
+  const double t = (p - h).dot(d) / len2;
+  return t > 0.0 && (h + std::min(t, 1.0) * d - p).norm() < D;
+}
+
+}  // namespace
+
 void EscapeLayer::recordHeld(const Observation& obs, Robot& r, const Vec2& h, const Vec2& goal, const Vec2& aim,
-                             std::int64_t step) const {
-  bool held = false;
+                             double remaining, std::int64_t step) const {
   const double D = disksApart(obs, config_.margin);
-  if (config_.open_hold > 0.0 && obs.swarm != nullptr && (goal - h).norm() > D &&
-      obs.handle.v_WH.norm() < config_.held_speed) {
-    // Another robot's handle point within D of the first leg, ahead of h.
-    const Vec2 d = aim - h;
-    const double len2 = d.squaredNorm();
+  const bool stalled = obs.swarm != nullptr && (goal - h).norm() > D && obs.handle.v_WH.norm() < config_.held_speed;
+  // Another robot's handle point within D of the first leg, ahead of h.
+  bool on_way = false;
+  if (stalled) {
     const auto& p = obs.swarm->p_WH;
-    for (std::size_t j = 0; j < p.size() && len2 > 0.0; ++j) {
-      if (static_cast<int>(j) == obs.id) continue;
-      const double t = (p[j] - h).dot(d) / len2;
-      if (t <= 0.0) continue;
-      if ((h + std::min(t, 1.0) * d - p[j]).norm() < D) {
-        held = true;
-        break;
-      }
-    }
+    for (std::size_t j = 0; j < p.size() && !on_way; ++j)
+      on_way = static_cast<int>(j) != obs.id && onLeg(h, aim, p[j], D);
   }
+  if (!stalled) r.stalled_since = std::numeric_limits<double>::quiet_NaN();
+  else if (std::isnan(r.stalled_since)) r.stalled_since = obs.t;
+  r.stalled_at[step & 1] = stalled && obs.t - r.stalled_since >= config_.held_delay - 1e-9 ? step : -1;
+  r.on_way[step & 1] = on_way;
+  r.remaining[step & 1] = remaining;
+  const bool held = config_.open_hold > 0.0 && on_way;
   if (!held) r.held_since = std::numeric_limits<double>::quiet_NaN();
   else if (std::isnan(r.held_since)) r.held_since = obs.t;
   r.held_at[step & 1] = held && obs.t - r.held_since >= config_.held_delay - 1e-9 ? step : -1;
 }
 
+bool EscapeLayer::startYield(const Observation& obs, Robot& r, const Vec2& h, const Vec2& aim,
+                             std::int64_t step) const {
+  const std::int64_t prev = step - 1;
+  if (config_.yield_time <= 0.0 || obs.swarm == nullptr || !stalled(obs.id, prev) || !r.on_way[prev & 1]) return false;
+  const Vec2 d = aim - h;
+  if (!(d.squaredNorm() > 0.0)) return false;
+  const double mine = r.remaining[prev & 1];
+  const double touch = disksApart(obs, config_.margin) + config_.margin;
+  const auto& p = obs.swarm->p_WH;
+  bool yields = false;
+  for (std::size_t j = 0; j < p.size() && !yields; ++j) {
+    const int jj = static_cast<int>(j);
+    if (jj == obs.id || !stalled(jj, prev) || !((p[j] - h).norm() < touch)) continue;
+    // Right of way: a stalled robot with no robot on its way (it waits on obstacles, not on
+    // robots), then the one with less way left, then the lower id.
+    const Robot& other = robots_[j];
+    const double theirs = other.remaining[prev & 1];
+    yields = !other.on_way[prev & 1] || theirs < mine || (theirs == mine && jj < obs.id);
+  }
+  if (!yields) return false;
+  r.yield_until = obs.t + config_.yield_time;
+  r.yield_to = map_->pushOut(Vec2(h - d * (disksApart(obs, config_.margin) / d.norm())));
+  return true;
+}
+
 void EscapeLayer::clearHeld(Robot& r, std::int64_t step) {
   r.held_at[step & 1] = -1;
   r.held_since = std::numeric_limits<double>::quiet_NaN();
+  r.stalled_at[step & 1] = -1;
+  r.stalled_since = std::numeric_limits<double>::quiet_NaN();
+  r.on_way[step & 1] = false;
+}
+
+bool EscapeLayer::stalled(int i, std::int64_t step) const {
+  return step >= 0 && robots_[static_cast<std::size_t>(i)].stalled_at[step & 1] == step;
 }
 
 bool EscapeLayer::held(int i, std::int64_t step) const {
@@ -204,13 +247,24 @@ void EscapeLayer::adjust(Observation& obs, std::int64_t step) {
     obs.place_W = place;
   };
 
+  // Yielding: backing away, the law told the point behind and nothing else (see header).
+  if (yielding(obs.id, obs.t)) {
+    clearHeld(r, step);
+    tell(r.yield_to, true);
+    return;
+  }
   if (map_->visible(start, g)) {
     r.mode = EscapeMode::Direct;
     r.path.clear();
     r.blocked_since = std::numeric_limits<double>::quiet_NaN();
     tell(g, false);
     if (obs.leader.v_WVL.squaredNorm() == 0.0 && (g - h).norm() < config_.settle_radius) obs.obstacle_points_W = {};
-    if (stopped) recordHeld(obs, r, h, g, g, step);
+    if (stopped && startYield(obs, r, h, g, step)) {
+      clearHeld(r, step);
+      tell(r.yield_to, true);
+      return;
+    }
+    if (stopped) recordHeld(obs, r, h, g, g, (g - h).norm(), step);
     else clearHeld(r, step);
     return;
   }
@@ -235,7 +289,12 @@ void EscapeLayer::adjust(Observation& obs, std::int64_t step) {
   r.blocked_since = std::numeric_limits<double>::quiet_NaN();
   r.path.back() = g;
   const auto [aim, remaining] = carrot(r.path, h);
-  if (stopped) recordHeld(obs, r, h, g, aim, step);
+  if (stopped && startYield(obs, r, h, aim, step)) {
+    clearHeld(r, step);
+    tell(r.yield_to, true);
+    return;
+  }
+  if (stopped) recordHeld(obs, r, h, g, aim, remaining, step);
   else clearHeld(r, step);
   const Vec2 d = aim - h;
   const double n = d.norm();

@@ -56,7 +56,23 @@
 //      held record the offsets return to scale 1 (a contraction about the leader keeps who is
 //      inside and who outside). The neighbours the law is told have their offsets scaled too.
 //
-//   7. Places given anew (reassign_period > 0). Not in this class: the Simulation, before any
+//   7. Yielding (yield_time > 0). For a clog at a bottleneck: two robots side by side in a gap
+//      that fits one, each at its own obstacle's barrier and at D from the other, and the robots
+//      behind them at D, so no one can move toward its goal. Once the leader has stopped, a
+//      robot is *stalled* when it is farther than D from its goal and slower than held_speed
+//      for held_delay without a break (the held conditions but the robot on its way); each
+//      robot records that, whether a robot stands on its first leg (the held test) and its way
+//      left to its goal, in the same slots as the held records. At step k a robot yields when
+//      it was stalled at step k − 1 with a robot on its way, and a robot stalled at step k − 1
+//      within D + margin of it has the right of way: no robot on its own way (it waits on an
+//      obstacle, and only the others moving lets it go round, e.g. along its obstacle toward
+//      them), or else less way left, or else the lower id. A yielding robot backs away, for
+//      yield_time seconds, toward the point D behind its handle point (opposite its first
+//      leg), told a leader at rest and no neighbours, and records itself neither held nor
+//      stalled. Every robot that must yield does so at the same step (decided from step
+//      k − 1's records, whatever the order or thread), so the clog opens from its tail.
+
+//   8. Places given anew (reassign_period > 0). Not in this class: the Simulation, before any
 //      robot's adjust, gives the formation's places to the robots by the least sum of squared
 //      distances (core/place_assignment.hpp), so the observation this layer rewrites already
 //      carries the place (offset, neighbours) the robot holds.
@@ -99,6 +115,9 @@ struct EscapeConfig {
   double held_delay = 3.0;
   /// [-] >= 1: the largest scale the opening applies to the offsets.
   double open_scale_max = 2.0;
+  /// [s] >= 0: how long a held robot backs away when a held robot nearer its own goal stands
+  /// on its way ("Yielding" above); 0 = never yield.
+  double yield_time = 3.0;
   /// [s] >= 0: every this often (from the first step) the places are given anew to the robots,
   /// by the least sum of squared distances (core/place_assignment.hpp); 0 = robot i holds
   /// place i for the whole run.
@@ -141,6 +160,10 @@ class EscapeLayer {
   bool timedOut(double t) const;
   /// True when robot i recorded itself held at step `step` ("Opening" above).
   bool held(int i, std::int64_t step) const;
+  /// True when robot i recorded itself stalled at step `step` ("Yielding" above).
+  bool stalled(int i, std::int64_t step) const;
+  /// True when robot i is backing away at time t [s] ("Yielding" above).
+  bool yielding(int i, double t) const { return t < robots_[static_cast<std::size_t>(i)].yield_until - 1e-9; }
   /// The scale robot i applied to the offsets at its last adjust (1: closed).
   double scale(int i) const { return robots_[static_cast<std::size_t>(i)].applied_scale; }
   const EscapeConfig& config() const { return config_; }
@@ -156,6 +179,14 @@ class EscapeLayer {
     /// Opening: the steps at which this robot was held, one slot per step parity (robot i
     /// writes slot k mod 2 at step k while the others read slot (k − 1) mod 2: no race).
     std::int64_t held_at[2] = {-1, -1};
+    /// Yielding: the steps at which this robot was stalled (the held conditions without the
+    /// robot on its way), and the way left to its goal [m] then; the same slots as held_at.
+    std::int64_t stalled_at[2] = {-1, -1};
+    bool on_way[2] = {false, false};  ///< a robot within D of its first leg, ahead of it
+    double remaining[2] = {0.0, 0.0};
+    double stalled_since = std::numeric_limits<double>::quiet_NaN();  ///< [s]
+    double yield_until = -std::numeric_limits<double>::infinity();  ///< [s] backing away until
+    Vec2 yield_to = Vec2::Zero();  ///< [m] the place it backs away to
     double open_until = -std::numeric_limits<double>::infinity();  ///< [s] this robot's copy
     double held_since = std::numeric_limits<double>::quiet_NaN();  ///< [s] held conditions met since
     double open_scale = 0.0;    ///< s, computed at the robot's first adjust (0: not yet)
@@ -165,9 +196,12 @@ class EscapeLayer {
   };
   /// Applies the opening's scale to obs (offsets, place, neighbours); returns the scale.
   double open(Observation& obs, Robot& r);
-  /// Records whether robot r is held at `step` (h its handle point, aim its first leg's end).
+  /// Records whether robot r is held at `step` (h its handle point, aim its first leg's end,
+  /// remaining [m] the way left to its goal).
   void recordHeld(const Observation& obs, Robot& r, const Vec2& h, const Vec2& goal, const Vec2& aim,
-                  std::int64_t step) const;
+                  double remaining, std::int64_t step) const;
+  /// Starts robot r's backing away when it must yield at `step` ("Yielding" above); true if it does.
+  bool startYield(const Observation& obs, Robot& r, const Vec2& h, const Vec2& aim, std::int64_t step) const;
   static void clearHeld(Robot& r, std::int64_t step);
   Vec2 goalOf(const Observation& obs) const;
   /// The point `lookahead` along the path beyond h's projection, and the length left to the end.

@@ -104,6 +104,8 @@ void expectSameSpec(const ScenarioSpec& a, const ScenarioSpec& b) {
     expectSame(ea.held_speed, eb.held_speed, "controller.escape.held_speed");
     expectSame(ea.held_delay, eb.held_delay, "controller.escape.held_delay");
     expectSame(ea.open_scale_max, eb.open_scale_max, "controller.escape.open_scale_max");
+    expectSame(ea.yield_time, eb.yield_time, "controller.escape.yield_time");
+    expectSame(ea.reassign_period, eb.reassign_period, "controller.escape.reassign_period");
   }
 
   ASSERT_EQ(a.leader.waypoints.size(), b.leader.waypoints.size());

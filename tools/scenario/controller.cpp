@@ -56,15 +56,15 @@ std::optional<Value> valueOf(const ControllerInfo& info, const MapReader& map, c
 }
 
 // controller.escape: {enabled, margin, lookahead, replan_period, blocked_timeout, circle_segments,
-// settle_radius, open_hold, held_speed, held_delay, open_scale_max, reassign_period}.
+// settle_radius, open_hold, held_speed, held_delay, open_scale_max, yield_time, reassign_period}.
 EscapeConfig readEscape(const Value& section, const ControllerInfo& info, std::vector<std::string>& warnings) {
   if (!section.isMap())
     section.expected(
         "a map with enabled, margin, lookahead, replan_period, blocked_timeout, circle_segments, settle_radius, "
-        "open_hold, held_speed, held_delay, open_scale_max, reassign_period");
+        "open_hold, held_speed, held_delay, open_scale_max, yield_time, reassign_period");
   const std::vector<std::string> others = {"margin", "lookahead", "replan_period", "blocked_timeout", "circle_segments",
                                            "settle_radius", "open_hold", "held_speed", "held_delay",
-                                           "open_scale_max", "reassign_period"};
+                                           "open_scale_max", "yield_time", "reassign_period"};
   std::vector<std::string> keys = {"enabled"};
   keys.insert(keys.end(), others.begin(), others.end());
   MapReader map = section.map(keys);
@@ -80,6 +80,7 @@ EscapeConfig readEscape(const Value& section, const ControllerInfo& info, std::v
   c.held_speed = map.number("held_speed", c.held_speed, Range::nonNegative());
   c.held_delay = map.number("held_delay", c.held_delay, Range::nonNegative());
   c.open_scale_max = map.number("open_scale_max", c.open_scale_max, Range::closed(1.0, std::numeric_limits<double>::infinity()));
+  c.yield_time = map.number("yield_time", c.yield_time, Range::nonNegative());
   c.reassign_period = map.number("reassign_period", c.reassign_period, Range::nonNegative());
   if (c.enabled && info.formation != FormationKind::Places) {
     Value where = map.find("enabled").value_or(section);

@@ -56,7 +56,7 @@ static_assert(fieldCount<Formation>() == 2, "Formation changed: write the new fi
 static_assert(fieldCount<Edge>() == 3, "Edge changed: write the new field in writeFormation");
 static_assert(fieldCount<ControllerSpec>() == 6, "ControllerSpec changed: write the new field in writeController");
 static_assert(fieldCount<SafetyConfig>() == 5, "SafetyConfig changed: write the new field in writeController");
-static_assert(fieldCount<EscapeConfig>() == 12, "EscapeConfig changed: write the new field in writeController");
+static_assert(fieldCount<EscapeConfig>() == 13, "EscapeConfig changed: write the new field in writeController");
 static_assert(fieldCount<LeaderPath>() == 3, "LeaderPath changed: write the new field in writeLeader");
 static_assert(fieldCount<LeaderPacing>() == 3, "LeaderPacing changed: write the new field in writeLeader");
 static_assert(fieldCount<LeaderPlanSpec>() == 3, "LeaderPlanSpec changed: write the new field in writeLeader");
@@ -216,7 +216,7 @@ void writeController(std::ostream& y, const ControllerSpec& c) {
       << ", circle_segments: " << e.circle_segments << ", settle_radius: " << yamlNumber(e.settle_radius)
       << ", open_hold: " << yamlNumber(e.open_hold) << ", held_speed: " << yamlNumber(e.held_speed)
       << ", held_delay: " << yamlNumber(e.held_delay)
-      << ", open_scale_max: " << yamlNumber(e.open_scale_max)
+      << ", open_scale_max: " << yamlNumber(e.open_scale_max) << ", yield_time: " << yamlNumber(e.yield_time)
       << ", reassign_period: " << yamlNumber(e.reassign_period) << "}\n";
 }
 
