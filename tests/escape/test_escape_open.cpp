@@ -238,14 +238,18 @@ const char* kMinimal =
 
 TEST(EscapeOpen, KeysAreReadAndOutOfRangeValuesNamed) {
   LoadOptions lo;
-  lo.overrides = {"controller.escape={open_hold: 12, held_speed: 0.02, held_delay: 4, open_scale_max: 1.5}"};
+  lo.overrides = {"controller.escape={open_hold: 12, held_speed: 0.02, held_delay: 4, open_scale_max: 1.5, "
+                  "yield_time: 2.5}"};
   const EscapeConfig c = loadScenarioString(kMinimal, "a.yaml", lo).controller.escape;
   EXPECT_EQ(c.open_hold, 12.0);
   EXPECT_EQ(c.held_speed, 0.02);
   EXPECT_EQ(c.held_delay, 4.0);
   EXPECT_EQ(c.open_scale_max, 1.5);
+  EXPECT_EQ(c.yield_time, 2.5);
+  EXPECT_EQ(loadScenarioString(kMinimal, "a.yaml", {}).controller.escape.yield_time, 3.0);
   for (const char* bad : {"controller.escape={open_hold: -1}", "controller.escape={held_speed: -0.1}",
-                          "controller.escape={held_delay: -2}", "controller.escape={open_scale_max: 0.9}"}) {
+                          "controller.escape={held_delay: -2}", "controller.escape={open_scale_max: 0.9}",
+                          "controller.escape={yield_time: -1}"}) {
     LoadOptions b;
     b.overrides = {bad};
     try {

@@ -2,18 +2,15 @@
 // a stalled robot (at rest, far from its goal, for held_delay, the leader at rest) with a robot
 // on its way backs away D behind itself for yield_time when a stalled robot in touch (within
 // D + margin) has the right of way (no robot on its own way, or less way left, or a lower id). The decision on hand-made
-// snapshots (two robots side by side, at rest before a leader at rest), in both robot orders,
-// and the key.
+// snapshots (two robots side by side, at rest before a leader at rest), in both robot orders.
+// The key is read in test_escape_open's key test.
 
-#include <cmath>
-#include <limits>
+#include <cstdint>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "core/escape.hpp"
-#include "scenario/error.hpp"
-#include "scenario/loader.hpp"
 
 namespace formsim {
 namespace {
@@ -64,6 +61,12 @@ std::vector<Vec2> placesTold(EscapeLayer& layer, const Clog& s, const std::vecto
     }
   }
   return told;
+}
+
+// Runs `steps` steps and expects every robot told its own place at the last (nobody yields).
+void expectNobodyYields(EscapeLayer& layer, const Clog& s, std::int64_t steps) {
+  const std::vector<Vec2> told = placesTold(layer, s, {0, 1}, steps);
+  for (std::size_t i = 0; i < told.size(); ++i) EXPECT_EQ(told[i], s.offsets[i]) << "robot " << i;
 }
 
 // Robot 0 at (−3, 0.5) heading for (3, −1), robot 1 at (−3, −0.5) heading for (4, 1): each
@@ -137,11 +140,9 @@ TEST(EscapeYield, ARobotWithNoRobotOnItsWayHasTheRightOfWay) {
   // Neither on the other's way (both head east): neither yields.
   const Clog side({{-3.0, 0.5}, {-3.0, -0.5}}, {{3.0, 1.5}, {4.0, -0.5}});
   EscapeLayer both(yieldConfig(3.0), {}, 0.4, 2, kDt);
-  const std::vector<Vec2> kept = placesTold(both, side, {0, 1}, 3);
+  expectNobodyYields(both, side, 3);
   EXPECT_TRUE(both.stalled(0, 2));
   EXPECT_TRUE(both.stalled(1, 2));
-  EXPECT_EQ(kept[0], side.offsets[0]);
-  EXPECT_EQ(kept[1], side.offsets[1]);
 }
 
 TEST(EscapeYield, NoYieldWithoutAStalledRobotInTouchAMovingLeaderOrWithYieldTimeZero) {
@@ -157,21 +158,17 @@ TEST(EscapeYield, NoYieldWithoutAStalledRobotInTouchAMovingLeaderOrWithYieldTime
   {
     const Clog s({{-3.0, 1.0}, {-3.0, -1.0}}, {{3.0, -1.0}, {4.0, 1.0}});
     EscapeLayer layer(yieldConfig(3.0), {}, 0.4, 2, kDt);
-    const std::vector<Vec2> told = placesTold(layer, s, {0, 1}, 3);
+    expectNobodyYields(layer, s, 3);
     EXPECT_TRUE(layer.stalled(0, 2));
     EXPECT_TRUE(layer.stalled(1, 2));
-    EXPECT_EQ(told[0], s.offsets[0]);
-    EXPECT_EQ(told[1], s.offsets[1]);
   }
   // yield_time 0: both stay held, neither backs away.
   {
     const Clog s({{-3.0, 0.5}, {-3.0, -0.5}}, {{3.0, -1.0}, {4.0, 1.0}});
     EscapeLayer layer(yieldConfig(0.0), {}, 0.4, 2, kDt);
-    const std::vector<Vec2> told = placesTold(layer, s, {0, 1}, 3);
+    expectNobodyYields(layer, s, 3);
     EXPECT_TRUE(layer.held(0, 2));
     EXPECT_TRUE(layer.held(1, 2));
-    EXPECT_EQ(told[0], s.offsets[0]);
-    EXPECT_EQ(told[1], s.offsets[1]);
   }
   // A moving leader: no held records, so no yielding.
   {
@@ -186,24 +183,6 @@ TEST(EscapeYield, NoYieldWithoutAStalledRobotInTouchAMovingLeaderOrWithYieldTime
         EXPECT_EQ(obs.place_W, s.offsets[static_cast<std::size_t>(i)]) << "step " << k << " robot " << i;
       }
     }
-  }
-}
-
-const char* kMinimal =
-    "name: m\nrobots: {count: 1, start: [[0, 0, 0]]}\nformation: {shape: offsets, offsets: [[0, 0]]}\n"
-    "leader: {position: [1, 0]}\ncontroller: {type: potential}\n";
-
-TEST(EscapeYield, TheKeyIsReadAndANegativeValueNamed) {
-  LoadOptions lo;
-  lo.overrides = {"controller.escape={yield_time: 1.5}"};
-  EXPECT_EQ(loadScenarioString(kMinimal, "m.yaml", lo).controller.escape.yield_time, 1.5);
-  EXPECT_EQ(loadScenarioString(kMinimal, "m.yaml", {}).controller.escape.yield_time, 3.0);
-  lo.overrides = {"controller.escape={yield_time: -1}"};
-  try {
-    loadScenarioString(kMinimal, "m.yaml", lo);
-    ADD_FAILURE() << "a negative yield_time was accepted";
-  } catch (const ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("yield_time"), std::string::npos) << e.what();
   }
 }
 
