@@ -1,5 +1,5 @@
 // `formsim challenge`: the challenge table of docs/safety.md (cli/challenge_table.hpp): every
-// scenarios/challenge/*.yaml over seeds 1..N in three configurations; writes DIR/CHALLENGE.md.
+// scenarios/challenge/*.yaml over seeds 1..N in four configurations; writes DIR/CHALLENGE.md.
 #include <cstdio>
 #include <memory>
 

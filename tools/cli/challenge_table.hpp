@@ -1,6 +1,6 @@
 #pragma once
 // The challenge table (issue 14, docs/safety.md): every scenario file of a folder
-// (scenarios/challenge/), each over seeds 1..N, in three configurations:
+// (scenarios/challenge/), each over seeds 1..N, in four configurations:
 //   thesis       the file's law alone: controller.safety and controller.escape off;
 //   escape_only  + the escape layer (controller.escape.enabled=true), safety off;
 //   safety       + the safety layer (controller.safety.enabled=true), escape off;

@@ -369,8 +369,8 @@ int reproduce(const ReproduceOptions& options) {
     co.quiet = options.quiet;
     co.force = options.force;  // its folders were checked with the rest before the first run
     md << "\n### The challenge suite\n\nEvery `scenarios/challenge/` file (`formsim challenge` alone makes the same "
-          "table), in three configurations: the thesis's law alone, with the safety layer, with safety and the escape "
-          "layer (docs/safety.md).\n\n"
+          "table), in four configurations: the thesis's law alone, with the escape layer, with the safety layer, with "
+          "safety and the escape layer (docs/safety.md).\n\n"
        << challengeTable(co);
   }
   md << "\nRe-run with `formsim reproduce --out DIR`; each run alone with `formsim run scenarios/FILE --out DIR`.\n";
@@ -398,7 +398,7 @@ Subcommand addReproduceCommand(CLI::App& app) {
   cmd->add_option("--corner-starts", repro->corner_starts, "random starts of the Fig. 5.5 corner, with and without rotation (1..10000)")
       ->check(CLI::Range(1, 10000))->capture_default_str();
   cmd->add_option("--challenge-seeds", repro->challenge_seeds,
-                  "seeds of each scenarios/challenge/ file in each of its three configurations (0..10000; 0: no challenge table)")
+                  "seeds of each scenarios/challenge/ file in each of its four configurations (0..10000; 0: no challenge table)")
       ->check(CLI::Range(0, 10000))->capture_default_str();
   return {cmd, [repro] {
             if (repro->scenario_dir.empty()) {
