@@ -157,16 +157,12 @@ void Simulation::reassignPlaces() {
     return (r.handle.p_WH - r.place_W).norm() < 0.5 * place_gap_;
   });
   if (settled) return;
-  const auto& offsets = spec_.formation.formation.offsets;
-  // Every place in the world, q_VL + o_p (p's group's leader, rotated for leader-frame offsets).
-  // (The same arithmetic as senseRobot, so a robot's place is the same bits either way.)
+  // Every place in the world, q_VL + o_p (placeOffsetW, as senseRobot: the same bits).
   places_.resize(n);
   place_offsets_.resize(n);
   for (std::size_t p = 0; p < n; ++p) {
-    const LeaderSample& leader = leaders_[static_cast<std::size_t>(group_[p])];
-    const double frame_angle = spec_.formation.frame == OffsetFrame::Leader ? leader.heading : 0.0;
-    place_offsets_[p] = frame_angle == 0.0 ? offsets[p] : rotate(offsets[p], frame_angle);
-    places_[p] = leader.p_WVL + place_offsets_[p];
+    place_offsets_[p] = placeOffsetW(p);
+    places_[p] = leaders_[static_cast<std::size_t>(group_[p])].p_WVL + place_offsets_[p];
   }
   std::vector<int> next =
       assignPlaces(p_WH_, places_, spec_.robot_group.empty() ? std::span<const int>() : std::span<const int>(group_),
@@ -337,11 +333,15 @@ void Simulation::filterCommand(int i, Scratch& scratch) {
   if (r.infeasible) ++scratch.safety_infeasible;
 }
 
+Vec2 Simulation::placeOffsetW(std::size_t p) const {
+  const double heading = leaders_[static_cast<std::size_t>(group_[p])].heading;
+  const Vec2& o = spec_.formation.formation.offsets[p];
+  return spec_.formation.frame == OffsetFrame::Leader && heading != 0.0 ? rotate(o, heading) : o;
+}
+
 void Simulation::senseRobot(int i) {
   const auto k = static_cast<std::size_t>(i);
   const LeaderSample& leader = leaders_[static_cast<std::size_t>(group_[k])];
-  const double frame_angle = spec_.formation.frame == OffsetFrame::Leader ? leader.heading : 0.0;
-  const Vec2& offset = spec_.formation.formation.offsets[static_cast<std::size_t>(place_of_[k])];
   RobotSnapshot& snap = snapshot_[k];
   snap.state = world_.robotState(i);
   states_[k] = snap.state;
@@ -349,7 +349,8 @@ void Simulation::senseRobot(int i) {
   p_WA_[k] = snap.state.p_WA;
   p_WH_[k] = snap.handle.p_WH;
   v_WH_[k] = snap.handle.v_WH;
-  offset_W_[k] = frame_angle == 0.0 ? offset : rotate(offset, frame_angle);
+  // Robot i's place p is of its own group (core/place_assignment.hpp), so p's leader is i's.
+  offset_W_[k] = placeOffsetW(static_cast<std::size_t>(place_of_[k]));
   snap.place_W = leader.p_WVL + offset_W_[k];
   world_.sense(i, static_cast<std::uint64_t>(step_), sensed_[k], ray_hits_.empty() ? nullptr : &ray_hits_[k]);
   snap.sensed = static_cast<int>(sensed_[k].size());

@@ -184,6 +184,9 @@ class Simulation {
   void reassignPlaces();
   /// Robot i's Observation of the current snapshot; its spans point into `scratch`.
   void observe(int i, Scratch& scratch, Observation& obs) const;
+  /// o_p in the world frame [m]: place p's offset, turned with its group's leader's heading for
+  /// leader-frame offsets (phase 1 and the reassignment use the same bits).
+  Vec2 placeOffsetW(std::size_t p) const;
   /// Phase 3's conversion of robot i's command into wheel inputs (kept in the snapshot).
   void setCommand(int i, const Command& command);
   /// Phase 2b for robot i: filters its command in the snapshot (controller.safety).
