@@ -7,6 +7,8 @@
 #include <fstream>
 #include <string>
 
+#include <sys/stat.h>
+
 #include "sim/run_folder.hpp"
 #include "tests/common/files.hpp"
 
@@ -74,6 +76,56 @@ TEST(RemoveStaleRuns, DepthLimitsTheSearchAndLinksAreNotFollowed) {
   removeStaleRuns((root / "missing").string(), {}, 3);  // nothing there: nothing to do
   fs::remove_all(root);
   fs::remove_all(outside);
+}
+
+// --force plans before it removes (issue 26): a non-file carrying one of formsim's names, at
+// the top or in frames/, or a folder under a file's name, is refused with nothing touched.
+TEST(ClaimRunFolder, ForceRefusesANonFileUnderFormsimsNamesAndTouchesNothing) {
+  struct Case {
+    const char* what;
+    const char* entry;  // relative to the run folder
+    bool fifo;          // a FIFO, else a folder
+  };
+  for (const Case c : {Case{"fifo_top", "series.csv", true}, Case{"fifo_frame", "frames/frame_000007.png", true},
+                       Case{"folder_as_file", "trajectory.csv", false}, Case{"fifo_folder", "plots", true}}) {
+    SCOPED_TRACE(c.what);
+    const fs::path dir = test::freshDir("ClaimRunFolder", c.what);
+    fakeRun(dir);
+    fs::remove_all(dir / c.entry);
+    if (c.fifo) ASSERT_EQ(::mkfifo((dir / c.entry).c_str(), 0644), 0);
+    else fs::create_directories(dir / c.entry / "inner");
+    try {
+      claimRunFolder(os::Dir::open(dir.string(), /*create=*/false), /*force=*/true, {});
+      ADD_FAILURE() << "not refused";
+    } catch (const RunFolderError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.entry), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("nothing was touched"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(checkRunFolder(dir.string(), /*force=*/true, {}), RunFolderError);
+    // The old run is whole.
+    for (const char* f : {"metrics.json", "leader.csv", "scenario.json", "run.json"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+    if (std::string(c.entry) != "plots") {
+      EXPECT_TRUE(fs::exists(dir / "plots" / "trajectory.png"));
+    }
+    if (std::string(c.entry).rfind("frames", 0) != 0) {
+      EXPECT_TRUE(fs::exists(dir / "frames" / "frame_000000.png"));
+    }
+    EXPECT_TRUE(fs::exists(dir / c.entry));
+    fs::remove_all(dir);
+  }
+}
+
+// And a folder of formsim's own names is removed with --force as before (files, then folders).
+TEST(ClaimRunFolder, ForceRemovesARunWithItsFolders) {
+  const fs::path dir = test::freshDir("ClaimRunFolder", "plain");
+  fakeRun(dir);
+  touch(dir / "notes.txt", "mine");
+  claimRunFolder(os::Dir::open(dir.string(), /*create=*/false), /*force=*/true, {});
+  EXPECT_FALSE(fs::exists(dir / "metrics.json"));
+  EXPECT_FALSE(fs::exists(dir / "frames"));
+  EXPECT_FALSE(fs::exists(dir / "plots"));
+  EXPECT_EQ(test::readFile(dir / "notes.txt"), "mine");
+  fs::remove_all(dir);
 }
 
 }  // namespace

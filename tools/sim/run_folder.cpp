@@ -173,6 +173,28 @@ void check(int fd, const std::string& path, const std::vector<Entry>& entries, b
                          " to replace it, or another output folder");
 }
 
+/// Throws RunFolderError unless --force may remove `e`: a regular file or a link (removed,
+/// never followed), or one of formsim's folders (frames/, plots/, render/, render/frames/).
+/// A FIFO, socket or device under one of formsim's names is someone else's: opening it could
+/// block, and removing it is not formsim's to do; a folder under a file's name the same.
+void checkRemovable(const std::string& path, const Entry& e) {
+  const mode_t m = e.st.st_mode;
+  if (S_ISREG(m) || S_ISLNK(m)) return;
+  const std::size_t slash = e.name.rfind('/');
+  const std::string leaf = slash == std::string::npos ? e.name : e.name.substr(slash + 1);
+  SubFolder kind;
+  const bool folder_name = subFolderOf(leaf, kind) && (slash == std::string::npos || kind == SubFolder::Frames);
+  if (S_ISDIR(m) && folder_name) return;
+  const char* what = S_ISDIR(m)    ? "a folder"
+                     : S_ISFIFO(m) ? "a named pipe (FIFO)"
+                     : S_ISSOCK(m) ? "a socket"
+                     : S_ISCHR(m) || S_ISBLK(m) ? "a device"
+                                                : "not a regular file";
+  throw RunFolderError("cannot replace " + printable(path + "/" + e.name) + ": it is " + what +
+                       ", which formsim never removes; nothing was touched: remove it by hand, or choose "
+                       "another output folder");
+}
+
 }  // namespace
 
 const std::vector<std::string>& runFileNames() {
@@ -196,6 +218,9 @@ std::vector<std::string> runEntriesIn(const os::Dir& folder) {
 void claimRunFolder(const os::Dir& folder, bool force, const std::vector<std::string>& inputs, const std::string& flag) {
   const std::vector<Entry> entries = runEntries(folder.fd(), folder.path());
   check(folder.fd(), folder.path(), entries, force, inputs, flag);
+  // Plan before removing (docs/security.md, "--force"): every entry must be one that can be
+  // replaced, so that a refusal (exit 2) leaves the old run whole.
+  for (const Entry& e : entries) checkRemovable(folder.path(), e);
   // force: remove them, files first; a folder only when nothing else is left in it.
   for (const Entry& e : entries) {
     // The folder that holds the entry, opened one name at a time (never through a link).
@@ -222,7 +247,9 @@ void checkRunFolder(const std::string& path, bool force, const std::vector<std::
   struct stat st;
   if (::lstat(path.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) return;  // made fresh, or an error later
   const os::Dir folder = os::Dir::open(path, /*create=*/false);
-  check(folder.fd(), folder.path(), runEntries(folder.fd(), folder.path()), force, inputs, flag);
+  const std::vector<Entry> entries = runEntries(folder.fd(), folder.path());
+  check(folder.fd(), folder.path(), entries, force, inputs, flag);
+  for (const Entry& e : entries) checkRemovable(folder.path(), e);
 }
 
 namespace {
