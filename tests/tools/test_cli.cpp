@@ -1,6 +1,8 @@
 // The formsim command line: exit codes and messages for bad input, as a user sees them.
 
 #include <gtest/gtest.h>
+
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -241,6 +243,54 @@ TEST(CliNoAbort, SweepFailuresAreExitCodesWithMessages) {
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(r.output.find("terminate"), std::string::npos) << r.output;
   fs::remove_all(dir);
+}
+
+// --collect of a stranger's sweep folder (issue 26, "Stranger's folders"): a run folder that
+// is a link, a metrics.json that is a FIFO or a link to /dev/zero, and a status that holds a
+// newline. No read follows a link or blocks, nothing is read without bound, and summary.csv
+// keeps one row per run.
+TEST(CliNoAbort, SweepCollectReadsOnlyTheFoldersOwnRegularFiles) {
+  const fs::path dir = fs::temp_directory_path() / "formsim_cli_sweep_stranger";
+  const fs::path elsewhere = fs::temp_directory_path() / "formsim_cli_sweep_elsewhere";
+  fs::remove_all(dir);
+  fs::remove_all(elsewhere);
+  fs::create_directories(elsewhere);
+  std::ofstream(elsewhere / "metrics.json") << R"({"status": "complete", "secret": "SECRET"})";
+  std::string runs_json;
+  const std::vector<std::string> names = {"linked", "fifo", "zero", "forged", "missing"};
+  for (std::size_t i = 0; i < names.size(); ++i)
+    runs_json += std::string(i ? ", " : "") + R"({"index": )" + std::to_string(i) + R"(, "name": ")" + names[i] +
+                 R"(", "values": [], "seed": 1})";
+  fs::create_directories(dir / "runs");
+  std::ofstream(dir / "sweep.json") << R"({"scenario": "x.yaml", "axes": [], "runs": [)" + runs_json + "]}";
+  fs::create_directory_symlink(elsewhere, dir / "runs" / "linked");
+  fs::create_directories(dir / "runs" / "fifo");
+  ASSERT_EQ(::mkfifo((dir / "runs" / "fifo" / "metrics.json").c_str(), 0644), 0);
+  fs::create_directories(dir / "runs" / "zero");
+  fs::create_symlink("/dev/zero", dir / "runs" / "zero" / "metrics.json");
+  fs::create_directories(dir / "runs" / "forged");
+  std::ofstream(dir / "runs" / "forged" / "metrics.json") << R"({"status": "complete\n99,1,2,complete,0,0", "collisions": {}})";
+  const Result r = formsim::test::shell("timeout 20 " + std::string(FORMSIM_BIN) + " sweep --collect " + dir.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("run linked left out: " + (dir / "runs" / "linked").string() + " is a symbolic link"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("a named pipe (FIFO), not a regular file"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("zero/metrics.json is a symbolic link"), std::string::npos) << r.output;
+  std::ifstream in(dir / "summary.csv");
+  std::string line;
+  std::vector<std::string> lines;
+  while (std::getline(in, line)) lines.push_back(line);
+  // The header, then five rows: the forged status is one quoted field that spans two lines.
+  ASSERT_EQ(lines.size(), 7u);
+  EXPECT_NE(lines[1].find(",unreadable,"), std::string::npos) << lines[1];
+  EXPECT_NE(lines[2].find(",unreadable,"), std::string::npos) << lines[2];
+  EXPECT_NE(lines[3].find(",unreadable,"), std::string::npos) << lines[3];
+  EXPECT_NE(lines[4].find(",\"complete"), std::string::npos) << lines[4];
+  EXPECT_EQ(lines[5].rfind("99,1,2,complete,0,0\",", 0), 0u) << lines[5];
+  EXPECT_EQ(lines[6].rfind("4,", 0), 0u) << lines[6];
+  EXPECT_EQ(r.output.find("SECRET"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+  fs::remove_all(elsewhere);
 }
 
 TEST(CliExact, FpsAndSpeedupReachTheScenarioUnrounded) {

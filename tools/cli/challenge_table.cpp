@@ -17,6 +17,7 @@
 
 #include "cli/json_path.hpp"
 #include "cli/text_file.hpp"
+#include "os/printable.hpp"
 #include "scenario/error.hpp"
 #include "scenario/loader.hpp"
 #include "sim/run.hpp"
@@ -122,12 +123,12 @@ std::string challengeTable(const ChallengeOptions& o) {
         ro.force = o.force;
         try {
           j.code = runScenario(*j.spec, ro);
-          j.metrics = json::parse(readTextFile((fs::path(j.dir) / "metrics.json").string()), nullptr, false);
+          j.metrics = json::parse(readTextFile((fs::path(j.dir) / "metrics.json").string(), kMaxMetricsJsonBytes), nullptr, false);
         } catch (const std::exception& e) {
           // A run that could not start (its folder changed under us): counted as failed.
           j.code = 2;
           std::lock_guard<std::mutex> lock(print);
-          std::fprintf(stderr, "formsim: challenge: %s: %s\n", j.dir.c_str(), e.what());
+          std::fprintf(stderr, "formsim: challenge: %s: %s\n", j.dir.c_str(), terminalSafe(e.what()).c_str());
         }
       }
       const std::size_t k = ++done;

@@ -17,6 +17,7 @@
 
 #include "cli/provenance.hpp"
 #include "cli/text_file.hpp"
+#include "os/printable.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/run.hpp"
 #include "sim/run_folder.hpp"
@@ -301,12 +302,12 @@ int reproduce(const ReproduceOptions& options) {
       } catch (const std::exception& e) {
         // The folder changed since it was checked: this run did not happen.
         std::lock_guard<std::mutex> lock(print);
-        std::fprintf(stderr, "formsim: reproduce: %s: %s\n", r.folder.c_str(), e.what());
+        std::fprintf(stderr, "formsim: reproduce: %s: %s\n", r.folder.c_str(), terminalSafe(e.what()).c_str());
         r.code = kExitBadInput;
         r.metrics = json::object();
         continue;
       }
-      const std::string doc = readTextFile(ro.out_dir + "/metrics.json");
+      const std::string doc = readTextFile(ro.out_dir + "/metrics.json", kMaxMetricsJsonBytes);
       r.metrics = json::parse(doc);
       checkExpectations(specs[i], doc, r.expectations);
       if (options.plot && i < thesis_runs) r.plotted = options.plot(ro.out_dir);
@@ -425,7 +426,7 @@ Subcommand addReproduceCommand(CLI::App& app) {
             } catch (const ScenarioError&) {
               throw;
             } catch (const std::exception& e) {
-              std::fprintf(stderr, "formsim: %s\n", e.what());
+              std::fprintf(stderr, "formsim: %s\n", terminalSafe(e.what()).c_str());
               return static_cast<int>(kExitBadInput);
             }
           },

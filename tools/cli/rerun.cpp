@@ -13,7 +13,7 @@
 #include "cli/subcommands.hpp"
 #include "cli/text_file.hpp"
 #include "cli/version.hpp"
-#include "scenario/printable.hpp"
+#include "os/printable.hpp"
 #include "sim/run.hpp"
 
 namespace formsim::cli {
@@ -29,7 +29,7 @@ std::string madeBy(const std::string& run_dir) {
   struct stat st;
   const std::string path = run_dir + "/run.json";
   if (::lstat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return "";
-  const nlohmann::json j = nlohmann::json::parse(readTextFile(path), nullptr, /*allow_exceptions=*/false);
+  const nlohmann::json j = nlohmann::json::parse(readTextFile(path, kMaxRunJsonBytes), nullptr, /*allow_exceptions=*/false);
   if (!j.is_object() || !j.contains("formsim_version") || !j["formsim_version"].is_string()) return "";
   return j["formsim_version"].get<std::string>();
 }

@@ -19,7 +19,9 @@
 #include <nlohmann/json.hpp>
 
 #include "os/dir.hpp"
+#include "os/printable.hpp"
 #include "os/process.hpp"
+#include "os/read_file.hpp"
 #include "plot/gnuplot.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/csv_writer.hpp"
@@ -27,7 +29,6 @@
 #include "cli/subcommands.hpp"
 #include "cli/text_file.hpp"
 #include "scenario/error.hpp"
-#include "scenario/printable.hpp"
 #include "sim/run.hpp"
 #include "sim/run_folder.hpp"
 #include <memory>
@@ -44,7 +45,7 @@ std::string num(double x) { return csvNumber(x); }
 
 // A CSV field: quoted when it holds a comma, quote or newline.
 std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string out = "\"";
   for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
@@ -64,10 +65,34 @@ struct Row {
   bool success = false;
 };
 
-Row readRow(const fs::path& run_dir) {
+// The most formsim reads of a run's metrics.json and exit_code: far above what a run writes
+// (metrics.json holds each contact event, a few MB for long crowded runs), far below memory.
+constexpr std::size_t kMaxMetricsBytes = kMaxMetricsJsonBytes;
+constexpr std::size_t kMaxExitCodeBytes = 64;
+constexpr std::size_t kMaxPlanBytes = 256u << 20;  // sweep.json: one entry per run
+
+// One row of the summary, from the run folder runs/NAME of the sweep folder `dir`. The run
+// folder is reached without following links, and its files are read by os::readOwnFile
+// (bounded, regular files only): a folder from elsewhere may hold anything. What cannot be
+// read leaves the row empty, with status "unreadable" and a warning that says why.
+Row readRow(const fs::path& dir, const std::string& name, bool quiet) {
   Row row;
-  const std::string metrics = readTextFile((run_dir / "metrics.json").string());
-  const std::string code = readTextFile((run_dir / "exit_code").string());
+  std::string metrics, code;
+  try {
+    const os::Dir top = os::Dir::open(dir.string(), false);
+    if (!top.exists("runs")) return row;  // not run yet: an empty row
+    const os::Dir runs = top.subdir("runs", false);
+    if (!runs.exists(name)) return row;
+    const os::Dir run = runs.subdir(name, false);
+    metrics = os::readOwnFile(run, "metrics.json", kMaxMetricsBytes).value_or("");
+    code = os::readOwnFile(run, "exit_code", kMaxExitCodeBytes).value_or("");
+  } catch (const os::FileError& e) {
+    if (!quiet)
+      std::fprintf(stderr, "formsim: sweep: warning: run %s left out: %s\n", printable(name).c_str(),
+                   terminalSafe(e.what()).c_str());
+    row.status = "unreadable";
+    return row;
+  }
   json m;
   bool have_metrics = false;
   if (!metrics.empty()) {
@@ -117,7 +142,13 @@ json planJson(const SweepOptions& o, const std::vector<SweepRun>& runs) {
 }
 
 std::optional<Plan> readPlan(const fs::path& dir) {
-  const json j = json::parse(readTextFile((dir / "sweep.json").string()), nullptr, false);
+  std::string text;
+  try {
+    text = os::readOwnFile(os::Dir::open(dir.string(), false), "sweep.json", kMaxPlanBytes).value_or("");
+  } catch (const os::FileError&) {
+    return std::nullopt;  // "has no readable sweep.json"
+  }
+  const json j = json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object() || !j.contains("runs") || !j.contains("axes")) return std::nullopt;
   Plan p;
   try {
@@ -185,7 +216,7 @@ void writePlot(const fs::path& dir, const Plan& plan) {
       throw;
     }
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "formsim: sweep: warning: no summary.png: %s (log: %s)\n", e.what(),
+    std::fprintf(stderr, "formsim: sweep: warning: no summary.png: %s (log: %s)\n", terminalSafe(e.what()).c_str(),
                  (dir / "summary.gp.log").c_str());
   }
 }
@@ -204,10 +235,10 @@ void writeSummaries(const fs::path& dir, const Plan& plan, bool quiet) {
   std::map<std::vector<std::string>, Group> groups;
   std::vector<std::vector<std::string>> order;
   for (const SweepRun& r : plan.runs) {
-    const Row row = readRow(dir / "runs" / r.name);
+    const Row row = readRow(dir, r.name, quiet);
     csv << r.index;
     for (const std::string& v : r.values) csv << ',' << csvField(v);
-    csv << ',' << r.seed << ',' << (row.exit_code ? std::to_string(*row.exit_code) : "") << ',' << row.status << ','
+    csv << ',' << r.seed << ',' << (row.exit_code ? std::to_string(*row.exit_code) : "") << ',' << csvField(row.status) << ','
         << opt(row.rr) << ',' << opt(row.ro) << ',' << opt(row.fe_final) << ',' << opt(row.fe_max) << ','
         << opt(row.converged) << ',' << opt(row.wall) << ',' << (row.success ? 1 : 0) << ',' << csvField(r.name) << '\n';
     auto [it, fresh] = groups.try_emplace(r.values);
@@ -303,7 +334,7 @@ int guarded(const std::function<int()>& body) {
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "formsim: sweep: out of memory\n");
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "formsim: sweep: %s\n", printable(e.what()).c_str());
+    std::fprintf(stderr, "formsim: sweep: %s\n", terminalSafe(e.what()).c_str());
   }
   return kExitRunFailed;
 }
@@ -325,7 +356,7 @@ int runSweepUnguarded(const SweepOptions& o) {
   try {
     runs = planSweep(o.axes, o.seeds);
   } catch (const SweepSyntaxError& e) {
-    std::fprintf(stderr, "formsim: sweep: %s\n", e.what());
+    std::fprintf(stderr, "formsim: sweep: %s\n", terminalSafe(e.what()).c_str());
     return 2;
   }
   // Every combination must load before anything runs (the seed only changes random starts).
@@ -348,7 +379,7 @@ int runSweepUnguarded(const SweepOptions& o) {
   try {
     out = openOutputFolder(dir.string(), "formsim sweep");
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "formsim: sweep: %s\n", e.what());
+    std::fprintf(stderr, "formsim: sweep: %s\n", terminalSafe(e.what()).c_str());
     return 2;
   }
   const std::string scenario = absolute(o.scenario);
@@ -360,7 +391,7 @@ int runSweepUnguarded(const SweepOptions& o) {
                            "output folder");
     for (const SweepRun& r : runs) checkRunFolder((dir / "runs" / r.name).string(), o.force, {scenario});
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "formsim: sweep: %s\n", printable(e.what()).c_str());
+    std::fprintf(stderr, "formsim: sweep: %s\n", terminalSafe(e.what()).c_str());
     return 2;
   }
   auto workerArguments = [&](const SweepRun& r) {
@@ -392,7 +423,7 @@ int runSweepUnguarded(const SweepOptions& o) {
     runs_dir = out.subdir("runs", /*create=*/true);
     if (o.force) removeStaleRuns(runs_dir, runs, scenario);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "formsim: sweep: %s\n", e.what());
+    std::fprintf(stderr, "formsim: sweep: %s\n", terminalSafe(e.what()).c_str());
     return 2;
   }
   std::map<pid_t, std::pair<std::size_t, os::Child>> running;
@@ -406,7 +437,7 @@ int runSweepUnguarded(const SweepOptions& o) {
         const pid_t pid = child.pid();
         running.emplace(pid, std::make_pair(next, std::move(child)));
       } catch (const std::exception& e) {
-        std::fprintf(stderr, "formsim: sweep: cannot start run %s: %s\n", printable(r.name).c_str(), e.what());
+        std::fprintf(stderr, "formsim: sweep: cannot start run %s: %s\n", printable(r.name).c_str(), terminalSafe(e.what()).c_str());
         try {
           runs_dir.subdir(r.name, true).writeAtomically("exit_code", "127\n");
         } catch (const std::exception&) {
@@ -440,7 +471,7 @@ int runSweepUnguarded(const SweepOptions& o) {
   try {
     writeSummaries(dir, plan, o.quiet);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "formsim: sweep: %s\n", e.what());
+    std::fprintf(stderr, "formsim: sweep: %s\n", terminalSafe(e.what()).c_str());
     return 1;
   }
   return all_ok ? 0 : 1;
@@ -458,7 +489,7 @@ int collectSweepUnguarded(const std::string& dir_text, bool quiet) {
     const os::Dir locked = openOutputFolder(dir.string(), "formsim sweep");
     writeSummaries(dir, *plan, quiet);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "formsim: sweep --collect: %s\n", e.what());
+    std::fprintf(stderr, "formsim: sweep --collect: %s\n", terminalSafe(e.what()).c_str());
     return 2;
   }
   return 0;
@@ -506,7 +537,7 @@ Subcommand addSweepCommand(CLI::App& app) {
               try {
                 opts.axes.push_back(parseVary(v));
               } catch (const SweepSyntaxError& e) {
-                std::fprintf(stderr, "formsim: sweep: %s\n", e.what());
+                std::fprintf(stderr, "formsim: sweep: %s\n", terminalSafe(e.what()).c_str());
                 return kExitBadInput;
               }
             }
@@ -517,7 +548,7 @@ Subcommand addSweepCommand(CLI::App& app) {
               } catch (const ScenarioError& e) {
                 return e.what();
               } catch (const std::exception& e) {
-                return printable(e.what());
+                return terminalSafe(e.what());
               }
             };
             return runSweep(opts);

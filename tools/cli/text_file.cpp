@@ -1,16 +1,15 @@
 #include "cli/text_file.hpp"
 
-#include <fstream>
-#include <sstream>
+#include "os/read_file.hpp"
 
 namespace formsim {
 
-std::string readTextFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+std::string readTextFile(const std::string& path, std::size_t max_bytes) {
+  try {
+    return os::readOwnFile(path, max_bytes).value_or("");
+  } catch (const os::FileError&) {
+    return {};
+  }
 }
 
 }  // namespace formsim
