@@ -22,6 +22,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "os/printable.hpp"
 #include "sim/run_metrics.hpp"
 #include "scenario/loader.hpp"
 #include "sim/simulation.hpp"
@@ -114,7 +115,7 @@ int main(int argc, char** argv) {
     if (opt.seed) load.seed = static_cast<std::uint64_t>(*opt.seed);
     spec = formsim::loadScenarioFile(opt.scenario, load);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "stop_when_formed: %s\n", e.what());
+    std::fprintf(stderr, "stop_when_formed: %s\n", formsim::terminalSafe(e.what()).c_str());
     return 2;
   }
   if (!std::isfinite(opt.hold)) {

@@ -234,6 +234,29 @@ TEST(Links, PlotReadsNoLinkedFile) {
   EXPECT_EQ(r.output.find("SECRET"), std::string::npos) << r.output;
 }
 
+// The readers of a stranger's run folder (view, plot) print its bytes only escaped (issue 26,
+// "Terminal control bytes"): an OSC sequence in a CSV cell must not reach the terminal raw.
+TEST(TerminalBytes, ReadersOfARunFolderEscapeItsBytes) {
+  const fs::path dir = freshDir("d");
+  writeFile(dir / "s.yaml", scenario("s", 0.5));
+  ASSERT_EQ(sh("\"$FORMSIM\" run s.yaml --quiet --out run", dir).code, 0);
+  std::string csv = readFile(dir / "run/trajectory.csv");
+  const std::size_t row = csv.find('\n', csv.find('\n') + 1) + 1;  // the second data row
+  const std::size_t cell = csv.find(',', csv.find(',', row) + 1) + 1;  // its third field (x)
+  csv.insert(cell, "\x1b]0;owned\x07\x1b[2J\xc2\x9b");
+  writeFile(dir / "run/trajectory.csv", csv);
+  for (const std::string command : {"view", "plot"}) {
+    SCOPED_TRACE(command);
+    const Result r = sh("\"$FORMSIM\" " + command + " run", dir);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("trajectory.csv:3"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("\\x1B]0;owned\\x07"), std::string::npos) << r.output;
+    for (const char c : {'\x1b', '\x07'}) EXPECT_EQ(r.output.find(c), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("\xc2\x9b"), std::string::npos) << r.output;  // C1 CSI
+    EXPECT_EQ(r.output.back(), '\n');  // formsim's own line end is kept as it is
+  }
+}
+
 // A device (or anything not a regular file or link) where an output goes is an error, never
 // unlinked. (A FIFO stands for a device: no root needed.)
 TEST(Links, ANonRegularFileIsNotReplaced) {

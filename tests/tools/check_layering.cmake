@@ -7,7 +7,7 @@ cmake_minimum_required(VERSION 3.20)
 set(allowed_physics "core;physics")
 set(allowed_render "render")
 set(allowed_tools/os "os")
-set(allowed_tools/scenario "core;physics;scenario")
+set(allowed_tools/scenario "core;physics;os;scenario")
 set(allowed_tools/plot "core;os;plot")
 set(allowed_tools/sim "core;physics;render;os;scenario;sim")
 set(allowed_tools/view "core;os;plot;view")
@@ -15,9 +15,11 @@ set(allowed_tools/replay "core;physics;render;os;scenario;sim;plot;replay")
 set(allowed_tools/cli "core;physics;render;os;scenario;sim;plot;replay;view;cli")
 # The Python module may use every room but cli; no list names python, so nothing includes it.
 set(allowed_tools/python "core;physics;render;os;scenario;sim;plot;replay;view;python")
-# sim/ uses the scenario room's plain data (and its printable() for messages) only, never the YAML loader.
-set(only_tools/sim_scenario "scenario/spec.hpp;scenario/printable.hpp")
-set(only_tools/replay_scenario "scenario/spec.hpp;scenario/printable.hpp")
+# sim/ uses the scenario room's plain data only, never the YAML loader.
+set(only_tools/sim_scenario "scenario/spec.hpp")
+set(only_tools/replay_scenario "scenario/spec.hpp")
+# The scenario room uses of os/ only its text for terminals (printable, terminalSafe).
+set(only_tools/scenario_os "os/printable.hpp")
 
 set(errors "")
 foreach(folder core physics render tools/os tools/scenario tools/plot tools/sim tools/replay tools/view tools/cli tools/python)

@@ -13,8 +13,8 @@
 
 #include "core/rng.hpp"
 #include "core/shapes.hpp"
+#include "os/printable.hpp"
 #include "scenario/loader.hpp"
-#include "scenario/printable.hpp"
 #include "tests/common/files.hpp"
 
 namespace formsim {
@@ -637,6 +637,15 @@ TEST(ScenarioStrings, PrintableEscapesWhatATerminalActsOn) {
   EXPECT_EQ(printable("\xe2\x80\xae" "abc"), "\\u202Eabc");    // right-to-left override
   EXPECT_EQ(printable("caf\xe9"), "caf\\xE9");
   EXPECT_EQ(printable("caf\xc3\xa9 m\xc2\xb2"), "caf\xc3\xa9 m\xc2\xb2");  // kept
+}
+
+// A whole message keeps formsim's own line breaks and tabs, and escapes everything else a
+// terminal acts on (issue 26 "Terminal control bytes", issue 27 "the literal \\n in messages").
+TEST(ScenarioStrings, TerminalSafeKeepsLinesAndEscapesTheRest) {
+  EXPECT_EQ(terminalSafe("first\n\tsecond"), "first\n\tsecond");
+  EXPECT_EQ(terminalSafe("a\x1b]0;t\x07" "b\r"), "a\\x1B]0;t\\x07b\\r");
+  EXPECT_EQ(terminalSafe("\xc2\x9b" "2J \xe2\x80\xae caf\xe9"), "\\u009B2J \\u202E caf\\xE9");
+  EXPECT_EQ(terminalSafe("caf\xc3\xa9"), "caf\xc3\xa9");
 }
 
 TEST(ScenarioStrings, EveryTagIsRejectedWherePlainValuesWork) {

@@ -22,8 +22,8 @@
 #include "cli/provenance.hpp"
 #include "cli/subcommands.hpp"
 #include "cli/version.hpp"
+#include "os/printable.hpp"
 #include "scenario/error.hpp"
-#include "scenario/printable.hpp"
 #include "sim/run.hpp"
 
 namespace formsim {
@@ -155,7 +155,7 @@ int runCli(int argc, char** argv) {
     const cli::Subcommand* s = givenCommand(subcommands, argc, argv);
     const std::string where = s ? s->app->get_name() + ": " : "";
     const std::string usage = s ? "formsim help " + s->app->get_name() : "formsim help";
-    std::fprintf(stderr, "formsim: %s%s\nformsim: see '%s'\n", where.c_str(), e.what(), usage.c_str());
+    std::fprintf(stderr, "formsim: %s%s\nformsim: see '%s'\n", where.c_str(), terminalSafe(e.what()).c_str(), usage.c_str());
     return kExitBadInput;
   } catch (const std::bad_alloc&) {
     // The last net: no failure may end in std::terminate (an abort, exit 134). The paths that
@@ -163,7 +163,7 @@ int runCli(int argc, char** argv) {
     std::fprintf(stderr, "formsim: out of memory\n");
     return kExitRunFailed;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "formsim: %s\n", printable(e.what()).c_str());
+    std::fprintf(stderr, "formsim: %s\n", terminalSafe(e.what()).c_str());
     return kExitRunFailed;
   } catch (...) {
     std::fprintf(stderr, "formsim: failed for an unknown reason\n");
@@ -179,7 +179,7 @@ int runCli(int argc, char** argv) {
       }
     }
   } catch (const ScenarioError& e) {
-    std::fprintf(stderr, "formsim: %s\n", e.what());
+    std::fprintf(stderr, "formsim: %s\n", terminalSafe(e.what()).c_str());
     code = kExitBadInput;
   }
   reraiseInterruption();

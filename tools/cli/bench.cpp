@@ -17,9 +17,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scenario/printable.hpp"
 
 #include "cli/bench_workload.hpp"
+#include "os/printable.hpp"
 #include "os/process.hpp"
 #include "cli/subcommands.hpp"
 #include "sim/run.hpp"
@@ -464,10 +464,10 @@ Subcommand addBenchCommand(CLI::App& app) {
             try {
               return runBench(a->opts);
             } catch (const std::invalid_argument& e) {
-              std::fprintf(stderr, "formsim: %s\n", e.what());
+              std::fprintf(stderr, "formsim: %s\n", terminalSafe(e.what()).c_str());
               return kExitBadInput;
             } catch (const render::GlModuleError& e) {
-              std::fprintf(stderr, "formsim: %s\n", e.what());
+              std::fprintf(stderr, "formsim: %s\n", terminalSafe(e.what()).c_str());
               return kExitBadInput;
             }
           }, "formsim bench --robots 100,1000 --threads 1,2 --no-render"};

@@ -6,6 +6,7 @@
 #include "cli/challenge_table.hpp"
 #include "cli/data_dir.hpp"
 #include "cli/subcommands.hpp"
+#include "os/printable.hpp"
 #include "scenario/error.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/run.hpp"
@@ -44,7 +45,7 @@ Subcommand addChallengeCommand(CLI::App& app) {
             } catch (const ScenarioError&) {
               throw;
             } catch (const std::exception& e) {
-              std::fprintf(stderr, "formsim: challenge: %s\n", e.what());
+              std::fprintf(stderr, "formsim: challenge: %s\n", terminalSafe(e.what()).c_str());
               return static_cast<int>(kExitBadInput);
             }
           },

@@ -7,9 +7,9 @@
 
 #include "cli/subcommands.hpp"
 #include "os/dir.hpp"
+#include "os/printable.hpp"
 #include "replay/render_run.hpp"
 #include "render/gl_module.hpp"
-#include "scenario/printable.hpp"
 #include "sim/run.hpp"
 
 namespace formsim::cli {
@@ -65,16 +65,16 @@ int renderCommand(RenderArgs& a) {
   try {
     report = renderRecordedRun(r, a.quiet ? printNothing : printNotes);
   } catch (const RenderInputError& e) {
-    std::fprintf(stderr, "formsim: render: %s; nothing was written\n", printable(e.what()).c_str());
+    std::fprintf(stderr, "formsim: render: %s; nothing was written\n", terminalSafe(e.what()).c_str());
     return kExitBadInput;
   } catch (const render::GlModuleError& e) {
-    std::fprintf(stderr, "formsim: render: %s; nothing was written\n", printable(e.what()).c_str());
+    std::fprintf(stderr, "formsim: render: %s; nothing was written\n", terminalSafe(e.what()).c_str());
     return kExitBadInput;
   } catch (const os::InUseError& e) {
-    std::fprintf(stderr, "formsim: render: %s\n", printable(e.what()).c_str());
+    std::fprintf(stderr, "formsim: render: %s\n", terminalSafe(e.what()).c_str());
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "formsim: render failed: %s\n", printable(e.what()).c_str());
+    std::fprintf(stderr, "formsim: render failed: %s\n", terminalSafe(e.what()).c_str());
     return kExitRunFailed;
   }
   if (report.stopped_by != 0) {

@@ -6,9 +6,9 @@
 
 #include "cli/provenance.hpp"
 #include "cli/subcommands.hpp"
+#include "os/printable.hpp"
 #include "plot/gnuplot.hpp"
 #include "plot/plots.hpp"
-#include "scenario/printable.hpp"
 #include "sim/preflight.hpp"
 #include "sim/run.hpp"
 #include "view/view.hpp"
@@ -79,7 +79,7 @@ int runCommand(const RunArgs& a) {
     preflight(spec, a.out_dir);
   } catch (const std::exception& e) {
     // Missing program, unusable output folder: nothing was simulated or written.
-    std::fprintf(stderr, "formsim: %s\n", printable(e.what()).c_str());
+    std::fprintf(stderr, "formsim: %s\n", terminalSafe(e.what()).c_str());
     return kExitBadInput;
   }
   try {
@@ -99,7 +99,7 @@ int runCommand(const RunArgs& a) {
   } catch (const std::exception& e) {
     // Unusable output directory, a folder holding another run, missing ffmpeg: nothing was
     // simulated.
-    std::fprintf(stderr, "formsim: %s\n", printable(e.what()).c_str());
+    std::fprintf(stderr, "formsim: %s\n", terminalSafe(e.what()).c_str());
     return kExitBadInput;
   }
 }

@@ -3,8 +3,8 @@
 #include <cstdio>
 
 #include "cli/subcommands.hpp"
+#include "os/printable.hpp"
 #include "scenario/loader.hpp"
-#include "scenario/printable.hpp"
 
 namespace formsim::cli {
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "cli/subcommands.hpp"
+#include "os/printable.hpp"
 #include "scenario/loader.hpp"
-#include "scenario/printable.hpp"
 #include "sim/run.hpp"
 
 namespace formsim::cli {
@@ -73,7 +73,7 @@ int validate(const ValidateArgs& a) {
       std::printf("%s: valid (%d robots, %s controller, %.6g s)\n", printable(spec.source).c_str(), spec.count,
                   spec.controller.type.c_str(), spec.sim.duration);
     } catch (const ScenarioError& e) {
-      std::fprintf(stderr, "formsim: %s\n", e.what());
+      std::fprintf(stderr, "formsim: %s\n", terminalSafe(e.what()).c_str());
       all_valid = false;
     }
   }

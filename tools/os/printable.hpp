@@ -4,8 +4,8 @@
 // A scenario file from a stranger may hold bytes that a terminal acts on (ESC sequences that
 // move the cursor, retitle the window or hide text) or bytes that are not UTF-8. Every message
 // that echoes a user string passes it through printable(), and the loader rejects strings that
-// are not UTF-8 (docs/scenario-format.md, "Strings"). Header only: the sim room prints
-// user strings too, and uses only headers of this room.
+// are not UTF-8 (docs/scenario-format.md, "Strings"). Header only, in the os room (the one every
+// room may use): every command prints user strings and messages.
 
 #include <cstdint>
 #include <cstdio>
@@ -62,8 +62,9 @@ inline bool isValidUtf8(std::string_view text) {
 /// `text` with every byte a terminal could act on written as an escape: C0 controls and DEL
 /// as \n, \t, \r or \xNN, C1 controls (U+0080..U+009F) and the bidirectional overrides
 /// (U+202A..U+202E, U+2066..U+2069) as \u0080.., bytes that are not part of well-formed UTF-8
-/// as \xNN. Printable ASCII and other UTF-8 characters are kept as they are.
-inline std::string printable(std::string_view text) {
+/// as \xNN. Printable ASCII and other UTF-8 characters are kept as they are. With
+/// `keep_lines`, line feeds and tabs are kept (see terminalSafe).
+inline std::string printable(std::string_view text, bool keep_lines = false) {
   std::string out;
   out.reserve(text.size());
   char buf[16];
@@ -76,7 +77,9 @@ inline std::string printable(std::string_view text) {
       ++k;
       continue;
     }
-    if (code == '\n') {
+    if (keep_lines && (code == '\n' || code == '\t')) {
+      out += static_cast<char>(code);
+    } else if (code == '\n') {
       out += "\\n";
     } else if (code == '\t') {
       out += "\\t";
@@ -98,5 +101,13 @@ inline std::string printable(std::string_view text) {
   }
   return out;
 }
+
+/// A whole message on its way to the terminal (the last step before stderr, in every
+/// command): formsim's own line breaks and tabs are kept, every other byte a terminal could
+/// act on is escaped as printable() does. User strings inside a message have already passed
+/// through printable(), so a line break left here is formsim's; this is the net for the bytes
+/// of a stranger's file that reach a message by another way (a CSV cell in a reader's error,
+/// a library's message quoting its input).
+inline std::string terminalSafe(std::string_view message) { return printable(message, /*keep_lines=*/true); }
 
 }  // namespace formsim

@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "os/dir.hpp"
+#include "os/printable.hpp"
 #include "plot/gnuplot.hpp"
 #include "plot/run_reader.hpp"
 #include "plot/scripts.hpp"
@@ -97,16 +98,16 @@ int plotRun(const std::string& run_dir, const PlotOptions& options) {
     }
     return 0;
   } catch (const RunReadError& e) {
-    std::fprintf(stderr, "formsim: plot: %s\n", e.what());
+    std::fprintf(stderr, "formsim: plot: %s\n", terminalSafe(e.what()).c_str());
     return 2;
   } catch (const GnuplotNotFoundError& e) {
-    std::fprintf(stderr, "formsim: plot: %s\n", e.what());
+    std::fprintf(stderr, "formsim: plot: %s\n", terminalSafe(e.what()).c_str());
     return 2;
   } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "formsim: plot: %s\n", e.what());
+    std::fprintf(stderr, "formsim: plot: %s\n", terminalSafe(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "formsim: plot: %s\n", e.what());
+    std::fprintf(stderr, "formsim: plot: %s\n", terminalSafe(e.what()).c_str());
     return 1;
   }
 }

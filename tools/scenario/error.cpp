@@ -1,8 +1,8 @@
 #include "scenario/error.hpp"
+#include "os/printable.hpp"
 
 #include <utility>
 
-#include "scenario/printable.hpp"
 
 namespace formsim {
 namespace {

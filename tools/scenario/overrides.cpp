@@ -2,8 +2,8 @@
 
 #include <charconv>
 
+#include "os/printable.hpp"
 #include "scenario/error.hpp"
-#include "scenario/printable.hpp"
 #include "scenario/yaml_scan.hpp"
 
 namespace formsim::scenario_yaml {

@@ -6,8 +6,8 @@
 #include <yaml-cpp/exceptions.h>
 #include <yaml-cpp/parser.h>
 
+#include "os/printable.hpp"
 #include "scenario/error.hpp"
-#include "scenario/printable.hpp"
 
 namespace formsim::scenario_yaml {
 namespace {

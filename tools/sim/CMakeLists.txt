@@ -1,6 +1,6 @@
 # sim/: one run. Simulation (the step loop: sense, control, apply, step, drain), its metrics,
 # the CSV and JSON outputs, the frame recorder, and runScenario (a whole run into a folder).
-# Uses scenario/spec.hpp and scenario/printable.hpp (headers only), not the YAML loader.
+# Uses scenario/spec.hpp and os/printable.hpp (headers only), not the YAML loader.
 add_library(formsim_sim STATIC
   simulation.cpp worker_pool.cpp cell_grid.cpp run_metrics.cpp csv_writer.cpp trajectory_csv.cpp
   atomic_file.cpp sensing_csv.cpp places_csv.cpp video_encoder.cpp frame_recorder.cpp live_frames.cpp run_spec_json.cpp preflight.cpp run_folder.cpp run.cpp)

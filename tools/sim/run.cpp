@@ -15,8 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "os/dir.hpp"
+#include "os/printable.hpp"
 #include "os/signals.hpp"
-#include "scenario/printable.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/csv_writer.hpp"
 #include "sim/live_frames.hpp"
@@ -191,7 +191,7 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     if (writesPlaces(spec)) places = std::make_unique<CsvWriter>(out, "places.csv", placesColumns());
   } catch (const std::exception& e) {
     // Passed the pre-flight, failed on the disk (full, or changed under us): a failed run.
-    std::fprintf(stderr, "formsim: run failed: %s\n", printable(e.what()).c_str());
+    std::fprintf(stderr, "formsim: run failed: %s\n", terminalSafe(e.what()).c_str());
     try {
       out.writeAtomically("metrics.json", unfinishedJson(spec, "failed", e.what()));
     } catch (const std::exception&) {
@@ -281,7 +281,7 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     out.writeAtomically("metrics.json", doc);
   } catch (const std::exception& e) {
     // E.g. the disk filled up during the run: the run happened, its summary could not be kept.
-    std::fprintf(stderr, "formsim: run %s, but %s\n", status.c_str(), printable(e.what()).c_str());
+    std::fprintf(stderr, "formsim: run %s, but %s\n", status.c_str(), terminalSafe(e.what()).c_str());
     return kExitRunFailed;
   }
 

@@ -3,6 +3,7 @@
 // descriptor (fstatat, unlinkat), never by following a link (docs/security.md, "Files").
 
 #include "sim/run_folder.hpp"
+#include "os/printable.hpp"
 
 #include <dirent.h>
 #include <fcntl.h>
@@ -14,7 +15,6 @@
 #include <cstring>
 #include <optional>
 
-#include "scenario/printable.hpp"
 
 namespace formsim {
 namespace {

@@ -5,6 +5,7 @@
 #include <new>
 
 #include "os/dir.hpp"
+#include "os/printable.hpp"
 #include "plot/error.hpp"
 #include "view/page_writer.hpp"
 
@@ -42,16 +43,16 @@ int viewRun(const std::string& run_dir, const ViewOptions& options) {
     }
     return 0;
   } catch (const RunReadError& e) {
-    std::fprintf(stderr, "formsim: view: %s\n", e.what());
+    std::fprintf(stderr, "formsim: view: %s\n", terminalSafe(e.what()).c_str());
     return 2;
   } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "formsim: view: %s\n", e.what());
+    std::fprintf(stderr, "formsim: view: %s\n", terminalSafe(e.what()).c_str());
     return 2;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "formsim: view: out of memory\n");
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "formsim: view: %s\n", e.what());
+    std::fprintf(stderr, "formsim: view: %s\n", terminalSafe(e.what()).c_str());
     return 1;
   }
 }
