@@ -1,4 +1,4 @@
-# expect-error: edge_distance_zero.yaml:8:31: formation.edges.1.2: expected a finite number > 0, found 0
+# expect-error: edge_distance_zero.yaml:8:31: formation.edges.1.2: expected a number in (0, 282842.7125], found 0
 name: edge_distance_zero
 robots:
   count: 4

@@ -90,7 +90,8 @@ std::vector<Edge> readEdges(const Value& value, const std::vector<Vec2>& offsets
       item.fail("duplicate edge [" + std::to_string(edge.i) + ", " + std::to_string(edge.j) + "] (first as edge " +
                 std::to_string(it->second) + ")");
     if (parts.size() == 3) {
-      edge.distance = parts[2].number(Range::positive());
+      // At most the diagonal of the world (two points within ±kWorldLimit).
+      edge.distance = parts[2].number(Range::leftOpen(0.0, 2.0 * std::sqrt(2.0) * kWorldLimit));
     } else {
       edge.distance = (offsets[edge.i] - offsets[edge.j]).norm();
       if (!(edge.distance > 0.0))
@@ -158,6 +159,18 @@ FormationSpec readFormation(const Value& section, int count, const ControllerSpe
     } catch (const std::invalid_argument& e) {
       shape_value.fail("shape " + spec.shape + " cannot hold robots.count = " + std::to_string(count) + ": " +
                        e.what());
+    }
+    // The offsets are derived from spacing or radius: each must be a point of the world, as
+    // a written offset is (a spacing of 1e300 would make every error and metric overflow).
+    double reach = 0.0;
+    for (const Vec2& o : spec.formation.offsets) reach = std::max(reach, o.cwiseAbs().maxCoeff());
+    if (!(reach <= kWorldLimit)) {
+      const std::optional<Value> where = map.find(map.has("radius") ? "radius" : map.has("spacing") ? "spacing" : "shape");
+      const std::string why = "the " + spec.shape + " formation's offsets reach " + numberText(reach) +
+                 " m from the leader, beyond the world's limit of " + numberText(kWorldLimit) +
+                 " m: choose a smaller spacing or radius";
+      if (where) where->fail(why);
+      section.fail(why);
     }
   }
 

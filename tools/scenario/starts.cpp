@@ -70,13 +70,13 @@ UnicycleState readState(const Value& value) {
     if (value.node().size() != 3) value.expected("a start [x, y, theta] (theta in radians) or {x, y, theta_deg}");
     auto parts = value.list(3, 3);
     state.p_WA = Vec2(parts[0].number(coordinateRange()), parts[1].number(coordinateRange()));
-    state.theta = parts[2].number();
+    state.theta = parts[2].number(headingRange());
     return state;
   }
   if (!value.isMap()) value.expected("a start [x, y, theta] (theta in radians) or {x, y, theta_deg}");
   MapReader map = value.map({"x", "y", "theta", "theta_deg"});
   state.p_WA = Vec2(map.require("x").number(coordinateRange()), map.require("y").number(coordinateRange()));
-  state.theta = map.angle("theta", "theta_deg").value_or(0.0);
+  state.theta = map.angle("theta", "theta_deg", headingRange()).value_or(0.0);
   return state;
 }
 
@@ -130,9 +130,11 @@ StartSpec randomStarts(const Value& random, int count, double r, const std::vect
 
   map.exclusive("heading", "heading_deg");
   if (auto value = map.find("heading")) {
-    if (!value->isWord("random")) spec.heading = value->number(Range::finite(), "random or a heading in radians");
+    if (!value->isWord("random")) spec.heading = value->number(headingRange(), "random or a heading in radians");
   }
-  if (auto value = map.find("heading_deg")) spec.heading = value->number() * std::numbers::pi / 180.0;
+  if (auto value = map.find("heading_deg"))
+    spec.heading = value->number(Range::closed(-kMaxHeading * 180.0 / std::numbers::pi, kMaxHeading * 180.0 / std::numbers::pi)) *
+                   std::numbers::pi / 180.0;
 
   // Quick necessary condition (Oler 1961): at most (2/√3)·A/d² + P/(2d) + 1 points with
   // mutual distances >= d fit in a convex region of area A and perimeter P.

@@ -64,6 +64,7 @@ struct Range {
   static Range nonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false, false, false}; }
   static Range closed(double lo, double hi) { return {lo, hi, false, false, false}; }
   static Range open(double lo, double hi) { return {lo, hi, true, true, false}; }
+  static Range leftOpen(double lo, double hi) { return {lo, hi, true, false, false}; }
 
   bool contains(double x) const;
   /// E.g. "a finite number > 0", "a number in (0, 1]", "a number > 0 or .inf".
@@ -77,6 +78,12 @@ inline constexpr double kWorldLimit = 1e5;
 
 /// A coordinate of a point: a finite number in [−kWorldLimit, kWorldLimit].
 inline Range coordinateRange() { return Range::closed(-kWorldLimit, kWorldLimit); }
+
+/// The largest |theta| of a heading given in a scenario [rad] (about 159 turns): Box2D keeps a
+/// body's angle in single precision, where 1e3 rad still resolves 6e-5 rad; a heading of 1e300
+/// would become inf there and stop the run. Written headings, and random headings' fixed value.
+inline constexpr double kMaxHeading = 1e3;
+inline Range headingRange() { return Range::closed(-kMaxHeading, kMaxHeading); }
 
 /// A number as messages show it: shortest round-trip-ish form ("0.2", "1e-09", ".inf").
 std::string numberText(double x);
