@@ -2,43 +2,27 @@
 # Fuzzes the scenario loader (GitHub issue 7; target: tests/fuzz/fuzz_scenario.cpp) and the
 # command line (issue 16; tests/fuzz/fuzz_cli.cpp: argv and --set values of `validate`) with
 # libFuzzer, two thirds of SECONDS on the first, one third on the second.
-# Installs clang if missing, configures build-fuzz (clang, -fsanitize=fuzzer-no-link,address,
-# undefined on all of formsim's code, -fsanitize=fuzzer on the target), seeds the corpus with
-# every scenario file of the repo and runs for SECONDS (default 60). Prints the number of
-# executions. Exits non-zero on a finding (crash, escaped exception, hang, leak, sanitizer
-# report); the input is saved as build-fuzz/artifacts/crash-* (or timeout-*, leak-*): add it
+# The build is the instrumented tree of tools/sanitize.sh (tools/ci/instrumented_build.sh:
+# clang, -fsanitize=fuzzer-no-link,address,undefined on all of formsim's code, -fsanitize=fuzzer
+# on the targets), so after tools/sanitize.sh only the two targets are linked here. Seeds the
+# corpus with every scenario file of the repo and runs for SECONDS (default 60). Prints the
+# number of executions. Exits non-zero on a finding (crash, escaped exception, hang, leak,
+# sanitizer report); the input is saved as BUILD/artifacts/crash-* (or timeout-*, leak-*): add it
 # to tests/fuzz/regressions/ (regressions_cli/ for fuzz_cli) with the fix, so fuzz.regressions
 # and fuzz.cli_regressions (normal build) keep it fixed.
-# Usage: bash tools/fuzz.sh [SECONDS]      (build dir: $FORMSIM_FUZZ_BUILD_DIR or build-fuzz)
+# Usage: bash tools/fuzz.sh [SECONDS]      (build dir: $FORMSIM_SAN_BUILD_DIR or build-san)
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
 seconds=${1:-60}
 [[ "$seconds" =~ ^[0-9]+$ ]] || { echo "usage: bash tools/fuzz.sh [SECONDS]" >&2; exit 2; }
-build_dir=${FORMSIM_FUZZ_BUILD_DIR:-build-fuzz}
+build_dir=${FORMSIM_SAN_BUILD_DIR:-build-san}
+# shellcheck source=tools/ci/instrumented_build.sh
+source tools/ci/instrumented_build.sh
+instrumented_build "$build_dir" fuzz_scenario fuzz_cli
 
-# clang and its runtime libraries (libFuzzer, sanitizers): installed once, like quickstart.sh.
-missing=()
-for pkg in clang-14 libclang-rt-14-dev; do
-  dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
-done
-if ((${#missing[@]})); then
-  echo "fuzz: installing ${missing[*]}" >&2
-  sudo=""
-  [[ $(id -u) -ne 0 ]] && sudo="sudo"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
-
-flags="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DFORMSIM_FUZZ=ON -DFORMSIM_PYTHON=OFF >/dev/null  # the fuzz targets need no Python module
-cmake --build "$build_dir" -j"$(nproc)" --target fuzz_scenario fuzz_cli
-
-# Seeds: every scenario file in the repo, copied fresh each time (build-fuzz/seeds); what the
-# fuzzer finds interesting accumulates in build-fuzz/corpus across runs.
+# Seeds: every scenario file in the repo, copied fresh each time (BUILD/seeds); what the
+# fuzzer finds interesting accumulates in BUILD/corpus across runs.
 seeds="$build_dir/seeds" corpus="$build_dir/corpus" artifacts="$build_dir/artifacts"
 rm -rf "$seeds"
 mkdir -p "$seeds" "$corpus" "$artifacts"

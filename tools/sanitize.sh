@@ -1,33 +1,45 @@
 #!/usr/bin/env bash
-# The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer (GitHub issue 7).
-# Configures build-asan (RelWithDebInfo, GCC's -fsanitize=address,undefined), builds it and
-# runs every CTest test in it. Any sanitizer finding is fatal: ASan aborts on the first
-# error, UBSan does not recover (-fno-sanitize-recover=undefined), LeakSanitizer is on.
-# Nothing of formsim's C++ is excluded (the Python module is not built here: see below).
-# Leaks inside Mesa/LLVM (OSMesa's llvmpipe) are suppressed by library
-# name only, in tests/sanitizer-suppressions; formsim's own leaks still fail.
-# Usage: bash tools/sanitize.sh            (build dir: $FORMSIM_ASAN_BUILD_DIR or build-asan)
+# formsim's unit and integration tests under AddressSanitizer + UndefinedBehaviorSanitizer +
+# LeakSanitizer (GitHub issue 7; made to fit CI's budget in issue 27, item 9).
+#
+# The build: tools/ci/instrumented_build.sh (clang, every file of formsim's instrumented; the
+# same tree tools/fuzz.sh fuzzes, so CI compiles with sanitizers once).
+#
+# What runs: every CTest test that exercises formsim's code in its own way: every unit test of
+# core, physics, render, the loader, the run loop, the safety and escape layers, the readers,
+# plot, view, replay, security, hardening, signals, the command line and the fuzz regressions,
+# and the whole runs of the thesis's figures and of the golden motion (each law and scene
+# once, end to end).
+# What does not, because it runs no formsim code that the tests above do not already run
+# instrumented (each still runs in the normal build, `bash tools/quickstart.sh test`):
+#   thesis.reproduce_report  the thesis's runs again, through reproduce (its folder handling
+#                            runs in tools.run_folder_policy);
+#   AllFiles/BadScenario.*   each bad file through the CLI's validate and run: the loader on the
+#                            same files runs in-process (Files/BadScenario.*), the CLI path in
+#                            the command-line tests and the fuzz_cli target;
+#   tools.rerun_same_bytes.* but passage_whole_run, challenge.validate.*: more files through
+#                            the same paths;
+#   -L package, docs.tutorial, -L browser, -L python: packaging with cpack/dpkg, building the
+#                            tutorial against the installed tree, Chromium on the page's
+#                            script, the Python module (not built here: instrumented_build.sh).
+# Any sanitizer finding is fatal: ASan aborts on the first error, UBSan does not recover,
+# LeakSanitizer is on. Leaks inside Mesa/LLVM (OSMesa's llvmpipe) are suppressed by library
+# name only (tests/sanitizer-suppressions); formsim's own leaks still fail.
+# Usage: bash tools/sanitize.sh [--all]   (--all: every test of the build, nothing left out)
+#        build dir: $FORMSIM_SAN_BUILD_DIR or build-san
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
-build_dir=${FORMSIM_ASAN_BUILD_DIR:-build-asan}
-jobs=$(nproc)
-flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+build_dir=${FORMSIM_SAN_BUILD_DIR:-build-san}
+all=0
+[[ "${1:-}" == "--all" ]] && all=1
+[[ -n "${1:-}" && $all -eq 0 ]] && { echo "usage: bash tools/sanitize.sh [--all]" >&2; exit 2; }
+# shellcheck source=tools/ci/instrumented_build.sh
+source tools/ci/instrumented_build.sh
 
 start=$(date +%s)
-# -DFORMSIM_PYTHON=OFF: the Python module's tests run Debian's python3, which is not built
-# with ASan; an instrumented extension in it needs libasan preloaded into the interpreter and
-# LeakSanitizer off for the whole process (CPython keeps its objects alive at exit by design),
-# so the stage would check less than it claims. The module's C++ is the formsim code those
-# tests call (scenario, sim, the same step loop), and that code is covered here by every other
-# test; the module's own files are covered by the normal build's pytest suite.
-# FORMSIM_WERROR=OFF: instrumented code at -O2 gives GCC 12 false -Wmaybe-uninitialized
-# warnings inside libstdc++ (std::regex in tests/plot); the normal build keeps -Werror.
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS="$flags" \
-  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DFORMSIM_WERROR=OFF -DFORMSIM_PYTHON=OFF >/dev/null
-cmake --build "$build_dir" -j"$jobs"
+instrumented_build "$build_dir"
+echo "sanitize: built in $(( $(date +%s) - start )) s" >&2
 
 supp="$here/tests/sanitizer-suppressions"
 # halt_on_error/abort_on_error: a finding ends the test process with a non-zero status, so
@@ -41,7 +53,13 @@ export LSAN_OPTIONS="suppressions=$supp:print_suppressions=0"
 # them (signal 11 inside LSan, not in formsim). It runs alone with ASan and UBSan on and only
 # the leak check off; every other test, the EGL and OSMesa ones included, keeps the leak check.
 lsan_unsafe='^GlBackends\.EglAndOsmesaDrawTheSameFramesInOneProcess$'
-ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" --timeout 1500 -E "$lsan_unsafe"
+skip="$lsan_unsafe"
+labels=()
+if ((!all)); then
+  skip="$skip|^thesis\.reproduce_report$|^AllFiles/BadScenario\.|^tools\.rerun_same_bytes\.(diamond|v_random_noise_seed|graph|planned_squeeze|box_avoid|line_random_every3_threads)$|^challenge\.validate\.|^docs\.tutorial$"
+  labels=(-LE '^(package|browser|python)$')
+fi
+ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" --timeout 900 -E "$skip" "${labels[@]}"
 ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" \
-  ctest --test-dir "$build_dir" --output-on-failure --timeout 1500 -R "$lsan_unsafe"
-echo "sanitize: whole suite clean under ASan+UBSan+LSan in $(( $(date +%s) - start )) s" >&2
+  ctest --test-dir "$build_dir" --output-on-failure --timeout 900 -R "$lsan_unsafe"
+echo "sanitize: clean under ASan+UBSan+LSan in $(( $(date +%s) - start )) s" >&2

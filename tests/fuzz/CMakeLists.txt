@@ -13,8 +13,9 @@ add_executable(fuzz_cli_regressions fuzz_cli.cpp fuzz_regression_main.cpp)
 target_link_libraries(fuzz_cli_regressions PRIVATE formsim_cli formsim_warnings)
 add_test(NAME fuzz.cli_regressions COMMAND fuzz_cli_regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions_cli)
 
-# fuzz_scenario: the libFuzzer binary, only with -DFORMSIM_FUZZ=ON and clang (tools/fuzz.sh
-# configures build-fuzz so, with -fsanitize=fuzzer-no-link,address,undefined on all code).
+# fuzz_scenario: the libFuzzer binary, only with -DFORMSIM_FUZZ=ON and clang (the instrumented
+# tree of tools/ci/instrumented_build.sh, build-san: -fsanitize=fuzzer-no-link,address,undefined
+# on all code, shared with tools/sanitize.sh).
 option(FORMSIM_FUZZ "Build the libFuzzer targets fuzz_scenario and fuzz_cli (needs clang)" OFF)
 if(FORMSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
