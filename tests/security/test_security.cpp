@@ -257,6 +257,53 @@ TEST(TerminalBytes, ReadersOfARunFolderEscapeItsBytes) {
   }
 }
 
+// Documents that validate as JSON but not as a run (issue 26, "Deep or huge documents" and
+// "Inconsistent readers"): a contact index of 2^32, and a scenario.json nested 10^6 deep. view,
+// plot and render refuse them with exit 2 and a short message; nothing crashes.
+TEST(HostileDocuments, ReadersRefuseWithShortMessages) {
+  const fs::path dir = freshDir("d");
+  writeFile(dir / "s.yaml", scenario("s", 0.5));
+  ASSERT_EQ(sh("\"$FORMSIM\" run s.yaml --quiet --out run", dir).code, 0);
+  const std::string metrics = readFile(dir / "run/metrics.json");
+  const std::string empty_events = "\"events\": []";
+  ASSERT_NE(metrics.find(empty_events), std::string::npos);
+  std::string bad = metrics;
+  bad.replace(bad.find(empty_events), empty_events.size(),
+              R"("events": [{"time": 0.1, "kind": "robot_robot", "robots": [4294967296, 1]}])");
+  writeFile(dir / "run/metrics.json", bad);
+  for (const std::string command : {"view", "render --size 64x48"}) {
+    SCOPED_TRACE(command);
+    const Result r = sh("timeout 60 \"$FORMSIM\" " + command + " run", dir);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("out of range"), std::string::npos) << r.output;
+  }
+  writeFile(dir / "run/metrics.json", metrics);
+  const std::string good_scenario = readFile(dir / "run/scenario.json");
+  std::string deep = good_scenario;
+  deep.insert(deep.rfind('}'), ", \"deep\": " + std::string(1000000, '[') + std::string(1000000, ']'));
+  writeFile(dir / "run/scenario.json", deep);
+  for (const std::string command : {"view", "plot", "render --size 64x48"}) {
+    SCOPED_TRACE(command);
+    const Result r = sh("timeout 60 \"$FORMSIM\" " + command + " run", dir);
+    EXPECT_TRUE(r.code == 0 || r.code == 2) << r.code << " " << r.output.substr(0, 500);
+    EXPECT_LT(r.output.size(), 4000u) << r.output.substr(0, 500);
+  }
+  // A value 10^6 items long in a place that expects a point is named by its size.
+  std::string huge = good_scenario;
+  const std::string key = "\"offsets\": [";
+  ASSERT_NE(huge.find(key), std::string::npos);
+  std::string items = "[";
+  for (int k = 0; k < 1000000; ++k) items += k ? ",1" : "1";
+  items += "]";
+  const std::size_t first = huge.find(key) + key.size();  // the first offset, [x, y], replaced
+  huge.replace(first, huge.find(']', first) + 1 - first, items);
+  writeFile(dir / "run/scenario.json", huge);
+  const Result r = sh("timeout 60 \"$FORMSIM\" view run", dir);
+  EXPECT_EQ(r.code, 2) << r.output.substr(0, 500);
+  EXPECT_NE(r.output.find("an array of 1000000 items"), std::string::npos) << r.output.substr(0, 500);
+  EXPECT_LT(r.output.size(), 1000u);
+}
+
 // A device (or anything not a regular file or link) where an output goes is an error, never
 // unlinked. (A FIFO stands for a device: no root needed.)
 TEST(Links, ANonRegularFileIsNotReplaced) {

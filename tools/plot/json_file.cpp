@@ -30,7 +30,7 @@ std::vector<std::pair<int, int>> readFormationLinks(const JsonFile& f, const jso
     for (std::size_t k = 0; k < edges.size(); ++k) {
       const std::string name = "formation.edges[" + std::to_string(k) + "]";
       const json& e = edges[k];
-      if (!e.is_array() || e.size() != 3) f.fail(name, "expected [i, j, distance], found " + e.dump());
+      if (!e.is_array() || e.size() != 3) f.fail(name, "expected [i, j, distance], found " + shownJson(e));
       links.emplace_back(robotIndex(e[0], name + "[0]"), robotIndex(e[1], name + "[1]"));
     }
   }
@@ -46,7 +46,7 @@ std::string shortNumber(double v) {
 }
 
 Obstacle readObstacle(const JsonFile& f, const json& o, const std::string& name) {
-  if (!o.is_object()) f.fail(name, "expected an object, found " + o.dump());
+  if (!o.is_object()) f.fail(name, "expected an object, found " + shownJson(o));
   Obstacle ob;
   if (const json* n = f.find(o, "name")) ob.name = f.string(*n, name + ".name");
   const std::string kind = f.string(f.get(o, "kind", name + ".kind"), name + ".kind");
@@ -72,7 +72,7 @@ Obstacle readObstacle(const JsonFile& f, const json& o, const std::string& name)
     WallObstacle w;
     w.points = f.points(f.get(o, "points", name + ".points"), name + ".points");
     if (const json* c = f.find(o, "closed")) {
-      if (!c->is_boolean()) f.fail(name + ".closed", "expected true or false, found " + c->dump());
+      if (!c->is_boolean()) f.fail(name + ".closed", "expected true or false, found " + shownJson(*c));
       w.closed = c->get<bool>();
     }
     if (w.points.size() < 2) f.fail(name + ".points", "a wall needs at least 2 points");

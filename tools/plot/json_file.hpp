@@ -4,6 +4,7 @@
 // RunReadError (plot/error.hpp). Used by `formsim plot` and `formsim render`.
 
 #include <cmath>
+#include <cstddef>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -16,27 +17,63 @@
 
 #include "core/geometry.hpp"
 #include "core/types.hpp"
+#include "os/read_file.hpp"
 #include "plot/error.hpp"
 
 namespace formsim {
+
+/// The most formsim reads of one JSON file of a run folder (scenario.json, metrics.json):
+/// far above what a run writes, far below memory.
+inline constexpr std::size_t kMaxRunJsonFileBytes = std::size_t{256} << 20;
+
+/// A JSON value as a message shows it, bounded whatever the document: a number, true, false
+/// or null as JSON writes it; a string quoted and cut at 60 bytes; an array or object by its
+/// kind and size, its items only when they are few and all scalars ("[1, 2]", "an array of
+/// 1000000 items"). Never recursive: a document nested 10^6 deep cannot overflow the stack
+/// through a message, and a 50 MB value does not become a 50 MB message.
+inline std::string shownJson(const nlohmann::json& v) {
+  constexpr std::size_t kMaxText = 60, kMaxItems = 8;
+  if (v.is_string()) {
+    const std::string& t = v.get_ref<const std::string&>();
+    return t.size() <= kMaxText ? nlohmann::json(t).dump() : nlohmann::json(t.substr(0, kMaxText)).dump() + "...";
+  }
+  if (!v.is_structured()) return v.dump();
+  bool flat = v.size() <= kMaxItems;
+  for (auto it = v.begin(); flat && it != v.end(); ++it) flat = !it->is_structured() && !(it->is_string() && it->get_ref<const std::string&>().size() > kMaxText);
+  if (v.is_object()) {
+    bool short_keys = true;
+    for (auto it = v.begin(); flat && it != v.end(); ++it) short_keys = short_keys && it.key().size() <= kMaxText;
+    if (flat && short_keys) return v.dump();
+    return "an object with " + std::to_string(v.size()) + (v.size() == 1 ? " key" : " keys");
+  }
+  if (flat) return v.dump();
+  return "an array of " + std::to_string(v.size()) + (v.size() == 1 ? " item" : " items");
+}
+
+/// The JSON document of the run-folder file `path`, read by os::readOwnFile (no links,
+/// regular files only, at most kMaxRunJsonFileBytes). Throws RunReadError naming the path.
+inline nlohmann::json readRunJson(const std::string& path) {
+  std::optional<std::string> text;
+  try {
+    text = os::readOwnFile(path, kMaxRunJsonFileBytes);
+  } catch (const os::FileError& e) {
+    throw RunReadError(e.what());
+  }
+  if (!text) throw RunReadError(path + ": no such file");
+  try {
+    return nlohmann::json::parse(*text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw RunReadError(path + ": not valid JSON: " + e.what());
+  }
+}
 
 // A parsed JSON file and typed access with messages "PATH: 'formation.offsets': ...".
 class JsonFile {
  public:
   using json = nlohmann::json;
   explicit JsonFile(std::string path) : path_(std::move(path)) {
-    std::error_code ec;
-    namespace fs = std::filesystem;
     // A run folder from a stranger: read its own files, not what a planted link points to.
-    if (fs::is_symlink(path_, ec)) throw RunReadError(path_ + ": is a symbolic link (formsim reads only the run folder's own files)");
-    if (!fs::is_regular_file(path_, ec)) throw RunReadError(path_ + (fs::exists(path_, ec) ? ": not a regular file" : ": no such file"));
-    std::ifstream in(path_, std::ios::binary);
-    if (!in) throw RunReadError(path_ + ": cannot open the file");
-    try {
-      root_ = json::parse(in);
-    } catch (const json::parse_error& e) {
-      throw RunReadError(path_ + ": not valid JSON: " + e.what());
-    }
+    root_ = readRunJson(path_);
     if (!root_.is_object()) throw RunReadError(path_ + ": expected a JSON object at the top level");
   }
 
@@ -57,7 +94,7 @@ class JsonFile {
     return *v;
   }
   double number(const json& v, const std::string& name) const {
-    if (!v.is_number()) fail(name, "expected a number, found " + v.dump());
+    if (!v.is_number()) fail(name, "expected a number, found " + shownJson(v));
     const double d = v.get<double>();
     if (!std::isfinite(d)) fail(name, "expected a finite number");
     return d;
@@ -68,21 +105,21 @@ class JsonFile {
     return number(*v, name);
   }
   int integer(const json& v, const std::string& name) const {
-    if (!v.is_number_integer()) fail(name, "expected an integer, found " + v.dump());
+    if (!v.is_number_integer()) fail(name, "expected an integer, found " + shownJson(v));
     const auto i = v.get<long long>();
     if (i < std::numeric_limits<int>::min() || i > std::numeric_limits<int>::max()) fail(name, "integer out of range");
     return static_cast<int>(i);
   }
   std::string string(const json& v, const std::string& name) const {
-    if (!v.is_string()) fail(name, "expected a string, found " + v.dump());
+    if (!v.is_string()) fail(name, "expected a string, found " + shownJson(v));
     return v.get<std::string>();
   }
   const json& array(const json& v, const std::string& name) const {
-    if (!v.is_array()) fail(name, "expected an array, found " + v.dump());
+    if (!v.is_array()) fail(name, "expected an array, found " + shownJson(v));
     return v;
   }
   Vec2 point(const json& v, const std::string& name) const {
-    if (!v.is_array() || v.size() != 2) fail(name, "expected a point [x, y], found " + v.dump());
+    if (!v.is_array() || v.size() != 2) fail(name, "expected a point [x, y], found " + shownJson(v));
     return Vec2(number(v[0], name + "[0]"), number(v[1], name + "[1]"));
   }
   std::vector<Vec2> points(const json& v, const std::string& name) const {

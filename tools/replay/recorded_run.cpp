@@ -23,7 +23,7 @@ bool regularFile(const fs::path& p) {
 }
 
 bool boolean(const JsonFile& f, const json& v, const std::string& name) {
-  if (!v.is_boolean()) f.fail(name, "expected true or false, found " + v.dump());
+  if (!v.is_boolean()) f.fail(name, "expected true or false, found " + shownJson(v));
   return v.get<bool>();
 }
 
@@ -86,7 +86,7 @@ void readScenario(const std::string& path, RecordedRun& run) {
   for (std::size_t i = 0; i < start.size(); ++i) {
     const std::string name = "start[" + std::to_string(i) + "]";
     const json& st = start[i];
-    if (!st.is_array() || st.size() != 3) f.fail(name, "expected [x, y, theta], found " + st.dump());
+    if (!st.is_array() || st.size() != 3) f.fail(name, "expected [x, y, theta], found " + shownJson(st));
     s.starts.emplace_back(f.number(st[0], name + "[0]"), f.number(st[1], name + "[1]"));
   }
 
@@ -123,7 +123,7 @@ void readMetrics(const std::string& path, RecordedRun& run) {
   for (std::size_t k = 0; k < events.size(); ++k) {
     const std::string name = "collisions.events[" + std::to_string(k) + "]";
     const json& e = events[k];
-    if (!e.is_object()) f.fail(name, "expected an object, found " + e.dump());
+    if (!e.is_object()) f.fail(name, "expected an object, found " + shownJson(e));
     ContactEvent c{};
     c.time = f.number(f.get(e, "time", name + ".time"), name + ".time");
     const std::string kind = f.string(f.get(e, "kind", name + ".kind"), name + ".kind");
@@ -138,7 +138,7 @@ void readMetrics(const std::string& path, RecordedRun& run) {
       f.fail(name + ".kind", "expected robot_robot or robot_obstacle, found '" + kind + "'");
     }
     const json& pair = f.get(e, key, name + "." + key);
-    if (!pair.is_array() || pair.size() != 2) f.fail(name + "." + key, "expected two indices, found " + pair.dump());
+    if (!pair.is_array() || pair.size() != 2) f.fail(name + "." + key, "expected two indices, found " + shownJson(pair));
     c.a = f.integer(pair[0], name + "." + key + "[0]");
     c.b = f.integer(pair[1], name + "." + key + "[1]");
     const int count = run.setup.count;

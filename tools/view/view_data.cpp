@@ -14,6 +14,7 @@
 #include "plot/csv_reader.hpp"
 #include "plot/decimator.hpp"
 #include "plot/error.hpp"
+#include "plot/json_file.hpp"
 
 namespace formsim::view {
 
@@ -22,15 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-json readJson(const std::string& path) {
-  // readRunInfo has checked that the file is a regular file holding a JSON object.
-  std::ifstream in(path, std::ios::binary);
-  try {
-    return json::parse(in);
-  } catch (const json::exception& e) {
-    throw RunReadError(path + ": not valid JSON: " + e.what());
-  }
-}
+json readJson(const std::string& path) { return readRunJson(path); }  // bounded, no links (plot/json_file.hpp)
 
 /// The number at `a.b` of `root` (named so in messages), or `fallback` when absent.
 double numberAt(const json& root, const std::string& path, const char* a, const char* b, double fallback) {
@@ -39,7 +32,7 @@ double numberAt(const json& root, const std::string& path, const char* a, const 
   const auto ib = ia->find(b);
   if (ib == ia->end()) return fallback;
   if (!ib->is_number() || !std::isfinite(ib->get<double>()))
-    throw RunReadError(path + ": '" + std::string(a) + "." + b + "': expected a finite number, found " + ib->dump());
+    throw RunReadError(path + ": '" + std::string(a) + "." + b + "': expected a finite number, found " + shownJson(*ib));
   return ib->get<double>();
 }
 
@@ -60,7 +53,7 @@ void readScenarioExtras(const std::string& dir, ViewData& d) {
   for (std::size_t i = 0; i < offsets->size(); ++i) {
     const json& o = (*offsets)[i];
     if (!o.is_array() || o.size() != 2 || !o[0].is_number() || !o[1].is_number())
-      throw RunReadError(path + ": 'formation.offsets[" + std::to_string(i) + "]': expected [x, y], found " + o.dump());
+      throw RunReadError(path + ": 'formation.offsets[" + std::to_string(i) + "]': expected [x, y], found " + shownJson(o));
     d.offsets.emplace_back(o[0].get<double>(), o[1].get<double>());
   }
 }
@@ -77,18 +70,24 @@ void readContacts(const std::string& dir, ViewData& d) {
     const json& e = (*events)[k];
     const std::string name = path + ": 'collisions.events[" + std::to_string(k) + "]'";
     if (!e.is_object() || !e.contains("time") || !e["time"].is_number() || !e.contains("kind"))
-      throw RunReadError(name + ": expected {time, kind, ...}, found " + e.dump());
+      throw RunReadError(name + ": expected {time, kind, ...}, found " + shownJson(e));
     Contact contact;
     contact.t = e["time"].get<double>();
     contact.robot_robot = e["kind"] == "robot_robot";
     const json& pair = e.value(contact.robot_robot ? "robots" : "robot_obstacle", json());
     if (!pair.is_array() || pair.size() != 2 || !pair[0].is_number_integer() || !pair[1].is_number_integer())
-      throw RunReadError(name + ": expected a pair of indices, found " + e.dump());
-    contact.a = pair[0].get<int>();
-    contact.b = pair[1].get<int>();
-    const int limit_b = contact.robot_robot ? d.info.count : static_cast<int>(d.info.obstacles.size());
-    if (contact.a < 0 || contact.a >= d.info.count || contact.b < 0 || contact.b >= limit_b)
-      throw RunReadError(name + ": index out of range, found " + e.dump());
+      throw RunReadError(name + ": expected a pair of indices, found " + shownJson(e));
+    // Range-checked as the 64-bit integers they are, before any narrowing: 4294967296 must
+    // not become robot 0.
+    const long long limit_b = contact.robot_robot ? d.info.count : static_cast<long long>(d.info.obstacles.size());
+    const auto index = [&](const json& v, long long limit) {
+      if (v.is_number_unsigned() ? v.get<unsigned long long>() >= static_cast<unsigned long long>(limit)
+                                 : v.get<long long>() < 0 || v.get<long long>() >= limit)
+        throw RunReadError(name + ": index out of range, found " + shownJson(e));
+      return static_cast<int>(v.get<long long>());
+    };
+    contact.a = index(pair[0], d.info.count);
+    contact.b = index(pair[1], limit_b);
     d.contacts.push_back(contact);
   }
 }
