@@ -3,6 +3,7 @@ import threading
 import time
 
 import numpy as np
+import pytest
 
 import formsim
 from conftest import scenario
@@ -83,3 +84,59 @@ def test_a_python_law_from_two_threads():
     alone = formsim.Simulation(spec, controller=law)
     alone.step(1000)
     assert np.array_equal(results["a"], alone.state()) and np.array_equal(results["b"], alone.state())
+
+
+def test_one_simulation_stepped_from_four_threads_takes_turns():
+    # Box2D's world is not thread-safe and step() releases the GIL: calls from several threads
+    # must take turns (it aborted inside Box2D). The steps add up, and the state is the one
+    # a single thread reaches in as many steps.
+    spec = formsim.load(PASSAGE, set=["sim.threads=1"])
+    shared = formsim.Simulation(spec)
+    errors = []
+
+    def work():
+        try:
+            for _ in range(25):
+                shared.step(20)
+                shared.state()
+                shared.apply_force(0, (0.0, 0.0))
+        except Exception as e:  # noqa: BLE001 - any failure is the test's
+            errors.append(e)
+
+    threads = [threading.Thread(target=work) for _ in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert errors == []
+    assert shared.step_index == 4 * 25 * 20
+    alone = formsim.Simulation(spec)
+    alone.step(4 * 25 * 20)
+    assert np.array_equal(shared.state(), alone.state())
+
+
+def test_a_law_that_calls_its_own_simulation_is_refused():
+    sims = []
+
+    def meddling(step):
+        sims[0].state()
+        return np.zeros((step.n, 2))
+
+    sim = formsim.Simulation(formsim.load(PASSAGE, set=["controller={type: consensus}", "sim.threads=1"]),
+                             controller=meddling)
+    sims.append(sim)
+    with pytest.raises(RuntimeError, match="from inside this Simulation's own step"):
+        sim.step(1)
+
+
+def test_set_pose_and_apply_force_refuse_values_beyond_boxs_floats():
+    sim = formsim.Simulation(formsim.load(PASSAGE))
+    for bad in [dict(x=1e300, y=0, theta=0), dict(x=0, y=-2e5, theta=0), dict(x=0, y=0, theta=1e300),
+                dict(x=0, y=0, theta=0, v=1e300)]:
+        with pytest.raises(ValueError, match="set_pose"):
+            sim.set_pose(0, **bad)
+    with pytest.raises(ValueError, match="apply_force"):
+        sim.apply_force(0, (1e300, 0.0))
+    sim.set_pose(0, 1.0, 2.0, 0.5)  # in range: accepted
+    sim.step(1)
+    assert np.all(np.isfinite(sim.state()))

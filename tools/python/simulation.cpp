@@ -5,10 +5,13 @@
 // metrics.json (but the wall time), and sim.state() at every step equals trajectory.csv.
 // The GIL is released while C++ steps; a Python law takes it for its own call.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <thread>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -16,11 +19,58 @@
 
 #include "python/bindings.hpp"
 #include "python/python_law.hpp"
+#include "scenario/yaml.hpp"
 #include "sim/run_metrics.hpp"
 #include "sim/simulation.hpp"
 
 namespace formsim::python {
 namespace {
+
+/// One thread at a time inside a Simulation (issue 26): Box2D's world and the step loop are not
+/// thread-safe, and the GIL is released while C++ steps, so two Python threads stepping one
+/// Simulation would run in it together (it aborted inside Box2D). Calls from other threads wait
+/// their turn, with the GIL released meanwhile (a Python law on the stepping thread needs it);
+/// a call from inside the Simulation's own step (a Python law calling back into it) is refused
+/// with RuntimeError.
+class OneThreadAtATime {
+ public:
+  class Turn {
+   public:
+    explicit Turn(OneThreadAtATime& o) : o_(o) {}
+    Turn(const Turn&) = delete;
+    Turn& operator=(const Turn&) = delete;
+    ~Turn() {
+      o_.owner_.store(std::thread::id{});
+      o_.mutex_.unlock();
+    }
+
+   private:
+    OneThreadAtATime& o_;
+  };
+
+  /// Waits for this thread's turn. Throws RuntimeError on a call from inside a call.
+  [[nodiscard]] std::unique_ptr<Turn> take(const char* what) {
+    if (owner_.load() == std::this_thread::get_id())
+      throw std::runtime_error(std::string("formsim: Simulation.") + what +
+                               " was called from inside this Simulation's own step (from its control law): a "
+                               "law must not call its Simulation");
+    if (!mutex_.try_lock()) {
+      py::gil_scoped_release release;
+      mutex_.lock();
+    }
+    owner_.store(std::this_thread::get_id());
+    return std::make_unique<Turn>(*this);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::atomic<std::thread::id> owner_{};
+};
+
+/// Bounds of set_pose and apply_force beyond the scenario's (which has no such keys): far
+/// above any robot's, far below where Box2D's floats lose all meaning.
+constexpr double kMaxSpeed = 1e4;  ///< m/s and rad/s
+constexpr double kMaxForce = 1e9;  ///< N
 
 class PySimulation {
  public:
@@ -29,6 +79,7 @@ class PySimulation {
 
   /// Up to n steps (fewer at the end of the run). Returns the steps made.
   std::int64_t step(std::int64_t n) {
+    const auto turn = use_.take("step");
     if (n < 0) throw py::value_error("formsim: step(n): n must be >= 0");
     std::int64_t made = 0;
     try {
@@ -48,6 +99,7 @@ class PySimulation {
 
   /// (N, 9): x, y, theta, v, omega, hx, hy, F, T of the current step (trajectory.csv's columns).
   py::array_t<double> state() {
+    const auto turn = use_.take("state");
     ensureControlled();
     const auto snap = sim_.snapshot();
     py::array_t<double> a({static_cast<py::ssize_t>(snap.size()), py::ssize_t{9}});
@@ -61,6 +113,7 @@ class PySimulation {
   }
 
   py::dict leader() {
+    const auto turn = use_.take("leader");
     ensureControlled();
     const LeaderSample& l = sim_.leader();
     py::dict d;
@@ -74,6 +127,7 @@ class PySimulation {
 
   /// (N,): the formation place each robot holds now (escape layer's reassignment; else 0..N−1).
   py::array_t<int> places() {
+    const auto turn = use_.take("places");
     ensureControlled();
     const auto place_of = sim_.placeOf();
     py::array_t<int> a(static_cast<py::ssize_t>(place_of.size()));
@@ -81,7 +135,8 @@ class PySimulation {
     return a;
   }
 
-  py::list newContacts() const {
+  py::list newContacts() {
+    const auto turn = use_.take("new_contacts");
     py::list out;
     for (const ContactEvent& c : sim_.newContacts())
       out.append(py::make_tuple(c.time, c.kind == ContactKind::RobotRobot ? "robot_robot" : "robot_obstacle", c.a, c.b));
@@ -89,6 +144,7 @@ class PySimulation {
   }
 
   py::dict sensed(int i) {
+    const auto turn = use_.take("sensed");
     checkIndex(i);
     ensureControlled();
     const auto s = sim_.sensedBy(i);
@@ -110,6 +166,7 @@ class PySimulation {
 
   /// metrics.json's document for the steps so far ("complete" once done, else "running").
   py::object metrics() {
+    const auto turn = use_.take("metrics");
     std::string text;
     {
       try {
@@ -126,15 +183,27 @@ class PySimulation {
   }
 
   void applyForce(int i, const py::object& f) {
+    const auto turn = use_.take("apply_force");
     checkIndex(i);
     const Vec2 v = vec2Of(f, "apply_force: f");
+    if (std::abs(v.x()) > kMaxForce || std::abs(v.y()) > kMaxForce)
+      throw py::value_error("formsim: apply_force: each component of f must be within ±1e9 N");
     sim_.applyExternalForce(i, v);
   }
 
   void setPose(int i, double x, double y, double theta, double v, double omega) {
+    const auto turn = use_.take("set_pose");
     checkIndex(i);
     for (double q : {x, y, theta, v, omega})
       if (!std::isfinite(q)) throw py::value_error("formsim: set_pose: every value must be finite");
+    // The scenario's own bounds (docs/scenario-format.md): Box2D keeps single-precision floats,
+    // where a finite double such as 1e300 becomes inf and stops the world.
+    if (std::abs(x) > scenario_yaml::kWorldLimit || std::abs(y) > scenario_yaml::kWorldLimit)
+      throw py::value_error("formsim: set_pose: x and y must be within ±1e5 m (the world's limit)");
+    if (std::abs(theta) > scenario_yaml::kMaxHeading)
+      throw py::value_error("formsim: set_pose: theta must be within ±1000 rad");
+    if (std::abs(v) > kMaxSpeed || std::abs(omega) > kMaxSpeed)
+      throw py::value_error("formsim: set_pose: v [m/s] and omega [rad/s] must be within ±1e4");
     UnicycleState s;
     s.p_WA = Vec2(x, y);
     s.theta = theta;
@@ -188,6 +257,7 @@ class PySimulation {
   RunMetrics metrics_;
   std::chrono::steady_clock::time_point start_;
   bool sampled_ = false;
+  OneThreadAtATime use_;
 };
 
 }  // namespace

@@ -180,7 +180,9 @@ class Simulation:
     sim = Simulation(spec, controller=None); sim.step(n=1); sim.time [s]; sim.done;
     sim.state() -> (N, 9) array of STATE_COLUMNS; sim.leader(); sim.new_contacts(); sim.places();
     sim.sensed(i); sim.metrics(); sim.apply_force(i, (fx, fy)); sim.set_pose(i, x, y, theta).
-    The GIL is released while C++ steps.
+    The GIL is released while C++ steps. Calls on one Simulation from several threads take
+    turns (each waits, GIL released, for the one in progress); a control law that calls its own
+    Simulation raises RuntimeError.
     """
 
     def __init__(self, spec, controller=None, name=None, nearby_radius=0.0):
@@ -218,11 +220,16 @@ class Simulation:
         return self._sim.metrics()
 
     def apply_force(self, i, f):
-        """A world-frame push f = (fx, fy) [N] on robot i's axle during the next step only."""
+        """A world-frame push f = (fx, fy) [N] on robot i's axle during the next step only.
+
+        Each component must be finite and within ±1e9 N (ValueError otherwise)."""
         self._sim.apply_force(int(i), f)
 
     def set_pose(self, i, x, y, theta, v=0.0, omega=0.0):
-        """Moves robot i at once to (x, y) [m], heading theta [rad], speeds v [m/s], omega [rad/s]."""
+        """Moves robot i at once to (x, y) [m], heading theta [rad], speeds v [m/s], omega [rad/s].
+
+        x and y within ±1e5 m (the world's limit), theta within ±1000 rad, v and omega within
+        ±1e4 (ValueError otherwise): the bounds of a scenario file's starts."""
         self._sim.set_pose(int(i), float(x), float(y), float(theta), float(v), float(omega))
 
     time = property(lambda self: self._sim.time, doc="simulated time [s]")
