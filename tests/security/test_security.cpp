@@ -450,4 +450,102 @@ TEST(Signals, CtrlCToTheGroupLeavesAPlayableVideo) {
   EXPECT_GT(std::stoi(probe.output.substr(at + 15)), 0) << probe.output;
 }
 
+// Every command that runs many runs stops as a whole on SIGINT or SIGTERM (issue 26, "Signals
+// in every command"): no more runs start, the running ones end as interrupted (sweep passes the
+// signal on to its workers), the report says it is incomplete, no child is left, and the
+// command ends by the signal. Sent to the formsim process alone, as `kill PID` would.
+namespace {
+
+// Processes whose command line mentions `needle` (the test's own folder): left-over workers.
+int processesMentioning(const std::string& needle) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(e.path() / "cmdline", std::ios::binary);
+    std::string cmd((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (cmd.find(needle) != std::string::npos && std::stoi(name) != ::getpid()) ++n;
+  }
+  return n;
+}
+
+struct Stopped {
+  int status = 0;
+  std::chrono::duration<double> took{};
+};
+
+// Starts formsim with `args`, waits until `started` exists, sends `sig`, waits for the end.
+Stopped stopWhileRunning(const std::vector<std::string>& args, const fs::path& started, int sig) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>("formsim"));
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(FORMSIM_BIN, argv.data());
+    ::_exit(127);
+  }
+  for (int i = 0; i < 600 && !fs::exists(started); ++i) std::this_thread::sleep_for(50ms);
+  std::this_thread::sleep_for(300ms);
+  ::kill(pid, sig);
+  Stopped s;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (::waitpid(pid, &s.status, WNOHANG) == 0 && std::chrono::steady_clock::now() - t0 < 60s)
+    std::this_thread::sleep_for(20ms);
+  s.took = std::chrono::steady_clock::now() - t0;
+  if (s.took >= 60s) ::kill(pid, SIGKILL), ::waitpid(pid, &s.status, 0);
+  return s;
+}
+
+}  // namespace
+
+TEST(Signals, ChallengeStopsAsAWholeAndMarksItsTable) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    SCOPED_TRACE(sig);
+    const fs::path dir = freshDir(std::to_string(sig));
+    fs::create_directories(dir / "challenge");
+    writeFile(dir / "challenge/long.yaml", scenario("long", 50000.0));
+    const Stopped s = stopWhileRunning({"challenge", "--scenarios", (dir / "challenge").string(), "--seeds", "20",
+                                        "--jobs", "2", "--out", (dir / "out").string()},
+                                       dir / "out/long/thesis_seed1/metrics.json", sig);
+    EXPECT_LT(s.took, 5s);
+    EXPECT_TRUE(WIFSIGNALED(s.status) && WTERMSIG(s.status) == sig) << s.status;
+    const std::string table = readFile(dir / "out/CHALLENGE.md");
+    EXPECT_NE(table.find("**Interrupted** by"), std::string::npos) << table;
+    EXPECT_EQ(statusOf(dir / "out/long/thesis_seed1"), "interrupted");
+    EXPECT_FALSE(fs::exists(dir / "out/long/thesis_seed5"));  // no run started after the stop
+  }
+}
+
+TEST(Signals, ReproduceStopsAsAWholeAndDecidesNoClaim) {
+  const fs::path dir = freshDir("d");
+  const Stopped s = stopWhileRunning({"reproduce", "--jobs", "1", "--challenge-seeds", "0", "--corner-starts", "2",
+                                      "--out", (dir / "out").string()},
+                                     dir / "out/fig4_2_graph_a/metrics.json", SIGTERM);
+  EXPECT_LT(s.took, 5s);
+  EXPECT_TRUE(WIFSIGNALED(s.status) && WTERMSIG(s.status) == SIGTERM) << s.status;
+  const std::string report = readFile(dir / "out/REPORT.md");
+  EXPECT_NE(report.find("interrupted"), std::string::npos) << report;
+  EXPECT_NE(report.find("no claim is decided"), std::string::npos) << report;
+  EXPECT_NE(report.find("not run"), std::string::npos) << report;
+}
+
+TEST(Signals, SweepPassesTheSignalToItsWorkersAndLeavesNone) {
+  const fs::path dir = freshDir("d");
+  writeFile(dir / "long.yaml", scenario("long", 50000.0));
+  const Stopped s = stopWhileRunning({"sweep", (dir / "long.yaml").string(), "--seeds", "6", "--jobs", "2", "--out",
+                                      (dir / "out").string()},
+                                     dir / "out/runs/0_seed1/metrics.json", SIGTERM);
+  EXPECT_LT(s.took, 7s);
+  EXPECT_TRUE(WIFSIGNALED(s.status) && WTERMSIG(s.status) == SIGTERM) << s.status;
+  EXPECT_EQ(processesMentioning((dir / "out").string()), 0);
+  EXPECT_EQ(statusOf(dir / "out/runs/0_seed1"), "interrupted");
+  EXPECT_EQ(readFile(dir / "out/runs/0_seed1/exit_code"), "143\n");
+  EXPECT_TRUE(fs::exists(dir / "out/summary.csv"));
+  EXPECT_FALSE(fs::exists(dir / "out/runs/5_seed6/metrics.json"));  // never started
+}
+
 }  // namespace

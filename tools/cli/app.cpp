@@ -23,6 +23,7 @@
 #include "cli/subcommands.hpp"
 #include "cli/version.hpp"
 #include "os/printable.hpp"
+#include "os/signals.hpp"
 #include "scenario/error.hpp"
 #include "sim/run.hpp"
 
@@ -66,10 +67,12 @@ int unknownCommand(const std::string& name, const std::vector<std::string>& know
   return kExitBadInput;
 }
 
-/// Once the run's files are written: end the process by the signal that interrupted the run,
+/// Once the command's files are written: end the process by the signal that interrupted it,
 /// with its default action, as a program killed by it would (exit status 128 + signal).
 void reraiseInterruption() {
-  const int sig = interruptingSignal();
+  // The signal that interrupted a run, or that stopped a command between its runs.
+  int sig = interruptingSignal();
+  if (sig == 0) sig = os::stopSignal();
   if (sig == 0) return;
   std::fflush(nullptr);
   std::signal(sig, SIG_DFL);

@@ -7,6 +7,7 @@
 #include "cli/data_dir.hpp"
 #include "cli/subcommands.hpp"
 #include "os/printable.hpp"
+#include "os/signals.hpp"
 #include "scenario/error.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/run.hpp"
@@ -37,9 +38,17 @@ Subcommand addChallengeCommand(CLI::App& app) {
               o->scenario_dir = dir + "/challenge";
             }
             try {
+              // One stop session for all the runs: Ctrl-C or SIGTERM ends the current runs as
+              // interrupted, starts no more, and the command ends by the signal (app.cpp).
+              const os::StopSignals stop_session;
               const os::Dir out = openOutputFolder(o->out_dir, "formsim challenge");
               const std::string table = challengeTable(*o);
               out.writeAtomically("CHALLENGE.md", "# formsim challenge table\n\n" + table);
+              if (os::stopSignal() != 0) {
+                std::fprintf(stderr, "formsim: challenge: interrupted; the runs that ended are in %s/CHALLENGE.md, marked so\n",
+                             printable(o->out_dir).c_str());
+                return static_cast<int>(kExitRunFailed);
+              }
               if (!o->quiet) std::fprintf(stderr, "formsim: challenge: table in %s/CHALLENGE.md\n", o->out_dir.c_str());
               return static_cast<int>(kExitOk);
             } catch (const ScenarioError&) {

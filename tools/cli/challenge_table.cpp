@@ -1,6 +1,7 @@
 #include "cli/challenge_table.hpp"
 
 #include <algorithm>
+#include <csignal>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include "cli/json_path.hpp"
 #include "cli/text_file.hpp"
 #include "os/printable.hpp"
+#include "os/signals.hpp"
 #include "scenario/error.hpp"
 #include "scenario/loader.hpp"
 #include "sim/run.hpp"
@@ -114,6 +116,7 @@ std::string challengeTable(const ChallengeOptions& o) {
   std::mutex print;
   auto worker = [&] {
     for (std::size_t i; (i = next.fetch_add(1)) < jobs.size();) {
+      if (os::stopSignal() != 0) break;  // Ctrl-C or SIGTERM: no more runs (the current ones end as interrupted)
       Job& j = jobs[i];
       if (j.spec) {
         fs::create_directories(j.dir);
@@ -144,6 +147,13 @@ std::string challengeTable(const ChallengeOptions& o) {
   for (std::thread& t : pool) t.join();
 
   std::ostringstream md;
+  if (const int sig = os::stopSignal()) {
+    // What was measured is kept, marked as what it is: not the table of the whole plan.
+    md << "**Interrupted** by " << (sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal") << " after "
+       << done.load() << " of " << jobs.size()
+       << " runs: this table counts the runs that ended, interrupted ones among them (as failed); it is not the "
+          "challenge's result.\n\n";
+  }
   std::vector<std::string> notes;
   md << "| Scenario | Configuration | Zero contacts | Re-formed | Mean time through [s] | Smallest clearance [m] | Blocked |\n"
      << "| --- | --- | --- | --- | --- | --- | --- |\n";

@@ -1,6 +1,7 @@
 #include "cli/reproduce.hpp"
 
 #include <algorithm>
+#include <csignal>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
@@ -18,6 +19,7 @@
 #include "cli/provenance.hpp"
 #include "cli/text_file.hpp"
 #include "os/printable.hpp"
+#include "os/signals.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/run.hpp"
 #include "sim/run_folder.hpp"
@@ -209,6 +211,9 @@ std::string beyondSection(const std::vector<RunEntry>& runs, std::size_t first, 
 }  // namespace
 
 int reproduce(const ReproduceOptions& options) {
+  // One stop session for every run (and the challenge table): a stop ends the current runs as
+  // interrupted and starts no more; the command then ends by the signal (app.cpp).
+  const os::StopSignals stop_session;
   // Opened once and locked for the whole reproduction (a second one into it fails at once).
   const os::Dir out = openOutputFolder(options.out_dir, "formsim reproduce");
   const std::vector<Claim> claims = thesisClaims();
@@ -290,6 +295,7 @@ int reproduce(const ReproduceOptions& options) {
   std::mutex print;
   auto worker = [&] {
     for (std::size_t i; (i = next.fetch_add(1)) < runs.size();) {
+      if (os::stopSignal() != 0) break;  // Ctrl-C or SIGTERM: no more runs
       RunEntry& r = runs[i];
       RunOptions ro;
       ro.out_dir = options.out_dir + "/" + r.folder;
@@ -322,6 +328,24 @@ int reproduce(const ReproduceOptions& options) {
   for (int j = 0; j < std::max(1, options.jobs); ++j) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
 
+  if (const int sig = os::stopSignal()) {
+    // Not a reproduction: no claim is decided, and the report says so and lists what ended.
+    std::ostringstream md;
+    md << "# formsim reproduces the thesis: interrupted\n\n**Interrupted** by "
+       << (sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal")
+       << " before every run ended: no claim is decided here. Re-run `formsim reproduce --force --out DIR`.\n\n"
+       << "| Run | Status |\n| --- | --- |\n";
+    for (const RunEntry& r : runs) {
+      const std::string status = r.metrics.is_object() && r.metrics.contains("status") && r.metrics["status"].is_string()
+                                     ? r.metrics["status"].get<std::string>()
+                                     : std::string("not run");
+      md << "| " << r.folder << " | " << status << " |\n";
+    }
+    out.writeAtomically("REPORT.md", md.str());
+    std::fprintf(stderr, "formsim: reproduce: interrupted; %s/REPORT.md lists the runs that ended and decides no claim\n",
+                 printable(options.out_dir).c_str());
+    return kExitRunFailed;
+  }
   std::map<std::string, const RunEntry*> by_file;
   for (std::size_t i = 0; i < thesis_runs; ++i) by_file[runs[i].file] = &runs[i];
   bool all = true, failed_run = false;

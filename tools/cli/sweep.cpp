@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -22,6 +24,7 @@
 #include "os/printable.hpp"
 #include "os/process.hpp"
 #include "os/read_file.hpp"
+#include "os/signals.hpp"
 #include "plot/gnuplot.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/csv_writer.hpp"
@@ -295,6 +298,9 @@ os::Child startWorker(const std::string& program, const std::vector<std::string>
   so.in = os::Stream::null();
   so.out = os::Stream::file(log);
   so.err = os::Stream::file(log);
+  // Its own group: a Ctrl-C reaches sweep only, and sweep passes it on to every worker
+  // (SIGTERM to sweep alone did not reach them, and left them running as orphans).
+  so.own_process_group = true;
   return os::spawn(program, argv, so);
 }
 
@@ -426,11 +432,19 @@ int runSweepUnguarded(const SweepOptions& o) {
     std::fprintf(stderr, "formsim: sweep: %s\n", terminalSafe(e.what()).c_str());
     return 2;
   }
+  // One stop session for the whole sweep: on SIGINT or SIGTERM no more workers start, the
+  // running ones get the same signal (each ends its run as "interrupted"; one that has not
+  // ended 5 s later is killed), the summary is written from what ended, and sweep ends by the
+  // signal (app.cpp).
+  const os::StopSignals stop_session;
   std::map<pid_t, std::pair<std::size_t, os::Child>> running;
   std::size_t next = 0, done = 0;
   bool all_ok = true;
-  while (done < runs.size()) {
-    while (next < runs.size() && running.size() < static_cast<std::size_t>(o.jobs)) {
+  int forwarded = 0;  // the signal passed on to the workers, once
+  bool kill_pending = false;  // the workers' 5 s to end, after the signal was passed on
+  std::chrono::steady_clock::time_point kill_at{};
+  while (done < runs.size() && !(os::stopSignal() != 0 && running.empty())) {
+    while (os::stopSignal() == 0 && next < runs.size() && running.size() < static_cast<std::size_t>(o.jobs)) {
       const SweepRun& r = runs[next];
       try {
         os::Child child = startWorker(o.program, workerArguments(r), runs_dir, r.name);
@@ -448,9 +462,26 @@ int runSweepUnguarded(const SweepOptions& o) {
       ++next;
     }
     if (running.empty()) continue;
-    const auto [pid, status] = os::waitAny();
+    if (const int sig = os::stopSignal(); sig != 0 && forwarded == 0) {
+      forwarded = sig;
+      for (auto& [pid, entry] : running) entry.second.kill(sig);
+      kill_at = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+      kill_pending = true;
+    }
+    if (kill_pending && std::chrono::steady_clock::now() >= kill_at) {
+      for (auto& [pid, entry] : running) entry.second.kill(SIGKILL);
+      kill_pending = false;
+    }
+    // Polled, not blocking: a stop request must be seen while workers run.
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+    if (pid == 0) {
+      os::sleepUnlessStopped(forwarded ? 20 : 100);
+      continue;
+    }
     if (pid < 0) {
-      std::fprintf(stderr, "formsim: sweep: waitpid: %s\n", std::strerror(status));
+      if (errno == EINTR) continue;
+      std::fprintf(stderr, "formsim: sweep: waitpid: %s\n", std::strerror(errno));
       return 1;
     }
     auto it = running.find(pid);
@@ -472,6 +503,13 @@ int runSweepUnguarded(const SweepOptions& o) {
     writeSummaries(dir, plan, o.quiet);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "formsim: sweep: %s\n", terminalSafe(e.what()).c_str());
+    return 1;
+  }
+  if (const int sig = os::stopSignal()) {
+    std::fprintf(stderr,
+                 "formsim: sweep: interrupted by %s: %zu of %zu runs ended (the ones stopped say \"interrupted\"); "
+                 "summary.csv covers them, the others have empty rows\n",
+                 sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal", done, runs.size());
     return 1;
   }
   return all_ok ? 0 : 1;

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cerrno>
 #include <ctime>
+#include <mutex>
 
 namespace formsim::os {
 
@@ -40,7 +41,16 @@ void setUpProcess() {
   ::sigaction(SIGPIPE, &ignore, nullptr);
 }
 
+// Shared by every StopSignals alive (a command's, and each run's inside it, on any thread): the
+// first installs the handlers and starts a new stop session (a request from before is
+// forgotten), the last restores the old handlers.
+std::mutex g_sessions_mutex;
+int g_sessions = 0;
+
 StopSignals::StopSignals() {
+  std::lock_guard<std::mutex> lock(g_sessions_mutex);
+  if (g_sessions++ > 0) return;
+  g_stop.store(0);
   struct sigaction sa{};
   sa.sa_handler = onStopSignal;
   sigemptyset(&sa.sa_mask);
@@ -50,12 +60,22 @@ StopSignals::StopSignals() {
 }
 
 StopSignals::~StopSignals() {
+  std::lock_guard<std::mutex> lock(g_sessions_mutex);
+  if (--g_sessions > 0) return;
   ::sigaction(SIGINT, &g_old_int, nullptr);
   ::sigaction(SIGTERM, &g_old_term, nullptr);
 }
 
 int stopSignal() { return g_stop.load(); }
 void clearStopSignal() { g_stop.store(0); }
+
+void sleepUnlessStopped(int ms) {
+  for (int left = ms; left > 0 && stopSignal() == 0; left -= 20) {
+    const int slice = left < 20 ? left : 20;
+    struct timespec ts{0, slice * 1000000L};
+    ::nanosleep(&ts, nullptr);
+  }
+}
 
 namespace {
 

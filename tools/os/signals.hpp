@@ -12,8 +12,10 @@ namespace formsim::os {
 void setUpProcess();
 
 /// While one exists, SIGINT and SIGTERM set the stop flag instead of ending the process
-/// (SA_RESTART: a plain file write is not cut short; poll and waits see EINTR). The previous
-/// handlers come back when it is destroyed. Not nested across threads.
+/// (SA_RESTART: a plain file write is not cut short; poll and waits see EINTR). They nest, on
+/// any thread: the outermost one is a stop session. Its construction forgets any earlier stop
+/// request, so a stop ends everything inside the session (every run of a `challenge`, not
+/// only the current one), and the previous handlers come back when it is destroyed.
 class StopSignals {
  public:
   StopSignals();
@@ -24,8 +26,11 @@ class StopSignals {
 
 /// The signal that asked formsim to stop (SIGINT, SIGTERM), 0 when none; async-signal-safe.
 int stopSignal();
-/// Forgets a stop request (at the start of a run).
+/// Forgets a stop request. (A new outermost StopSignals does this itself.)
 void clearStopSignal();
+
+/// Sleeps `ms` milliseconds, or less when a stop is requested meanwhile (checked every 20 ms).
+void sleepUnlessStopped(int ms);
 
 /// Writes all of [data, data + size) to a pipe or stream descriptor, waiting in poll() at most
 /// `slice_ms` at a time and checking stopSignal() between waits, so that a reader that stopped

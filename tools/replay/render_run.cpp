@@ -202,7 +202,8 @@ RenderReport renderRecordedRun(const RenderRequest& request, void (*on_notes)(co
 
   const os::Dir out = openOutputFolder(report.out, "formsim render");
   FrameRecorder recorder(setup, out);
-  os::clearStopSignal();
+  // The stop session: the command's, when a command runs this (a stop request during an
+  // earlier run of the same command stops this one too), else this run's own.
   std::optional<os::StopSignals> stop_signals(std::in_place);
 
   const double dt = setup.dt;

@@ -199,7 +199,8 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     return kExitRunFailed;
   }
 
-  os::clearStopSignal();
+  // The stop session: the command's, when a command runs this (a stop request during an
+  // earlier run of the same command stops this one too), else this run's own.
   g_interrupted_by.store(0);
   std::optional<os::StopSignals> stop_signals(std::in_place);
 
