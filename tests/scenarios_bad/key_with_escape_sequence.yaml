@@ -1,4 +1,4 @@
-# expect-error: key_with_escape_sequence.yaml:3:1: col\x1B[31mor: unknown key 'col\x1B[31mor' at the top level (allowed: name, seed, sim, robot, robots, formation, controller, leader, obstacles, output, expect)
+# expect-error: key_with_escape_sequence.yaml:3:5: a control character is not allowed in YAML text, found U+001B (write it as "\x1B" in a double-quoted string)
 name: key_with_escape_sequence
 "col[31mor": 1
 robots:

@@ -648,6 +648,19 @@ TEST(ScenarioStrings, TerminalSafeKeepsLinesAndEscapesTheRest) {
   EXPECT_EQ(terminalSafe("caf\xc3\xa9"), "caf\xc3\xa9");
 }
 
+// A --set value is one YAML value, and YAML text holds no control characters (issue 26,
+// "The YAML edge cases"): a second document was dropped unread, a NUL changed the parse.
+TEST(ScenarioStrings, SetValuesAreOneDocumentAndTextHasNoControlCharacters) {
+  EXPECT_EQ(baseErrorOf({"sim.dt=0.01\n---\nsim: {dt: 5}"}),
+            "--set sim.dt=0.01\\n---\\nsim: {dt: 5}: VALUE holds more than one YAML document (a line '---'): give one value");
+  EXPECT_NE(baseErrorOf({std::string("name=a\x01" "b")}).find("a control character is not allowed in YAML text, found U+0001"),
+            std::string::npos);
+  EXPECT_EQ(baseErrorOf({"sim.dt=0.01\n"}), "");  // one document, a line end: fine
+  std::string text(kBase);
+  text += "# a comment with DEL \x7f\n";
+  EXPECT_NE(errorOf(text).find("found U+007F"), std::string::npos) << errorOf(text);
+}
+
 TEST(ScenarioStrings, EveryTagIsRejectedWherePlainValuesWork) {
   for (const char* value : {"!!str 5", "!!float 1", "!!int 3", "!!null ~", "!local x", "!<tag:yaml.org,2002:str> 5"}) {
     const std::string e = baseErrorOf({std::string("sim.dt=") + value});

@@ -1,5 +1,6 @@
 #include "scenario/yaml_scan.hpp"
 
+#include <cstdio>
 #include <sstream>
 
 #include <yaml-cpp/eventhandler.h>
@@ -69,6 +70,26 @@ class Scanner : public YAML::EventHandler {
 }  // namespace
 
 void scanYamlText(const std::string& text, const std::string& where, bool is_override) {
+  // YAML's character set (YAML 1.2, c-printable) has no C0 control but tab, line feed and
+  // carriage return, and no DEL. yaml-cpp 0.7 passes them through, and a NUL inside a plain
+  // scalar even changes how the rest of it is read: refuse them at their place, before parsing.
+  for (std::size_t k = 0, line = 1, column = 1; k < text.size(); ++k) {
+    const unsigned char c = static_cast<unsigned char>(text[k]);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) {
+      char code[64];
+      std::snprintf(code, sizeof code, "U+%04X (write it as \"\\x%02X\" in a double-quoted string)",
+                    static_cast<unsigned>(c), static_cast<unsigned>(c));
+      const std::string message = std::string("a control character is not allowed in YAML text, found ") + code;
+      if (is_override) throw ScenarioError(message, where, 0, 0, "");
+      throw ScenarioError(message, where, static_cast<int>(line), static_cast<int>(column), "");
+    }
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else if ((c & 0xC0u) != 0x80u) {
+      ++column;  // columns count characters, not the continuation bytes of UTF-8
+    }
+  }
   // yaml-cpp 0.7's LoadAll never returns on some malformed input (a ',' outside any flow
   // collection, e.g. a file starting ", [3]]": it yields an endless stream of null documents
   // and grows memory; yaml-cpp issue 1040, fixed upstream by PR 1319, Debian 12 ships 0.7).
@@ -81,6 +102,9 @@ void scanYamlText(const std::string& text, const std::string& where, bool is_ove
     for (int n = 0; parser.HandleNextDocument(scanner);) {
       if (++n > kDocumentLimit)
         scanner.fail(scanner.documentMark(), "YAML syntax error: no value parses here (a ',' outside [ ] or { }?)");
+      // A --set value is one YAML value: a second document ("---") would be dropped unread.
+      if (is_override && n > 1)
+        scanner.fail(scanner.documentMark(), "VALUE holds more than one YAML document (a line '---'): give one value");
     }
   } catch (const YAML::Exception&) {
     // A syntax error: the tree parse that follows reports it with its position.
