@@ -97,3 +97,12 @@ def test_controllers_lists_the_built_in_laws():
     names = formsim.controllers()
     for n in ("potential", "graph", "consensus"):
         assert n in names
+
+
+def test_dict_strings_outside_the_bmp_load_as_written():
+    # A name with characters beyond U+FFFF (issue 26): json.dumps's ASCII escapes made them
+    # surrogate pairs, which the loader refused as not UTF-8.
+    name = "swarm \U0001F916 caf\u00e9 \u2192 \U0001D4B3"
+    spec = formsim.load(dict(DIAMOND, name=name))
+    assert spec.name == name
+    assert formsim.load(DIAMOND, set={"name": name}).name == name

@@ -23,7 +23,9 @@ def _text(value):
     from plain scalars: `type: "potential"` is a string where a word is expected), else quoted."""
     if _PLAIN.match(value) and value.lower() not in _SPECIAL:
         return value
-    return json.dumps(value)
+    # ensure_ascii=False: a character outside the BMP stays one UTF-8 character; escaped, it
+    # became a surrogate pair (\\ud83d\\ude00), which YAML reads as two invalid code points.
+    return json.dumps(value, ensure_ascii=False)
 
 
 def _plain(value):
