@@ -285,6 +285,29 @@ TEST(Render, BadFoldersAndArgumentsAreExitTwoWithNothingWritten) {
   EXPECT_FALSE(fs::exists(broken / "render"));
 }
 
+// A leader.csv that ends while trajectory.csv goes on (issue 26, "Inconsistent readers"):
+// refused with its line, as view and plot refuse it, not drawn as a shorter run.
+TEST(Render, ALeaderFileThatEndsEarlyIsRefusedLikeViewAndPlotRefuseIt) {
+  const fs::path dir = recordedCrash("short_leader", 1, /*frames=*/false);
+  const fs::path cut = test::freshDir("render", "short_leader_copy");
+  fs::copy(dir, cut);
+  const std::string leader = test::readFile(cut / "leader.csv");
+  const std::size_t at = leader.find("\n0.3,");
+  ASSERT_NE(at, std::string::npos);
+  {
+    std::FILE* f = std::fopen((cut / "leader.csv").c_str(), "wb");
+    std::fwrite(leader.data(), 1, at + 1, f);
+    std::fclose(f);
+  }
+  for (const std::string command : {"render", "view", "plot"}) {
+    SCOPED_TRACE(command);
+    const Result r = runFormsim(command + " " + cut.string());
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("leader.csv"), std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(cut / "render"));
+}
+
 TEST(Render, HelpSaysWhichLayersNeedWhichSettings) {
   const Result r = runFormsim("render --help");
   EXPECT_EQ(r.code, 0);

@@ -213,7 +213,13 @@ bool StepReader::next(RecordedStep& step) {
     r.place_W = Vec2::Zero();
   }
   if (!leader_.next()) {
-    // The leader's row of a step may be missing only at the very end of a killed run.
+    // The leader's row of a step may be missing only at the very end of a killed run: then
+    // trajectory.csv ends with this step too. A leader.csv that ends while the trajectory goes
+    // on is a broken folder, refused as view and plot refuse it (not a shorter video).
+    if (trajectory_.next())
+      leader_.fail("the file ends at t = " + shortNumber(last_t_) + " s, but trajectory.csv goes on (line " +
+                   std::to_string(trajectory_.line()) + ", t = " + shortNumber(trajectory_.number(0)) +
+                   " s): every recorded time step has a leader row");
     return false;
   }
   const double lt = leader_.number(0);
