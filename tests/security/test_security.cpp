@@ -341,6 +341,12 @@ TEST(Lock, SecondRunIntoTheSameFolderFailsAtOnce) {
   EXPECT_NE(r.output.find("is in use by another formsim run"), std::string::npos) << r.output;
   EXPECT_LT(seconds, 5.0);  // at once, not after waiting for the first
   EXPECT_EQ(readFile(dir / "out/scenario.json"), before);  // the second touched nothing
+  // plot takes the lock before it reads (issue 26): a run still writing is "in use", not a
+  // half-written file's parse error.
+  const Result p = sh("\"$FORMSIM\" plot out", dir);
+  EXPECT_EQ(p.code, 2) << p.output;
+  EXPECT_NE(p.output.find("is in use by another formsim run"), std::string::npos) << p.output;
+  EXPECT_FALSE(fs::exists(dir / "out/plots"));
   first.kill(SIGINT);
   // Interrupted: the files are written, then formsim re-raises SIGINT (128 + 2 for a shell).
   EXPECT_EQ(formsim::os::exitCode(first.wait()), 128 + SIGINT);

@@ -34,16 +34,23 @@ PlotResult writePlots(const std::string& run_dir, const PlotOptions& options) {
                                ": install the Debian package gnuplot-nox (apt-get install gnuplot-nox)");
   }
 
-  const RunData data = readRun(run_dir, options.max_points);
-
-  // The run folder is opened once and locked (no run or plot writes into it meanwhile);
-  // plots/ and every file in it are made relative to it, never through a planted link
-  // (os/dir.hpp). gnuplot works in plots/, so no path is written into a script.
+  // The run folder is opened once and locked before anything in it is read (a run still
+  // writing it is "in use", not a baffling half-written file; no run or plot writes into it
+  // meanwhile); plots/ and every file in it are made relative to it, never through a planted
+  // link (os/dir.hpp). gnuplot works in plots/, so no path is written into a script.
   os::Dir run;
-  os::Dir plots;
   try {
     run = os::Dir::open(run_dir, /*create=*/false);
     run.lock("formsim run or plot");
+  } catch (const os::InUseError& e) {
+    throw RunReadError(e.what());
+  } catch (const os::FileError& e) {
+    throw RunReadError(e.what());
+  }
+  const RunData data = readRun(run_dir, options.max_points);
+
+  os::Dir plots;
+  try {
     plots = run.subdir("plots", /*create=*/true);
     for (const PlotFile& f : plotFiles(data, options)) plots.writeAtomically(f.name, f.content);
   } catch (const os::InUseError& e) {
