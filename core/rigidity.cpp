@@ -14,6 +14,10 @@ RigidityReport checkRigidity(const std::vector<Vec2>& positions, const std::vect
     if (e.i < 0 || e.i >= n || e.j < 0 || e.j >= n)
       throw std::invalid_argument("checkRigidity: edge (" + std::to_string(e.i) + ", " + std::to_string(e.j) +
                                   ") out of range for " + std::to_string(n) + " robots");
+  if (n > kMaxRigidityCheckRobots) {
+    r.checked = false;
+    return r;
+  }
   if (n >= 2 && !edges.empty()) {
     // Rigidity matrix: the Jacobian of the squared edge lengths / 2 w.r.t. all positions.
     Eigen::MatrixXd R = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(edges.size()), 2 * n);

@@ -9,7 +9,12 @@
 
 namespace formsim {
 
+/// The most robots whose rigidity checkRigidity decides: its dense rank is O(n^3) in time and
+/// O(n^2) in memory (1,000 robots: about 5 s and 0.2 GB; 10,000 would take 18 GB).
+inline constexpr int kMaxRigidityCheckRobots = 1000;
+
 struct RigidityReport {
+  bool checked = true;  ///< false above kMaxRigidityCheckRobots: nothing was decided
   bool rigid = false;
   int rank = 0;      ///< rank of the rigidity matrix at the given positions
   int required = 0;  ///< 2n − 3 for n >= 2, 0 for n <= 1
@@ -21,6 +26,7 @@ struct RigidityReport {
 /// and duplicates are irrelevant (same row up to sign). The test is infinitesimal
 /// rigidity at these positions: e.g. collinear positions are not rigid. n = 1 is rigid
 /// trivially; n = 2 needs 1 edge. Throws std::invalid_argument for an index out of range.
+/// Above kMaxRigidityCheckRobots robots it returns checked = false (rigid = false, rank 0).
 RigidityReport checkRigidity(const std::vector<Vec2>& positions, const std::vector<Edge>& edges);
 
 }  // namespace formsim

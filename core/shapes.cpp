@@ -300,6 +300,9 @@ std::vector<std::vector<int>> defaultNeighbors(const std::vector<Vec2>& offsets,
 
 std::vector<std::vector<int>> rigidNeighbors(const std::vector<Vec2>& offsets) {
   const int n = static_cast<int>(offsets.size());
+  if (n > kMaxRigidNeighborsRobots)
+    throw std::invalid_argument("rigidNeighbors: at most " + std::to_string(kMaxRigidNeighborsRobots) + " offsets, found " +
+                                std::to_string(n));
   auto nb = emptyLists(offsets.size());
   if (n < 2) return nb;
   struct Pair {

@@ -72,6 +72,9 @@ std::vector<std::vector<int>> defaultNeighbors(const std::vector<Vec2>& offsets,
 /// index), each kept when it raises the rank of the rigidity matrix. Deterministic.
 /// Collinear offsets (a Line) cannot be infinitesimally rigid in the plane; the result is
 /// then the chain of n − 1 edges (as rigid as the positions allow).
+/// At most kMaxRigidNeighborsRobots offsets (its greedy rank test is O(n^3) in time and O(n^2)
+/// in memory: 500 robots take about 8 s); throws std::invalid_argument above it.
+inline constexpr int kMaxRigidNeighborsRobots = 500;
 std::vector<std::vector<int>> rigidNeighbors(const std::vector<Vec2>& offsets);
 
 }  // namespace formsim

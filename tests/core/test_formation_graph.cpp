@@ -6,6 +6,7 @@
 
 #include "core/formation_graph.hpp"
 #include "core/rigidity.hpp"
+#include "core/shapes.hpp"
 
 namespace formsim {
 namespace {
@@ -82,6 +83,24 @@ TEST(Rigidity, SquareCycleNeedsADiagonal) {
   // Direction and duplicates do not matter.
   e.push_back({2, 0, std::sqrt(2.0)});
   EXPECT_EQ(checkRigidity(p, e).rank, 5);
+}
+
+// Bounded work (issue 26): above its limit checkRigidity decides nothing (it took 18.5 GB at
+// 10,000 robots and threw bad_alloc at 100,000), and rigidNeighbors refuses.
+TEST(Rigidity, LargeGraphsAreNotCheckedAndNotMadeRigid) {
+  const int n = kMaxRigidityCheckRobots + 1;
+  std::vector<Vec2> p;
+  std::vector<Edge> edges;
+  for (int i = 0; i < n; ++i) p.emplace_back(i % 40, i / 40);
+  for (int i = 0; i + 1 < n; ++i) edges.push_back({i, i + 1, 1.0});
+  const RigidityReport r = checkRigidity(p, edges);
+  EXPECT_FALSE(r.checked);
+  EXPECT_FALSE(r.rigid);
+  EXPECT_EQ(r.required, 2 * n - 3);
+  std::vector<Vec2> many(static_cast<std::size_t>(kMaxRigidNeighborsRobots) + 1);
+  for (std::size_t i = 0; i < many.size(); ++i) many[i] = Vec2(static_cast<double>(i % 30), static_cast<double>(i / 30));
+  EXPECT_THROW(rigidNeighbors(many), std::invalid_argument);
+  // (At the limits both still decide: the small cases here and in test_shapes are far below.)
 }
 
 TEST(Rigidity, SmallAndDegenerateCases) {

@@ -13,6 +13,12 @@
 namespace formsim::scenario_yaml {
 namespace {
 
+/// Why `neighbors: rigid` (and shape offsets' default neighbours) stop at a count.
+std::string rigidNeighborsLimitText(int count) {
+  return "a rigid neighbour graph is made for at most " + std::to_string(kMaxRigidNeighborsRobots) +
+         " robots, found " + std::to_string(count) + " (each pair is tested against the rows kept so far: O(n^3))";
+}
+
 const std::vector<std::string> kShapes = {"diamond", "line", "triangle", "circle", "v",
                                           "square",  "grid", "offsets"};
 
@@ -139,8 +145,15 @@ FormationSpec readFormation(const Value& section, int count, const ControllerSpe
   if (explicit_offsets) {
     spec.formation.offsets = readOffsets(*map.find("offsets"), count);
     if (spec.shape == "offsets") {
-      // No shape to take neighbours from: a minimally rigid graph, shortest pairs first.
-      spec.formation.neighbors = rigidNeighbors(spec.formation.offsets);
+      // No shape to take neighbours from: a minimally rigid graph, shortest pairs first, unless
+      // `neighbors` says otherwise (read below; then this costly default is not made).
+      if (map.has("neighbors")) {
+        spec.formation.neighbors.assign(static_cast<std::size_t>(count), {});
+      } else {
+        if (count > kMaxRigidNeighborsRobots)
+          map.find("offsets")->fail(rigidNeighborsLimitText(count) + ": give formation.neighbors (lists, or none)");
+        spec.formation.neighbors = rigidNeighbors(spec.formation.offsets);
+      }
     } else {
       spec.formation.neighbors = defaultNeighbors(spec.formation.offsets, shapeKind(spec.shape));
     }
@@ -176,6 +189,8 @@ FormationSpec readFormation(const Value& section, int count, const ControllerSpe
 
   if (auto value = map.find("neighbors")) {
     if (value->isWord("rigid")) {
+      if (count > kMaxRigidNeighborsRobots)
+        value->fail(rigidNeighborsLimitText(count) + ": give neighbour lists, or edges with the graph law");
       spec.formation.neighbors = rigidNeighbors(spec.formation.offsets);
     } else if (value->isWord("none")) {
       // One empty J_i per robot: the runner indexes J_i for every robot.
@@ -208,7 +223,11 @@ FormationSpec readFormation(const Value& section, int count, const ControllerSpe
     }
     // A unique shape needs 2n − 3 independent distance constraints (THESIS-NOTES §3).
     RigidityReport rigidity = checkRigidity(spec.formation.offsets, spec.edges);
-    if (!rigidity.rigid)
+    if (!rigidity.checked)
+      warnings.push_back("the formation graph's rigidity is not checked above " +
+                         std::to_string(kMaxRigidityCheckRobots) + " robots (" + std::to_string(count) +
+                         " here: the rank of its rigidity matrix is a dense O(n^3) computation)");
+    else if (!rigidity.rigid)
       warnings.push_back("formation graph is not rigid: " + std::to_string(rigidity.missing) + " of the " +
                          std::to_string(rigidity.required) +
                          " independent distance constraints (2n−3) are missing; the graph controller may "

@@ -1,0 +1,11 @@
+# expect-error: rigid_neighbors_too_many.yaml:9:14: formation.neighbors: a rigid neighbour graph is made for at most 500 robots, found 501 (each pair is tested against the rows kept so far: O(n^3)): give neighbour lists, or edges with the graph law
+name: rigid_neighbors_too_many
+robots:
+  count: 501
+  start:
+    random: {region: [[-200, -200], [200, 200]], min_separation: 2.0}
+formation:
+  shape: grid
+  neighbors: rigid
+controller: {type: graph, u_max: 0.8}
+leader: {position: [0, 0]}
