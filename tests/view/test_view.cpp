@@ -216,6 +216,33 @@ TEST_F(ViewRun, SensedPointsAndContactsOfTheFolderAreInThePage) {
   fs::remove_all(copy);
 }
 
+// One recorded step with more points than the page's limit (issue 26: the stride doubled for
+// ever). The layer is left out with a note; the page is written and the rest is whole.
+TEST_F(ViewRun, AStepAboveThePointLimitLeavesItsLayerOutInsteadOfLooping) {
+  const fs::path copy = dir_.string() + "_dense";
+  fs::remove_all(copy);
+  fs::copy(dir_, copy);
+  const std::vector<Row> rows = trajectory(copy);
+  {
+    std::ofstream s(copy / "rays.csv");
+    s << "t,robot,x,y\n";
+    for (int k = 0; k < 20; ++k) s << rows[0].t << ",1," << k << ",0.5\n";
+  }
+  formsim::view::ViewLimits limits;
+  limits.max_points = 10;
+  const formsim::view::ViewData d = formsim::view::readViewData(copy.string(), limits);
+  EXPECT_TRUE(d.rays.recorded);
+  EXPECT_TRUE(d.rays.omitted);
+  EXPECT_TRUE(d.rays.xy.empty());
+  ASSERT_EQ(d.rays.start.size(), d.times.size() + 1);
+  EXPECT_EQ(d.rays.start.back(), 0u);
+  limits.max_points = 20;  // exactly the limit: kept
+  const formsim::view::ViewData fits = formsim::view::readViewData(copy.string(), limits);
+  EXPECT_FALSE(fits.rays.omitted);
+  EXPECT_EQ(fits.rays.start.back(), 20u);
+  fs::remove_all(copy);
+}
+
 TEST(ViewCommand, MissingFolderIsBadInputAndWritesNothing) {
   const fs::path missing = fs::temp_directory_path() / "formsim_view_test_no_such_run";
   fs::remove_all(missing);

@@ -29,6 +29,8 @@ ViewResult writeView(const std::string& run_dir, const ViewOptions& options) {
   r.kept_steps = data.times.size();
   r.sensed = data.sensed.recorded;
   r.rays = data.rays.recorded;
+  r.sensed_omitted = data.sensed.omitted;
+  r.rays_omitted = data.rays.omitted;
   return r;
 }
 
@@ -40,6 +42,12 @@ int viewRun(const std::string& run_dir, const ViewOptions& options) {
                    static_cast<double>(r.bytes) / 1e6, static_cast<long long>(r.kept_steps),
                    static_cast<long long>(r.recorded_steps), r.sensed ? "" : "; no sensed points recorded",
                    r.rays ? "" : "; no rays recorded");
+      for (const auto& [omitted, file] : {std::pair{r.sensed_omitted, "sensed.csv"}, std::pair{r.rays_omitted, "rays.csv"}})
+        if (omitted)
+          std::fprintf(stderr,
+                       "formsim: view: note: the points of %s are left out of the page: one recorded time step alone "
+                       "has more than its limit of %zu points\n",
+                       file, options.limits.max_points);
     }
     return 0;
   } catch (const RunReadError& e) {

@@ -23,6 +23,7 @@ struct ViewResult {
   std::int64_t recorded_steps = 0; ///< time steps in trajectory.csv
   std::size_t kept_steps = 0;      ///< of them in the page
   bool sensed = false, rays = false;  ///< the run recorded sensed.csv / rays.csv
+  bool sensed_omitted = false, rays_omitted = false;  ///< left out: one step has more than the point limit
 };
 
 /// Reads DIR (locked meanwhile, as `formsim plot` does) and writes DIR/view.html atomically.

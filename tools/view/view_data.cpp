@@ -161,19 +161,25 @@ void readPoints(const std::string& dir, const char* file, const ViewData& d, std
   std::size_t total = 0;
   for (std::size_t n : per_step) total += n;
   layer.stride = 1;
-  while (total > max_points) {
+  // Every stride-th step, the stride doubled until the points fit. Once only the first step is
+  // kept (stride >= kept) and it alone has more than the limit, the layer is left out: it looped
+  // for ever here (1,000 robots x 400 rays).
+  while (total > max_points && static_cast<std::size_t>(layer.stride) < kept) {
     layer.stride *= 2;
     total = 0;
     for (std::size_t k = 0; k < kept; k += static_cast<std::size_t>(layer.stride)) total += per_step[k];
   }
+  layer.omitted = total > max_points;
   const auto stride = static_cast<std::size_t>(layer.stride);
+  const auto keep = [&](std::size_t k) { return !layer.omitted && k % stride == 0; };
   layer.start.assign(kept + 1, 0);
-  for (std::size_t k = 0; k < kept; ++k) layer.start[k + 1] = layer.start[k] + static_cast<std::uint32_t>(k % stride == 0 ? per_step[k] : 0);
+  for (std::size_t k = 0; k < kept; ++k) layer.start[k + 1] = layer.start[k] + static_cast<std::uint32_t>(keep(k) ? per_step[k] : 0);
   layer.xy.resize(2 * static_cast<std::size_t>(layer.start[kept]));
   layer.robot.resize(layer.start[kept]);
   std::vector<std::uint32_t> fill(layer.start.begin(), layer.start.end() - 1);
+  if (layer.omitted) return;
   scan([&](std::size_t k, const PlotCsvReader& csv) {
-    if (k % stride != 0) return;
+    if (!keep(k)) return;
     const std::uint32_t at = fill[k]++;
     layer.xy[2 * at] = d.qx.encode(csv.number(2));
     layer.xy[2 * at + 1] = d.qy.encode(csv.number(3));

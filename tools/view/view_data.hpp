@@ -54,6 +54,7 @@ struct PointLayer {
   bool recorded = false;               ///< the file exists in the run folder
   std::int64_t rows = 0;               ///< rows in the file
   int stride = 1;                      ///< kept for every stride-th kept time step (others empty)
+  bool omitted = false;                ///< one kept step alone has more than the point limit: none kept
   std::vector<std::uint32_t> start;    ///< kept steps + 1 entries
   std::vector<std::int16_t> xy;        ///< 2 per point, quantized by the position quantizers
   std::vector<std::uint16_t> robot;    ///< 1 per point
