@@ -354,6 +354,20 @@ TEST(Lock, SecondRunIntoTheSameFolderFailsAtOnce) {
   EXPECT_NE(readFile(dir / "out/scenario.json").find("\"long\""), std::string::npos);
 }
 
+// Under a low open-files limit (issue 26, "Faults"): helpers start while descriptors are left
+// (every helper failed with "Invalid argument" under ulimit -n 64 or lower).
+TEST(Limits, HelpersStartUnderALowDescriptorLimit) {
+  if (!have("ffmpeg")) GTEST_SKIP() << "ffmpeg is not installed";
+  const fs::path dir = freshDir("d");
+  writeFile(dir / "s.yaml", scenario("s", 0.5));
+  Result r = sh("ulimit -n 32 && \"$FORMSIM\" run s.yaml --quiet --video --size 160x120 --out ok", dir);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_GT(fs::file_size(dir / "ok/video.mp4"), 0u);
+  // (When none is left, the message names the limit: "... Too many open files: no descriptor
+  // free (open files limit, ulimit -n: 11)"; not asserted here, because how many descriptors a
+  // test inherits, and how many the shell needs for its own redirections, vary.)
+}
+
 // ---- standard streams ---------------------------------------------------------------------
 
 // stderr is a pipe whose reader went away after one line: the run goes on and finishes.

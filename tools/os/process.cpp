@@ -3,10 +3,12 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -17,6 +19,26 @@ extern char** environ;
 namespace formsim::os {
 
 namespace {
+
+/// errno as a message that names the resource a limit ran out of (ulimit -n, -v, -u), not the
+/// bare strerror ("Invalid argument", "Resource temporarily unavailable").
+std::string resourceText(int err) {
+  struct rlimit files {};
+  ::getrlimit(RLIMIT_NOFILE, &files);
+  switch (err) {
+    case EMFILE:
+    case ENFILE:
+    case EINVAL:
+      return std::string(std::strerror(err)) + ": no descriptor free (open files limit, ulimit -n: " +
+             (files.rlim_cur == RLIM_INFINITY ? std::string("unlimited") : std::to_string(files.rlim_cur)) + ")";
+    case ENOMEM:
+    case EAGAIN:
+      return std::string(std::strerror(err)) +
+             ": out of memory or processes for a new process (limits: ulimit -v, ulimit -u)";
+    default:
+      return std::strerror(err);
+  }
+}
 
 bool isExecutableFile(const std::string& path) {
   struct stat st;
@@ -150,12 +172,16 @@ Child spawn(const std::string& program, const std::vector<std::string>& argv, co
     ~ActionsGuard() { posix_spawn_file_actions_destroy(a); }
   } actions_guard{&actions};
 
-  // Every descriptor handed over is first copied above 63 (O_CLOEXEC), so that no dup2 of one
-  // mapping overwrites the source of another, and dup2 always changes the number (which is
-  // what clears O_CLOEXEC on the child's copy).
+  // Every descriptor handed over is first copied above every number the child gets (0..2 and
+  // the extra ones; O_CLOEXEC), so that no dup2 of one mapping overwrites the source of
+  // another, and dup2 always changes the number (which is what clears O_CLOEXEC on the child's
+  // copy). Above the highest target, not above a fixed 63: under `ulimit -n 64` or lower that
+  // was EINVAL ("Invalid argument") and no helper program could start.
+  int above = 3;
+  for (const auto& [from, to] : options.extra_fds) above = std::max(above, to + 1);
   auto high = [&](int fd) {
-    const int h = ::fcntl(fd, F_DUPFD_CLOEXEC, 64);
-    if (h < 0) throw SpawnError("cannot start " + program + ": " + std::strerror(errno));
+    const int h = ::fcntl(fd, F_DUPFD_CLOEXEC, above);
+    if (h < 0) throw SpawnError("cannot start " + program + ": " + resourceText(errno));
     return temp.add(h);
   };
   for (int k = 0; k < 3; ++k) {
@@ -171,7 +197,7 @@ Child spawn(const std::string& program, const std::vector<std::string>& argv, co
         break;
       case Stream::kPipe: {
         int p[2];
-        if (::pipe2(p, O_CLOEXEC) != 0) throw SpawnError("cannot start " + program + ": pipe: " + std::strerror(errno));
+        if (::pipe2(p, O_CLOEXEC) != 0) throw SpawnError("cannot start " + program + ": pipe: " + resourceText(errno));
         const int child_end = k == 0 ? p[0] : p[1];
         parent_end[k] = ours.add(k == 0 ? p[1] : p[0]);
         temp.add(child_end);
@@ -207,7 +233,7 @@ Child spawn(const std::string& program, const std::vector<std::string>& argv, co
 
   pid_t pid = -1;
   const int rc = ::posix_spawn(&pid, program.c_str(), &actions, &attr, cargv.data(), environ);
-  if (rc != 0) throw SpawnError("cannot start " + program + ": " + std::strerror(rc));
+  if (rc != 0) throw SpawnError("cannot start " + program + ": " + resourceText(rc));
   Child child;
   child.pid_ = pid;
   child.own_group_ = options.own_process_group;
