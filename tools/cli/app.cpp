@@ -184,6 +184,13 @@ int runCli(int argc, char** argv) {
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "formsim: %s\n", terminalSafe(e.what()).c_str());
     code = kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    // The last net of a command, as of the parse above: never std::terminate (exit 134).
+    std::fprintf(stderr, "formsim: out of memory (is the address-space limit, ulimit -v, too low?)\n");
+    code = kExitRunFailed;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "formsim: %s\n", terminalSafe(e.what()).c_str());
+    code = kExitRunFailed;
   }
   reraiseInterruption();
   return code;
