@@ -106,3 +106,25 @@ def test_dict_strings_outside_the_bmp_load_as_written():
     spec = formsim.load(dict(DIAMOND, name=name))
     assert spec.name == name
     assert formsim.load(DIAMOND, set={"name": name}).name == name
+
+
+def test_bad_arguments_get_formsim_messages_not_pybind11_ones():
+    # issue 26: load(seed=-1) and register_controller with bad arguments showed raw pybind11
+    # "incompatible function arguments" messages.
+    with pytest.raises(ValueError, match=r"formsim: load: seed must be an integer in 0\.\.18446744073709551615, found -1"):
+        formsim.load(DIAMOND, seed=-1)
+    with pytest.raises(ValueError, match="found 18446744073709551616"):
+        formsim.load(DIAMOND, seed=2**64)
+    with pytest.raises(TypeError, match="seed must be an integer"):
+        formsim.load(DIAMOND, seed=1.5)
+    assert formsim.load(DIAMOND, seed=2**64 - 1).seed == 2**64 - 1
+    for kwargs, match in [(dict(name="", law=lambda s: None), "name must be a non-empty string"),
+                          (dict(name="x_law", law=5), "law must be callable"),
+                          (dict(name="x_law", law=lambda s: None, params="k"), "params must be a list of dicts"),
+                          (dict(name="x_law", law=lambda s: None, params=[3]), r"params\[0\] must be a dict"),
+                          (dict(name="x_law", law=lambda s: None, formation="ring"), "formation must be 'places' or 'edges'"),
+                          (dict(name="x_law", law=lambda s: None, nearby_radius=-1), "nearby_radius"),
+                          (dict(name="x_law", law=lambda s: None, nearby_radius="far"), "nearby_radius")]:
+        with pytest.raises((TypeError, ValueError), match=match):
+            formsim.register_controller(**kwargs)
+    assert "x_law" not in formsim.controllers()

@@ -13,6 +13,8 @@ scenario file's `controller.type` with register_controller. docs/python.md has t
 
 import csv as _csv
 import json as _json
+import math as _math
+import numbers as _numbers
 import os as _os
 import signal as _signal
 import sys as _sys
@@ -52,6 +54,20 @@ def _overrides(set):
     return [str(s) for s in set]
 
 
+_SEED_MAX = 2**64 - 1
+
+
+def _check_seed(seed, where):
+    """None, or an integer in 0..2^64-1 (the CLI's --seed range), else a formsim message."""
+    if seed is None:
+        return None
+    if isinstance(seed, bool) or not isinstance(seed, _numbers.Integral):
+        raise TypeError(f"formsim: {where}: seed must be an integer in 0..{_SEED_MAX}, found {type(seed).__name__} {seed!r}")
+    if not 0 <= int(seed) <= _SEED_MAX:
+        raise ValueError(f"formsim: {where}: seed must be an integer in 0..{_SEED_MAX}, found {int(seed)}")
+    return int(seed)
+
+
 def load(scenario, set=None, seed=None, name="<dict>"):
     """A validated scenario from a file path or a dict with the scenario file's keys.
 
@@ -59,6 +75,7 @@ def load(scenario, set=None, seed=None, name="<dict>"):
     scenario's seed. Raises ScenarioError (the CLI's message, with .file, .line, .column, .key).
     A dict is validated exactly as a file is; `name` stands for its file name in messages.
     """
+    seed = _check_seed(seed, "load")
     if isinstance(scenario, Spec):
         if seed is not None:
             raise ValueError("formsim: load(spec, seed=...): give the seed when loading the file or dict")
@@ -87,6 +104,24 @@ def register_controller(name, law, params=(), formation="places", nearby_radius=
     formation: "places" (offsets around a leader) or "edges" (a distance graph).
     nearby_radius [m]: the law sees other robots' handle points within it (step.nearby_*).
     """
+    where = "register_controller"
+    if not isinstance(name, str) or not name:
+        raise TypeError(f"formsim: {where}: name must be a non-empty string, found {name!r}")
+    if not callable(law):
+        raise TypeError(f"formsim: {where}({name!r}): law must be callable (a function of the step), found {type(law).__name__}")
+    if isinstance(params, (str, bytes, dict)):
+        raise TypeError(f"formsim: {where}({name!r}): params must be a list of dicts, found {type(params).__name__}")
+    params = list(params)
+    for k, p in enumerate(params):
+        if not isinstance(p, dict):
+            raise TypeError(f"formsim: {where}({name!r}): params[{k}] must be a dict with 'name', found {type(p).__name__}")
+    if formation not in ("places", "edges"):
+        raise ValueError(f"formsim: {where}({name!r}): formation must be 'places' or 'edges', found {formation!r}")
+    if isinstance(nearby_radius, bool) or not isinstance(nearby_radius, _numbers.Real) or not (
+            _math.isfinite(float(nearby_radius)) and float(nearby_radius) >= 0):
+        raise ValueError(f"formsim: {where}({name!r}): nearby_radius [m] must be a finite number >= 0, found {nearby_radius!r}")
+    if not isinstance(summary, str):
+        raise TypeError(f"formsim: {where}({name!r}): summary must be a string, found {type(summary).__name__}")
     _formsim._register_controller(name, law, [dict(p) for p in params], formation, float(nearby_radius), summary)
     return law
 
