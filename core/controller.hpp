@@ -80,7 +80,7 @@ inline constexpr double kVelocityLoopTau = 0.1;
 ///   WheelInput: (F, T) as given.
 WheelInput wheelInputFor(const Command& command, const UnicycleState& state, const RobotParams& params, double dt);
 
-/// The handle acceleration ḧ = M(θ) [F/m, T/J]ᵀ + c that wheel inputs give (THESIS-NOTES §1).
+/// The handle acceleration ḧ = M(θ) [F/m, T/J]ᵀ + c that wheel inputs give (docs/model.md §1).
 Vec2 handleAccelerationOf(const UnicycleState& state, const RobotParams& params, const WheelInput& input);
 
 class Controller {

@@ -1,5 +1,5 @@
 #pragma once
-// Formation graphs (V_e, C, D) of thesis ch. 4 (THESIS-NOTES §3).
+// Formation graphs (V_e, C, D) of thesis ch. 4 (docs/model.md §3).
 
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Formation-graph controller (THESIS-NOTES §3, eq. 4.9–4.11; Olfati-Saber & Murray 2002).
+// Formation-graph controller (docs/model.md §3, eq. 4.9–4.11; Olfati-Saber & Murray 2002).
 //
 //   u_i = (ū/|J_i|) Σ_{j∈J_i} λ1 σ(‖h_i − h_j‖ − d_ij) u_ij − ū λ2 σ(p_i)        (4.9)
 //   u_ij = (h_j − h_i)/‖h_j − h_i‖,  σ(y) = y/√(1 + ‖y‖²),  λ1 + λ2 = 1          (4.10–4.11)

@@ -10,7 +10,7 @@
 //   f(e) = 0                                   for e ≥ e_stop (the leader waits).
 // f is continuous and monotone, so the leader never jumps; once the robots catch up (e falls)
 // it resumes. Why the lag and not the whole formation error: in a passage narrower than the
-// formation the shape must deform (the shape error, THESIS-NOTES §2), and no amount of waiting
+// formation the shape must deform (the shape error, docs/model.md §2), and no amount of waiting
 // undoes that; a leader that waited on it would wait in the passage forever. The lag is the
 // part that waiting fixes: the group falling behind, e.g. robots held up at an entrance. Note the thesis's absolute damping leaves a steady lag e = k_f v / (k_VL √(1+v))
 // behind a moving leader: e_slow must lie above it, or the leader never reaches full speed.

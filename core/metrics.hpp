@@ -1,5 +1,5 @@
 #pragma once
-// Formation quality measures (THESIS-NOTES §2: report both formation and shape error).
+// Formation quality measures (docs/model.md §2: report both formation and shape error).
 // All throw std::invalid_argument when paired spans differ in size or an edge index is out
 // of range; empty inputs give 0.
 

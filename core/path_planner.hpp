@@ -1,5 +1,5 @@
 #pragma once
-// Path planning for the virtual leader (beyond the thesis: THESIS-NOTES §5, "safe navigation
+// Path planning for the virtual leader (beyond the thesis: docs/model.md §5, "safe navigation
 // when the leader's path crosses obstacles"; the thesis requires a hand-drawn collision-free
 // path). A shortest polyline from start to goal that keeps a clearance from every obstacle.
 //

@@ -14,7 +14,7 @@ void requireNonNegative(double value, const char* name) {
                                 std::to_string(value));
 }
 
-// −k_f w / √(1 + ‖w‖)  (eq. 3.18, with the sign of THESIS-NOTES §2: it opposes w).
+// −k_f w / √(1 + ‖w‖)  (eq. 3.18, with the sign of docs/model.md §2: it opposes w).
 Vec2 dampingTerm(const Vec2& w, double k_f) { return -k_f * w / std::sqrt(1.0 + w.norm()); }
 }  // namespace
 
@@ -34,7 +34,7 @@ Vec2 rotateTowardLeader(const Vec2& f_ob, const Vec2& direction_to_leader) {
   const double len = f_ob.norm();
   const double dl = direction_to_leader.norm();
   if (len == 0.0 || dl == 0.0) return f_ob;  // no force or no leader direction: nothing to rotate
-  // Bisector on the circle (3.10–3.14, THESIS-NOTES §2): the sum of the two unit vectors,
+  // Bisector on the circle (3.10–3.14, docs/model.md §2): the sum of the two unit vectors,
   // i.e. atan2(sin θ_OB + sin θ_VL, cos θ_OB + cos θ_VL).
   const Vec2 bis = f_ob / len + direction_to_leader / dl;
   const double bn = bis.norm();
@@ -76,7 +76,7 @@ PotentialTerms potentialControl(const PotentialObservation& obs, const Potential
   // Leader attraction to the place q_VL + o_i (3.1–3.3).
   t.f_vl = g.k_vl * (obs.p_WVL + obs.offset_W - h);
 
-  // Neighbour springs, one gain (3.4–3.7, THESIS-NOTES §2).
+  // Neighbour springs, one gain (3.4–3.7, docs/model.md §2).
   for (std::size_t j = 0; j < obs.neighbor_p_WH.size(); ++j)
     t.f_iv += obs.neighbor_p_WH[j] - h - (obs.neighbor_offset_W[j] - obs.offset_W);
   t.f_iv *= g.k_iv;
@@ -134,7 +134,7 @@ Command PotentialFieldController::control(const Observation& o) const {
 }
 
 ControllerInfo potentialControllerInfo() {
-  const PotentialGains d;  // the thesis's flocking gains (THESIS-NOTES §2)
+  const PotentialGains d;  // the thesis's flocking gains (docs/model.md §2)
   ControllerInfo info;
   info.name = "potential";
   info.summary = "potential field around a virtual leader (thesis ch. 3, eq. 3.1-3.21)";

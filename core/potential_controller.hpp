@@ -1,5 +1,5 @@
 #pragma once
-// Potential-field formation controller with a virtual leader (THESIS-NOTES §2, thesis ch. 3).
+// Potential-field formation controller with a virtual leader (docs/model.md §2, thesis ch. 3).
 //
 // Everything is per unit mass: the terms are handle accelerations [m/s²], and the output u
 // is fed to feedbackLinearize (eq. 2.5). Positions are handle points h, velocities ḣ = p.
@@ -15,7 +15,7 @@
 namespace formsim {
 
 /// Absolute: F_D = −k_f p / √(1 + ‖p‖), the thesis's law (3.18); with a moving leader it
-/// leaves a steady lag e = k_f s / (k_VL √(1 + s)) behind the places (THESIS-NOTES §2).
+/// leaves a steady lag e = k_f s / (k_VL √(1 + s)) behind the places (docs/model.md §2).
 /// RelativeToLeader: the same law on the velocity relative to the leader, p − v_VL; no lag.
 enum class DampingMode { Absolute /* thesis 3.18 */, RelativeToLeader };
 

@@ -1,5 +1,5 @@
 #pragma once
-// Infinitesimal rigidity of a 2-D distance-constraint graph (THESIS-NOTES §3: a unique
+// Infinitesimal rigidity of a 2-D distance-constraint graph (docs/model.md §3: a unique
 // shape needs 2n − 3 independent distance constraints; the thesis names but does not check it).
 
 #include <vector>

@@ -18,13 +18,13 @@ struct Heading {
 // eq. 2.1: h = p_A + L [cos θ, sin θ]ᵀ
 Vec2 position(const UnicycleState& st, double L, const Heading& h) { return st.p_WA + L * Vec2(h.c, h.s); }
 
-// eq. 2.3 with the sign typo fixed (THESIS-NOTES §1): ḣ = M(θ) [v, ω]ᵀ,
+// eq. 2.3 with the sign typo fixed (docs/model.md §1): ḣ = M(θ) [v, ω]ᵀ,
 // M(θ) = [[cos θ, −L sin θ], [sin θ, L cos θ]].
 Vec2 velocity(const UnicycleState& st, double L, const Heading& h) {
   return Vec2(h.c * st.v - L * h.s * st.omega, h.s * st.v + L * h.c * st.omega);
 }
 
-// Differentiating ḣ = M(θ)[v, ω]ᵀ with θ̇ = ω gives Ṁ[v, ω]ᵀ = c (THESIS-NOTES §1).
+// Differentiating ḣ = M(θ)[v, ω]ᵀ with θ̇ = ω gives Ṁ[v, ω]ᵀ = c (docs/model.md §1).
 Vec2 drift(const UnicycleState& st, double L, const Heading& h) {
   const double vw = st.v * st.omega, Lw2 = L * st.omega * st.omega;
   return Vec2(-vw * h.s - Lw2 * h.c, vw * h.c - Lw2 * h.s);
@@ -48,7 +48,7 @@ Mat2 decouplingMatrix(double theta, double L) {
   const Heading h(theta);
   Mat2 M;
   M << h.c, -L * h.s,  //
-      h.s, L * h.c;    // eq. 2.3 with the sign typo fixed (THESIS-NOTES §1)
+      h.s, L * h.c;    // eq. 2.3 with the sign typo fixed (docs/model.md §1)
   return M;
 }
 

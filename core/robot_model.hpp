@@ -1,5 +1,5 @@
 #pragma once
-// The unicycle robot seen through its handle point (THESIS-NOTES §1, thesis ch. 2).
+// The unicycle robot seen through its handle point (docs/model.md §1, thesis ch. 2).
 //
 // The handle point h = q + L(cos θ, sin θ) (eq. 2.1) obeys ḣ = M(θ)[v, ω]ᵀ and
 // ḧ = M(θ)[F/m, T/J]ᵀ + c. Since det M = L > 0, the input of eq. 2.5 turns the handle
@@ -13,7 +13,7 @@ namespace formsim {
 /// h = q + L (cos θ, sin θ)  (eq. 2.1) [m].
 Vec2 handlePosition(const UnicycleState& s, double L);
 
-/// M(θ) = [[cos θ, −L sin θ], [sin θ, L cos θ]] (eq. 2.3, sign typo fixed per THESIS-NOTES §1).
+/// M(θ) = [[cos θ, −L sin θ], [sin θ, L cos θ]] (eq. 2.3, sign typo fixed per docs/model.md §1).
 Mat2 decouplingMatrix(double theta, double L);
 
 /// ḣ = M(θ) [v, ω]ᵀ [m/s].

@@ -4,7 +4,7 @@
 // Notation (after Drake's monogram notation): p_WA is the position of point A
 // measured in the world frame W. Points used here:
 //   A  the robot's axle centre (the unicycle's reference point q),
-//   H  the handle point, a distance L ahead of the axle (THESIS-NOTES §1),
+//   H  the handle point, a distance L ahead of the axle (docs/model.md §1),
 //   VL the virtual leader.
 // All quantities are SI: metres, seconds, radians, kilograms, newtons, N·m.
 
@@ -23,7 +23,7 @@ struct RobotParams {
   double radius = 0.4;         ///< chassis radius [m], > 0
 };
 
-/// State of one unicycle robot (THESIS-NOTES §1).
+/// State of one unicycle robot (docs/model.md §1).
 struct UnicycleState {
   Vec2 p_WA = Vec2::Zero();  ///< axle-centre position q in the world [m]
   double theta = 0.0;        ///< heading [rad], measured from world +x, counter-clockwise

@@ -7,7 +7,7 @@ namespace formsim {
 
 UnicycleDerivative unicycleDerivative(const UnicycleState& s, const RobotParams& p, const WheelInput& in) {
   assert(p.mass > 0.0 && p.inertia > 0.0);
-  // THESIS-NOTES §1: ẋ = v cos θ, ẏ = v sin θ, θ̇ = ω, m v̇ = F, J ω̇ = T.
+  // docs/model.md §1: ẋ = v cos θ, ẏ = v sin θ, θ̇ = ω, m v̇ = F, J ω̇ = T.
   UnicycleDerivative d;
   d.p_dot = s.v * Vec2(std::cos(s.theta), std::sin(s.theta));
   d.theta_dot = s.omega;

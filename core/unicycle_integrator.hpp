@@ -1,5 +1,5 @@
 #pragma once
-// The ideal reference robot: the unicycle of THESIS-NOTES §1 integrated with classic RK4.
+// The ideal reference robot: the unicycle of docs/model.md §1 integrated with classic RK4.
 // No slip, no friction, no collisions: used by tests and as the "ideal" backend to compare
 // the Box2D physics against.
 

@@ -235,7 +235,7 @@ PhysicsWorld::PhysicsWorld(const PhysicsConfig& config, const std::vector<Obstac
     b2Body* body = world.CreateBody(&bd);
 
     // The chassis is centred on the axle, so the centre of mass is the axle centre and
-    // GetInertia() is J about the axle (THESIS-NOTES §1). Density is chosen so that
+    // GetInertia() is J about the axle (docs/model.md §1). Density is chosen so that
     // GetMass() = params.mass.
     b2FixtureDef fd;
     b2CircleShape disk;
@@ -433,7 +433,7 @@ void PhysicsWorld::step(double dt) {
   w.world.Step(static_cast<float>(dt), w.config.velocity_iterations, w.config.position_iterations);
   w.time += dt;
 
-  // 3. Wheel constraint (THESIS-NOTES §1, no sideways slip): cancel the sideways velocity of
+  // 3. Wheel constraint (docs/model.md §1, no sideways slip): cancel the sideways velocity of
   //    the axle with the impulse −m v_lat, within the budget left.
   w.last_max_lateral_speed = 0.0;
   for (RobotBody& r : w.robots) {

@@ -1,6 +1,6 @@
 #pragma once
 // The rigid-body backend: a top-down, zero-gravity Box2D 2.4.1 world of unicycle robots and
-// static obstacles (THESIS-NOTES §1 for the robot model, §2 for range sensing).
+// static obstacles (docs/model.md §1 for the robot model, §6 for range sensing).
 //
 // Box2D stays behind a pointer to an implementation: this header needs none of its
 // headers, so the runner, the renderer and core never see Box2D types.
@@ -13,7 +13,7 @@
 //      the per-step budget max_lateral_impulse (so a push the wheels can hold does not
 //      make the axle slide during the step);
 //   2. b2World::Step(dt, velocity_iterations, position_iterations);
-//   3. the wheel constraint (nonholonomic, THESIS-NOTES §1 "no sideways slip"): the
+//   3. the wheel constraint (nonholonomic, docs/model.md §1 "no sideways slip"): the
 //      axle's sideways velocity v_lat (component of the linear velocity along the body's
 //      left normal, after the step) is cancelled by the lateral impulse −m·v_lat, clamped
 //      to what is left of max_lateral_impulse — so a hard contact can shove a robot
@@ -40,10 +40,10 @@
 namespace formsim {
 
 /// Shape of a robot's chassis fixture; either way it is centred on the axle centre, so the
-/// body's centre of mass is the axle centre (THESIS-NOTES §1: J is about the axle).
+/// body's centre of mass is the axle centre (docs/model.md §1: J is about the axle).
 enum class ChassisShape { Disk, Box };
 
-/// Range sensor of one robot (THESIS-NOTES §2, obstacles "sensed by range rays").
+/// Range sensor of one robot (docs/model.md §6).
 struct SensorDef {
   int rays = 16;              ///< K [-], >= 1: rays evenly spaced around the robot, ray 0 along the heading
   double range = 3.0;         ///< R [m], > 0: ray length, measured from the axle centre
@@ -120,7 +120,7 @@ class PhysicsWorld {
   /// handle_length as given.
   RobotParams effectiveParams(int i) const;
 
-  /// Range sensing (THESIS-NOTES §2): K rays from the axle centre at angles θ + 2πk/K, of
+  /// Range sensing (docs/model.md §6): K rays from the axle centre at angles θ + 2πk/K, of
   /// length R, against obstacles only (robots are not seen). Each ray stops at the first
   /// surface it meets; the result holds, per obstacle hit by at least one ray, the nearest of
   /// its rays' hits, sorted by obstacle index. If σ > 0 the range of each ray hit gets

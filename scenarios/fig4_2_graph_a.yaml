@@ -1,6 +1,6 @@
 # Thesis Fig. 4.2: seven vehicles under the formation-graph controller (eq. 4.9-4.11) from a random start; fig4_2_graph_b.yaml is the same from another start, which ends at another place and orientation.
 name: fig4_2_graph_a
-# Random starts are drawn from this seed. Seed 4 forms without contacts (the law has no repulsion between non-neighbours, THESIS-NOTES §5; on other seeds robots can jam while passing each other).
+# Random starts are drawn from this seed. Seed 4 forms without contacts (the law has no repulsion between non-neighbours, docs/model.md §5; on other seeds robots can jam while passing each other).
 seed: 4
 # 50 Hz; the bounded law (‖u‖ ≤ ū = 1 m/s²) moves robots at most a few cm a step.
 sim: {dt: 0.02, duration: 200}

@@ -2,7 +2,7 @@
 # (here stationary) virtual leader, with the thesis's own gains.
 name: fig5_1_diamond
 # Random starts are drawn from this seed. The thesis's law has no repulsion between robots
-# (its open problem, THESIS-NOTES §5), so on some seeds two robots touch while the diamond
+# (its open problem, docs/model.md §5), so on some seeds two robots touch while the diamond
 # forms; seed 14 is one of the 6 of seeds 1-30 in which forming needs no contact (the claim
 # checked here is the formation, which forms on every one of those 30 seeds).
 seed: 14

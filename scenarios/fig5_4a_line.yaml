@@ -2,7 +2,7 @@
 # virtual leader, with the gains of Fig. 5.1.
 name: fig5_4a_line
 # Random starts are drawn from this seed. The thesis's law has no repulsion between robots
-# (its open problem, THESIS-NOTES §5), so on some seeds two robots touch while the diamond
+# (its open problem, docs/model.md §5), so on some seeds two robots touch while the diamond
 # forms; seed 3 is one in which forming needs no contact (the claim
 # checked here is the formation).
 seed: 3

@@ -1,6 +1,6 @@
 #pragma once
 // Private to physics/: casting one robot's fan of range rays against the obstacle fixtures
-// (THESIS-NOTES §2: "each robot senses, by range rays, the closest point of each obstacle").
+// (docs/model.md §6: for each obstacle, the nearest of its rays' hits is its sensed point).
 // Not installed.
 //
 // Cost: one broadphase query (of the obstacles-only tree, obstacle_index.hpp) of the square

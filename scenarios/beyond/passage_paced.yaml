@@ -24,7 +24,7 @@ controller:
   type: potential
   # Faster than the flocking gains so the circle keeps up with a 0.4 m/s leader: the thesis's
   # damping then leaves a lag of k_f s / (k_vl √(1+s)) = 2.0 m while moving, none once the
-  # leader stops (THESIS-NOTES §2).
+  # leader stops (docs/model.md §2).
   k_vl: 0.1
   k_iv: 0.05
   k_ob: 2.0            # k_ob / d = 1 m/s² (the saturation) at 2 m from a wall

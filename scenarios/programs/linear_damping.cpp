@@ -1,6 +1,6 @@
 // linear_damping: a control law of its own in its own binary, with the whole formsim CLI.
 //
-// The potential-field law (THESIS-NOTES §2) with its damping −k_f p / √(1 + ‖p‖) (eq. 3.18)
+// The potential-field law (docs/model.md §2) with its damping −k_f p / √(1 + ‖p‖) (eq. 3.18)
 // replaced by a linear viscous damping on the velocity relative to the leader,
 //     F_D = −c (p − v_VL),   c = 2 ζ √k_VL  [1/s],
 // critically damped at ζ = 1: one robot's error then obeys ë = −k_VL e − c ė and settles as

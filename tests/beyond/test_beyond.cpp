@@ -95,7 +95,7 @@ TEST(LeaderPacing, PassageAtSpeedLargestErrorFallsAndNoRobotFallsBehind) {
 }
 
 TEST(LeaderPacing, WithoutRotationTheLeaderWaitsInsteadOfLeavingTheGroup) {
-  // Without the rotation the circle cannot enter the 8 m passage (THESIS-NOTES §2). Unpaced,
+  // Without the rotation the circle cannot enter the 8 m passage (docs/model.md §2). Unpaced,
   // the leader walks on and leaves the group tens of metres behind; paced, it waits at the
   // entrance (stop_error 4 m) and no robot is left far behind, though it never gets through.
   const json off = run("passage_paced", {"controller.rotate_obstacle_force=false", "leader.pacing.enabled=false"}, 1, "norot_off");

@@ -147,7 +147,7 @@ TEST(ClosedLoop, PotentialCircleOfTwelveConverges) {
 
 TEST(ClosedLoop, PotentialDiamondOfSixWithThesisGains) {
   // The thesis's flocking gains (k_VL 0.01, k_IV 0.005, k_f 0.2), offsets ~10 m apart,
-  // starts up to ~30 m away: slow (THESIS-NOTES §2 plans scenarios in minutes).
+  // starts up to ~30 m away: slow (docs/model.md §2 plans scenarios in minutes).
   PotentialGains g;  // defaults are the thesis's
   g.k_ob = 0.0;
   double err = 0.0;
@@ -159,7 +159,7 @@ TEST(ClosedLoop, PotentialDiamondOfSixWithThesisGains) {
   EXPECT_GT(t, 60.0);  // these gains really are slow
 }
 
-// Moving leader, thesis gains (THESIS-NOTES §2 "Lag behind a moving leader"): with the
+// Moving leader, thesis gains (docs/model.md §2 "Lag behind a moving leader"): with the
 // absolute damping (3.18) every robot settles e = k_f s / (k_VL √(1 + s)) behind its place
 // (3.65 m at s = 0.2 m/s) with a perfect shape; with the leader-relative damping the lag
 // vanishes. Robots start at their places, at rest, heading +x.

@@ -1,4 +1,4 @@
-// Potential-field controller terms (THESIS-NOTES §2, eq. 3.1–3.21).
+// Potential-field controller terms (docs/model.md §2, eq. 3.1–3.21).
 #include <gtest/gtest.h>
 
 #include <cmath>

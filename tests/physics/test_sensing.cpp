@@ -1,4 +1,4 @@
-// Range sensing (THESIS-NOTES §2): K rays from the axle, nearest hit per ray, nearest ray hit
+// Range sensing (docs/model.md §6): K rays from the axle, nearest hit per ray, nearest ray hit
 // per obstacle. Distances are checked against the known geometry.
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The nonholonomic wheel constraint (THESIS-NOTES §1: no sideways slip), implemented as a
+// The nonholonomic wheel constraint (docs/model.md §1: no sideways slip), implemented as a
 // bounded lateral impulse per step (physics_world.hpp, step order).
 
 #include <gtest/gtest.h>

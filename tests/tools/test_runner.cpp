@@ -29,7 +29,7 @@ nlohmann::json metricsOf(const fs::path& dir) { return nlohmann::json::parse(rea
 
 // Six robots behind a leader that moves along +x at 0.3 m/s; starts arranged so that no two
 // robots' paths to their places cross (the thesis's law has no robot-robot repulsion).
-// Damping relative to the leader (THESIS-NOTES §2): with the thesis's absolute damping the
+// Damping relative to the leader (docs/model.md §2): with the thesis's absolute damping the
 // formation would settle k_f s / (k_VL sqrt(1 + s)) = 3.55 m behind its places.
 const char* kDiamond = R"(
 name: diamond_moving
@@ -78,7 +78,7 @@ TEST(Runner, MovingLeaderDiamondConvergesWithoutCollisions) {
 
 TEST(Runner, AbsoluteDampingLagsByTheAnalyticSteadyState) {
   // Same run with the thesis's damping law (3.18): the shape is perfect but the whole formation
-  // trails its places by e = k_f s / (k_VL sqrt(1 + s)) (THESIS-NOTES §2).
+  // trails its places by e = k_f s / (k_VL sqrt(1 + s)) (docs/model.md §2).
   ScenarioSpec spec = loadScenarioString(kDiamond, "diamond.yaml",
                                          LoadOptions{{"controller.damping=absolute", "sim.duration=110"}, {}});
   const fs::path dir = freshDir("diamond_lag");

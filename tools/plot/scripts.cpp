@@ -107,7 +107,7 @@ std::string robotBlocks(const RunData& data, bool offsets) {
     s += offsets ? "# t [s]  hx-x_VL [m]  hy-y_VL [m]\n" : "# t [s]  hx [m]  hy [m]\n";
     for (const TrajectorySample& ts : data.trajectory) {
       Vec2 p = ts.p_WH[static_cast<std::size_t>(i)];
-      if (offsets) p -= ts.p_WVL;  // THESIS-NOTES §4, Figs. 5.2 and 5.3: distance to the leader
+      if (offsets) p -= ts.p_WVL;  // docs/model.md §4, Figs. 5.2 and 5.3: distance to the leader
       s += num(ts.t) + " " + num(p.x()) + " " + num(p.y()) + "\n";
     }
   }

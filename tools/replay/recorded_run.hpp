@@ -53,7 +53,7 @@ struct RecordedStep {
 
 /// The pose a fraction alpha in [0, 1] of the way from a to b: axle position and heading
 /// linear (the heading is the body's unwrapped angle, so no turn is taken the long way), the
-/// handle point h = q + L (cos θ, sin θ) of that pose (THESIS-NOTES §1); place_W is left zero.
+/// handle point h = q + L (cos θ, sin θ) of that pose (docs/model.md §1); place_W is left zero.
 FrameState::Robot interpolatePose(const FrameState::Robot& a, const FrameState::Robot& b, double alpha,
                                   double handle_length);
 

@@ -1,5 +1,5 @@
 // `formation:` — offsets, neighbour sets J_i and graph edges (docs/scenario-format.md,
-// "formation"; THESIS-NOTES §2 for J_i, §3 for the formation graph and rigidity).
+// "formation"; docs/model.md §2 for J_i, §3 for the formation graph and rigidity).
 
 #include <map>
 #include <numbers>
@@ -221,7 +221,7 @@ FormationSpec readFormation(const Value& section, int count, const ControllerSpe
     } catch (const std::invalid_argument& e) {
       section.fail(e.what());
     }
-    // A unique shape needs 2n − 3 independent distance constraints (THESIS-NOTES §3).
+    // A unique shape needs 2n − 3 independent distance constraints (docs/model.md §3).
     RigidityReport rigidity = checkRigidity(spec.formation.offsets, spec.edges);
     if (!rigidity.checked)
       warnings.push_back("the formation graph's rigidity is not checked above " +

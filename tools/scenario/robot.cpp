@@ -67,7 +67,7 @@ RobotBodyDef readRobot(const Value& section) {
   requireBox2dRepresentable(map, robot);
 
   if (auto handle = map.find("handle_length")) {
-    // L must be positive (det M = L, THESIS-NOTES §1); far beyond the chassis it stops being
+    // L must be positive (det M = L, docs/model.md §1); far beyond the chassis it stops being
     // a point "ahead of the axle" and makes the turn-rate gain T = J·(...)/L tiny.
     Range range{0.0, 10.0 * robot.params.radius, true, true, false};
     double value = handle->number(Range::positive());

@@ -111,7 +111,7 @@ Simulation::Simulation(const ScenarioSpec& spec)
 
 void Simulation::buildNeighbors() {
   // Flatten the neighbour sets: J_i for laws of offsets around a leader, the edges i -> j for
-  // distance graphs (both one-way, THESIS-NOTES §2–3). For offsets, the neighbours belong to
+  // distance graphs (both one-way, docs/model.md §2–3). For offsets, the neighbours belong to
   // the places: robot i holds place p = place_of_[i], and its neighbours are the robots that
   // hold the places of J_p, at the distances ‖o_q − o_p‖ (fixed for the run without reassignment).
   const auto n = static_cast<std::size_t>(spec_.count);

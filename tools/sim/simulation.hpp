@@ -54,7 +54,7 @@ namespace formsim {
 /// What every robot saw and commanded at one step (the two-phase snapshot).
 struct RobotSnapshot {
   UnicycleState state;            ///< axle state read from the physics world
-  HandleState handle;             ///< handle point h and ḣ (THESIS-NOTES §1)
+  HandleState handle;             ///< handle point h and ḣ (docs/model.md §1)
   Vec2 place_W = Vec2::Zero();    ///< q_VL + o_i in the world
   Command command;                ///< what the law commanded
   /// The handle acceleration [m/s²] the command asks for: the command itself for a handle

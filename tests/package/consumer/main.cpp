@@ -22,7 +22,7 @@
 namespace {
 
 // Three robots, their handles 1 m from their places, a leader moving at 0.5 m/s along +x.
-// Fast gains with the damping relative to the leader (THESIS-NOTES §2: no steady lag), so
+// Fast gains with the damping relative to the leader (docs/model.md §2: no steady lag), so
 // the formation error falls well within the 2 s (measured: 1 m -> 0.011 m). No neighbours,
 // written as three empty lists: `neighbors: none` (an empty neighbour vector) makes
 // Simulation's constructor index past the end at the time of writing (reported).
