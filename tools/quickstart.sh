@@ -12,19 +12,15 @@ mode=${1:-build}
 shift || true
 build_dir=${FORMSIM_BUILD_DIR:-build}
 
+# shellcheck source=tools/lib/install_missing.sh
+source tools/lib/install_missing.sh
 install_packages() {
-  local missing=()
+  local pkgs=()
   while read -r pkg; do
     [[ -z "$pkg" || "$pkg" == \#* ]] && continue
-    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
+    pkgs+=("$pkg")
   done < tools/debian-packages.txt
-  if ((${#missing[@]})); then
-    echo "quickstart: installing ${missing[*]}" >&2
-    local sudo=""
-    [[ $(id -u) -ne 0 ]] && sudo="sudo"
-    $sudo apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-  fi
+  install_missing "${pkgs[@]}"
 }
 
 build() {
