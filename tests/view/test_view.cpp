@@ -65,12 +65,16 @@ std::vector<T> blob(const std::string& page, const std::string& id) {
   return v;
 }
 
+// One stderr file per test process: CTest runs this binary's tests in parallel processes,
+// which shared one file (a test could read another's messages).
+fs::path errPath() { return fs::temp_directory_path() / ("formsim_view_test_" + std::to_string(::getpid()) + ".err"); }
+
 int runFormsim(const std::string& args) {
-  const std::string cmd = std::string(FORMSIM_BIN) + " " + args + " 2>" + (fs::temp_directory_path() / "formsim_view_test.err").string();
+  const std::string cmd = std::string(FORMSIM_BIN) + " " + args + " 2>" + errPath().string();
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
-std::string lastErr() { return formsim::test::readFile(fs::temp_directory_path() / "formsim_view_test.err"); }
+std::string lastErr() { return formsim::test::readFile(errPath()); }
 
 struct Row {
   double t, x, y, theta, v, omega;
