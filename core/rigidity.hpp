@@ -10,8 +10,9 @@
 namespace formsim {
 
 /// The most robots whose rigidity checkRigidity decides: its dense rank is O(n^3) in time and
-/// O(n^2) in memory (1,000 robots: about 5 s and 0.2 GB; 10,000 would take 18 GB).
-inline constexpr int kMaxRigidityCheckRobots = 1000;
+/// O(n^2) in memory (1,000 robots: about 5 s and 0.2 GB; 10,000 would take 18 GB), so validation
+/// stays well under a second, also under the sanitizers.
+inline constexpr int kMaxRigidityCheckRobots = 300;
 
 struct RigidityReport {
   bool checked = true;  ///< false above kMaxRigidityCheckRobots: nothing was decided

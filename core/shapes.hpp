@@ -73,8 +73,9 @@ std::vector<std::vector<int>> defaultNeighbors(const std::vector<Vec2>& offsets,
 /// Collinear offsets (a Line) cannot be infinitesimally rigid in the plane; the result is
 /// then the chain of n − 1 edges (as rigid as the positions allow).
 /// At most kMaxRigidNeighborsRobots offsets (its greedy rank test is O(n^3) in time and O(n^2)
-/// in memory: 500 robots take about 8 s); throws std::invalid_argument above it.
-inline constexpr int kMaxRigidNeighborsRobots = 500;
+/// in memory: 250 robots took 1 s, 500 took 8 s, and 10 times that under the sanitizers, which
+/// the fuzzer counts as a hang); throws std::invalid_argument above it.
+inline constexpr int kMaxRigidNeighborsRobots = 150;
 std::vector<std::vector<int>> rigidNeighbors(const std::vector<Vec2>& offsets);
 
 }  // namespace formsim
