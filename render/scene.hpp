@@ -38,7 +38,7 @@ struct SceneCircle {
   double radius = 1;  ///< [m], > 0 (non-positive radii are not drawn)
 };
 
-/// One robot (THESIS-NOTES §1).
+/// One robot (docs/model.md §1).
 struct SceneRobot {
   Point p_WA;           ///< axle centre q [m]
   double theta = 0;     ///< heading [rad], from world +x, counter-clockwise
