@@ -68,9 +68,7 @@ struct Row {
   bool success = false;
 };
 
-// The most formsim reads of a run's metrics.json and exit_code: far above what a run writes
-// (metrics.json holds each contact event, a few MB for long crowded runs), far below memory.
-constexpr std::size_t kMaxMetricsBytes = kMaxMetricsJsonBytes;
+// The most formsim reads of a run's exit_code (its metrics.json: kMaxMetricsJsonBytes).
 constexpr std::size_t kMaxExitCodeBytes = 64;
 constexpr std::size_t kMaxPlanBytes = 256u << 20;  // sweep.json: one entry per run
 
@@ -87,7 +85,7 @@ Row readRow(const fs::path& dir, const std::string& name, bool quiet) {
     const os::Dir runs = top.subdir("runs", false);
     if (!runs.exists(name)) return row;
     const os::Dir run = runs.subdir(name, false);
-    metrics = os::readOwnFile(run, "metrics.json", kMaxMetricsBytes).value_or("");
+    metrics = os::readOwnFile(run, "metrics.json", kMaxMetricsJsonBytes).value_or("");
     code = os::readOwnFile(run, "exit_code", kMaxExitCodeBytes).value_or("");
   } catch (const os::FileError& e) {
     if (!quiet)

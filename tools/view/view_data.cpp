@@ -23,8 +23,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-json readJson(const std::string& path) { return readRunJson(path); }  // bounded, no links (plot/json_file.hpp)
-
 /// The number at `a.b` of `root` (named so in messages), or `fallback` when absent.
 double numberAt(const json& root, const std::string& path, const char* a, const char* b, double fallback) {
   const auto ia = root.find(a);
@@ -38,7 +36,7 @@ double numberAt(const json& root, const std::string& path, const char* a, const 
 
 void readScenarioExtras(const std::string& dir, ViewData& d) {
   const std::string path = (fs::path(dir) / "scenario.json").string();
-  const json r = readJson(path);
+  const json r = readRunJson(path);  // bounded, no links (plot/json_file.hpp)
   d.dt = numberAt(r, path, "sim", "dt", 0);
   if (!(d.dt > 0)) throw RunReadError(path + ": 'sim.dt': expected a number > 0");
   d.handle_length = numberAt(r, path, "robot", "handle_length", 0);
@@ -60,7 +58,7 @@ void readScenarioExtras(const std::string& dir, ViewData& d) {
 
 void readContacts(const std::string& dir, ViewData& d) {
   const std::string path = (fs::path(dir) / "metrics.json").string();
-  const json r = readJson(path);
+  const json r = readRunJson(path);  // bounded, no links (plot/json_file.hpp)
   const auto c = r.find("collisions");
   if (c == r.end()) return;  // a run that is still running (or was killed) has none yet
   const auto events = c->find("events");
