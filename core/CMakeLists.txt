@@ -5,6 +5,7 @@ add_library(formsim_core STATIC
   formation_graph.cpp
   geometry.cpp
   behavior_controller.cpp
+  backup_invariant.cpp
   braking_barrier.cpp
   builtin_controllers.cpp
   consensus_controller.cpp
@@ -18,6 +19,7 @@ add_library(formsim_core STATIC
   leader_path.cpp
   leader_pacing.cpp
   metrics.cpp
+  obstacle_memory.cpp
   procrustes.cpp
   path_planner.cpp
   place_assignment.cpp

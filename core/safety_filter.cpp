@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "core/backup_invariant.hpp"
 #include "core/braking_barrier.hpp"
 #include "core/geometry.hpp"
 #include "core/safety_box.hpp"
@@ -29,6 +30,17 @@ double backupDecel(double a, double w, double speed) { return w > 0.0 && speed >
 
 // The backup's stopping distance toward the other point along n: w‖v‖/(2a) when approaching.
 double stopDistance(double a, double w, double speed) { return w > 0.0 ? w * speed / (2.0 * a) : 0.0; }
+
+// How far the guarantee's check bisects toward the backup (docs/safety.md §4): λ to 2⁻²⁰.
+constexpr int kGuardHalvings = 20;
+// The distance [m] the guarantee's check lets rounding take off a clearance.
+constexpr double kGuardTolerance = 1e-9;
+
+bool inside(const Vec2& u, const HalfPlane (&box)[4]) {
+  for (const HalfPlane& c : box)
+    if (c.n.dot(u) < c.b - kTolerance * (1.0 + std::abs(c.b))) return false;
+  return true;
+}
 
 }  // namespace
 
@@ -86,8 +98,16 @@ SafetyResult filterHandleAcceleration(const SafetyConfig& config, const SafetyRo
   // rest, the horizon of a robot well below its stopping speed. The box's reach U needs only
   // the drift in the robot's frame, (−L ω², v ω): no heading.
   const double U = safetyBoxReach(-L * s.omega * s.omega, s.v * s.omega, a_f, a_t, bound);
+  // The backup u_b (core/backup_invariant.hpp). Every bound below is capped at what u_b gives
+  // along its line, n·u_b (m·u_b for a stopping point), so u_b meets every constraint of the
+  // robot at once, receding lines and lines already inside the margin included (docs/safety.md
+  // §3): the braking bound's own cap A is n·u_b only for an approaching line of a robot faster
+  // than a·dt; for a receding one n·u_b < 0 < A, and capping at A asked two neighbours on
+  // either side for opposite pushes that, with a wall ahead, left no common point.
+  const Vec2 u_b = backupAcceleration(v, config.decel, dt);
   const auto addLine = [&](const Vec2& n, double gap, double w, double A) {
-    if (!bindsNoAcceleration(gap, -w, A, dt, U)) scratch.push_back({n, brakingBound(gap, -w, A, dt)});
+    if (!bindsNoAcceleration(gap, -w, A, dt, U))
+      scratch.push_back({n, std::min(brakingBound(gap, -w, A, dt), n.dot(u_b))});
   };
   const auto addStoppingPoint = [&](const Vec2& n, double w, double slack) {
     if (!stoppingPointIdle(w, speed, slack, a, dt, U)) scratch.push_back(stoppingPointBound(n, v, slack, a, dt));
@@ -103,6 +123,13 @@ SafetyResult filterHandleAcceleration(const SafetyConfig& config, const SafetyRo
     // The stopping point stays out of the gap (core/stopping_point_barrier.hpp).
     if (w > 0.0) addStoppingPoint(n, w, g - stopDistance(a, w, speed));
   }
+  if (config.horizon && speed > 0.0) {
+    // A virtual obstacle at the edge of what is sensed, straight ahead along ḣ.
+    addLine(-v / speed, safetyHorizonGap(config, p, robot.sensor_range), speed, a);
+  }
+  // The lines so far are the world's (sensed points, the horizon), the rest the robots': the
+  // fallback keeps the world's before the robots' (below).
+  const std::size_t world_lines = scratch.size();
   for (const SafetyNeighbor& j : neighbors) {
     const Vec2 dp = h - j.p_WH;
     const double d = dp.norm();
@@ -122,28 +149,80 @@ SafetyResult filterHandleAcceleration(const SafetyConfig& config, const SafetyRo
     // Each keeps its stopping point within half of the stopping points' gap G = g − s_i − s_j.
     if (w > 0.0) addStoppingPoint(n, w, 0.5 * (g - s_i - s_j));
   }
-  if (config.horizon && speed > 0.0) {
-    // A virtual obstacle at the edge of what is sensed, straight ahead along ḣ.
-    addLine(-v / speed, safetyHorizonGap(config, p, robot.sensor_range), speed, a);
-  }
 
   SafetyResult r;
   r.u = u_nom;
-  if (scratch.empty()) return r;  // nothing can bind: the command goes out unchanged
-
+  if (scratch.empty() && surface_points.empty()) return r;  // nothing can bind: unchanged
   const Vec2 e(std::cos(s.theta), std::sin(s.theta));
   const Vec2 e_perp(-e.y(), e.x());
   const Vec2 c = s.v * s.omega * e_perp - L * s.omega * s.omega * e;
-  HalfPlane box[4];
-  safetyBox(e, c, a_f, a_t, bound, box);
   // What the motors make of the nominal command (the physics clamps F and T).
   const Vec2 u_box = c + std::clamp(e.dot(u_nom - c), -a_f, a_f) * e + std::clamp(e_perp.dot(u_nom - c), -a_t, a_t) * e_perp;
-  if (satisfiesAll(u_box, scratch)) return r;
-  const Qp2dResult qp = projectLeastViolating(u_nom, box, scratch, kTolerance);
-  r.u = qp.u;
-  r.active = true;
-  r.infeasible = !qp.feasible;
-  r.violation = qp.violation;
+  // The farthest the handle's path of this step and the next state's backup reach from h, for
+  // any u the filter can send (the box's, or the motors' own u_box): points beyond keep + that
+  // cannot fail the guarantee's check.
+  const double keep = reach + config.margin;
+  const double u_max = std::max(U, u_box.norm());
+  const double v_next = speed + u_max * dt;
+  const double guard_reach =
+      speed * dt + 0.5 * u_max * dt * dt + v_next * v_next / (2.0 * a) + a * dt * dt / 8.0 + kGuardTolerance;
+  if (scratch.empty()) {
+    const double far_sq = (keep + guard_reach) * (keep + guard_reach);
+    if (std::all_of(surface_points.begin(), surface_points.end(),
+                    [&](const Vec2& q) { return (q - h).squaredNorm() > far_sq; }))
+      return r;  // nothing can bind: the command goes out unchanged
+  }
+  HalfPlane box[4];
+  safetyBox(e, c, a_f, a_t, bound, box);
+  Vec2 u = u_box;
+  if (!satisfiesAll(u_box, scratch)) {
+    const std::span<const HalfPlane> lines(scratch);
+    Qp2dResult qp = projectLeastViolating(u_nom, box, lines, kTolerance);
+    if (!qp.feasible && world_lines < scratch.size()) {
+      // No u meets every line: the motors cannot brake at a around the drift c (u_b lies
+      // outside the box). Relaxing every line by the same t would trade the world's lines for
+      // the robots' (docs/safety.md §3): first the least t_w that the world's lines alone need,
+      // then, with those held at b − t_w as hard lines, the least t_r for the robots'.
+      const Qp2dResult world = projectLeastViolating(u_nom, box, lines.first(world_lines), kTolerance);
+      const std::size_t at = scratch.size();
+      scratch.reserve(at + 4 + world_lines);
+      for (const HalfPlane& h4 : box) scratch.push_back(h4);
+      for (std::size_t k = 0; k < world_lines; ++k) {
+        const HalfPlane& l = scratch[k];
+        scratch.push_back({l.n, l.b - world.violation - kTolerance * (1.0 + std::abs(l.b))});
+      }
+      const std::span<const HalfPlane> all(scratch);
+      qp = projectLeastViolating(u_nom, all.subspan(at), all.subspan(world_lines, at - world_lines), kTolerance);
+      qp.violation = std::max(world.violation, qp.violation);
+      qp.feasible = false;  // no u met every line, whichever group gave way
+      scratch.resize(at);
+    }
+    u = qp.u;
+    r.active = true;
+    r.infeasible = !qp.feasible;
+    r.violation = qp.violation;
+  }
+  // The guarantee (core/backup_invariant.hpp): where the motors can give the backup, the
+  // acceleration that goes out keeps the backup clear of every sensed point it was clear of.
+  // The lines above plan along the line to h and linearise the stopping point; what they let
+  // through is checked exactly here, and moved toward u_b, on the segment between them (inside
+  // the box and every line, both convex), as far as the check allows.
+  if (!surface_points.empty() && inside(u_b, box)) {
+    if (!keepsBackupClear(h, v, u, a, dt, surface_points, keep, guard_reach, kGuardTolerance)) {
+      double lo = 0.0, hi = 1.0;
+      for (int k = 0; k < kGuardHalvings; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        if (keepsBackupClear(h, v, u_b + mid * (u - u_b), a, dt, surface_points, keep, guard_reach, kGuardTolerance))
+          lo = mid;
+        else
+          hi = mid;
+      }
+      u = u_b + lo * (u - u_b);
+      r.active = true;
+      r.guarded = true;
+    }
+  }
+  if (r.active) r.u = u;
   return r;
 }
 

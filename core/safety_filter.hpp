@@ -45,6 +45,7 @@ struct SafetyConfig {
   double range = 4.0;   ///< [m] > 0: robots whose handle point is nearer than this are constrained
   double decel = 1.0;   ///< a [m/s²] > 0: the braking deceleration each robot plans with (its share)
   bool horizon = true;  ///< bound the speed so the robot can stop before what its sensing cannot see
+  double memory = 3.0;  ///< [s] in [0, 3600]: how long a ray's hit is kept clear of (core/obstacle_memory.hpp); 0: this step's hits only
 };
 
 /// A robot j within range, as robot i sees it (its own body's size and planned deceleration).
@@ -68,7 +69,8 @@ struct SafetyResult {
   Vec2 u = Vec2::Zero();    ///< the filtered handle acceleration [m/s²]
   bool active = false;      ///< the nominal command broke a barrier constraint and was changed
   bool infeasible = false;  ///< no u met every constraint: the least-violating one (docs/safety.md)
-  double violation = 0.0;   ///< its uniform violation [m/s²] (0 when feasible)
+  double violation = 0.0;   ///< its violation [m/s²] (0 when feasible; the world's lines first)
+  bool guarded = false;     ///< the exact check moved u toward the backup (docs/safety.md §4)
 };
 
 /// The distance beyond which the horizon constraint assumes an unseen obstacle, as a gap

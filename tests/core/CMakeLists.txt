@@ -7,6 +7,7 @@ add_executable(formsim_core_tests
   test_leader_pacing.cpp
   test_leader_path.cpp
   test_metrics.cpp
+  test_obstacle_memory.cpp
   test_path_planner.cpp
   test_potential_controller.cpp
   test_procrustes.cpp
@@ -15,6 +16,7 @@ add_executable(formsim_core_tests
   test_robot_model.cpp
   test_safety_contacts.cpp
   test_safety_filter.cpp
+  test_safety_guarantee.cpp
   test_safety_idle.cpp
   test_saturation.cpp
   test_shapes.cpp

@@ -112,9 +112,11 @@ TEST(SafetyBox, IsTheMotorsBoxCutToTheBound) {
 
 TEST(SafetyFilter, SqueezedNearlyHeadOnDoesNotShootSideways) {
   // A robot at rest inside the margin of a robot below and of a wall point above, the two
-  // lines 0.5° from opposite: their common points lie ~100 m/s² sideways. With unbounded
-  // motors the exact projection went there (dead_end_cup seed 7: −650 m/s², a 31 rad/s spin
-  // into the neighbours); bounded to max(decel, ‖u_nom‖) it is the least-violating balance.
+  // lines 0.5° from opposite. When each demanded a push of decel away (the earlier cap), their
+  // common points lay ~100 m/s² sideways, and with unbounded motors the exact projection went
+  // there (dead_end_cup seed 7: −650 m/s², a 31 rad/s spin into the neighbours). Capped at the
+  // backup's own n·u_b = 0 (at rest), they ask for no approach: a thin wedge at the origin, and
+  // the command stays within max(decel, ‖u_nom‖), along the wedge.
   SafetyConfig config;
   config.enabled = true;
   config.horizon = false;
@@ -126,7 +128,7 @@ TEST(SafetyFilter, SqueezedNearlyHeadOnDoesNotShootSideways) {
   const Vec2 u_nom(0.6, 0.1);
   const SafetyResult r = filterHandleAcceleration(config, robot, u_nom, wall, {&below, 1}, 0.05, scratch);
   EXPECT_TRUE(r.active);
-  EXPECT_TRUE(r.infeasible);
+  EXPECT_FALSE(r.infeasible);
   const double bound = std::max(config.decel, u_nom.norm());
   EXPECT_LE(std::abs(r.u.x()), bound + 1e-9);
   EXPECT_LE(std::abs(r.u.y()), bound + 1e-9);

@@ -153,21 +153,45 @@ TEST(SafetyFilter, StaysInTheMotorBox) {
   EXPECT_LE(std::abs(in.torque), 0.5 + 1e-9);
 }
 
-TEST(SafetyFilter, SqueezedBetweenTwoWallsFallsBackAndSaysSo) {
+TEST(SafetyFilter, SqueezedBetweenTwoWallsHoldsWithoutAPush) {
   SafetyConfig config;
   config.enabled = true;
   config.horizon = false;
   std::vector<HalfPlane> scratch;
-  // Walls 0.5 m either side of the handle: both inside the protective disk (0.6 + 0.1).
+  // Walls 0.5 m either side of the handle: both inside the protective disk (0.6 + 0.1). At rest
+  // the backup is to stay (u_b = 0), so each wall's line asks for no approach (n·u ≥ n·u_b = 0),
+  // not for a push of decel away from it (the earlier cap, which made the two infeasible).
   const SafetyRobot robot = robotAt(Vec2(0, 0), 0.0, 0.0);
   const Vec2 h = robot.handle.p_WH;
   const std::vector<Vec2> walls{h + Vec2(0, 0.5), h - Vec2(0, 0.5)};
   const SafetyResult r = filterHandleAcceleration(config, robot, Vec2(0.2, 0.3), walls, {}, 0.02, scratch);
   EXPECT_TRUE(r.active);
+  EXPECT_FALSE(r.infeasible);
+  EXPECT_EQ(r.violation, 0.0);
+  EXPECT_NEAR(r.u.y(), 0.0, 1e-9);  // toward neither wall
+  EXPECT_NEAR(r.u.x(), 0.2, 1e-9);  // the free direction keeps the law's command
+}
+
+TEST(SafetyFilter, WeakMotorsBrakeAsHardAsTheyCan) {
+  // Motors too weak to brake at decel (u_b outside the box), a wall ahead inside the braking
+  // distance and a neighbour closing from behind: no u meets every line. The fallback relaxes
+  // the world's lines by what they alone need (docs/safety.md §3, Infeasible), whatever the
+  // neighbour's line asks, so the robot brakes as hard as its motors allow.
+  SafetyConfig config;
+  config.enabled = true;
+  config.horizon = false;
+  SafetyRobot robot = robotAt(Vec2(0, 0), 0.0, 1.5);  // 1.5 m/s along +x
+  robot.max_force = 0.3;                            // 0.3 m/s² along the heading, decel 1
+  std::vector<HalfPlane> scratch;
+  const Vec2 h = robot.handle.p_WH;
+  const double keep = robot.params.radius + robot.params.handle_length + config.margin;
+  const std::vector<Vec2> wall{h + Vec2(keep + 0.9, 0.0)};       // ahead, inside 1.5²/2 m
+  const SafetyNeighbor behind{h - Vec2(0.9, 0.0), Vec2(2.0, 0.0), 0.6};  // closing from behind
+  const SafetyResult r = filterHandleAcceleration(config, robot, Vec2(0.5, 0.0), wall, {&behind, 1}, 0.02, scratch);
+  EXPECT_TRUE(r.active);
   EXPECT_TRUE(r.infeasible);
-  EXPECT_NEAR(r.violation, config.decel, 1e-9);  // each demands a along its normal: t = a
-  EXPECT_NEAR(r.u.y(), 0.0, 1e-9);               // balanced between them
-  EXPECT_NEAR(r.u.x(), 0.2, 1e-9);               // the free direction keeps the law's command
+  // As hard a brake as the motors give: the wall's line, relaxed by no more than it needs alone.
+  EXPECT_NEAR(r.u.x(), -0.3, 1e-6);
 }
 
 TEST(SafetyFilter, ResultDoesNotDependOnTheOrderOfWhatItSees) {

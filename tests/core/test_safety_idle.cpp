@@ -9,6 +9,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/backup_invariant.hpp"
 #include "core/braking_barrier.hpp"
 #include "core/qp2d.hpp"
 #include "core/rng.hpp"
@@ -85,7 +86,8 @@ TEST(SafetyIdle, BoxReachBoundsEveryCornerOfTheBox) {
   }
 }
 
-// The filter as it was before idle lines were left out: every line, the QP over all of them.
+// The filter as it was before idle lines were left out: every line, the QP over all of them,
+// the same fallback (the world's lines first) and the same exact check.
 SafetyResult filterWithEveryLine(const SafetyConfig& config, const SafetyRobot& robot, const Vec2& u_nom,
                                  const std::vector<Vec2>& points, const std::vector<SafetyNeighbor>& neighbors, double dt) {
   const RobotParams& p = robot.params;
@@ -100,38 +102,68 @@ SafetyResult filterWithEveryLine(const SafetyConfig& config, const SafetyRobot& 
   const Vec2& h = robot.handle.p_WH;
   const Vec2& v = robot.handle.v_WH;
   const double a = config.decel, reach = p.radius + L, speed = v.norm();
+  const Vec2 u_b = backupAcceleration(v, a, dt);
   const auto decel = [&](double w) { return w > 0.0 && speed > 0.0 ? a * (w / speed) : a; };
   const auto stop = [&](double w, double sp) { return w > 0.0 ? w * sp / (2.0 * a) : 0.0; };
+  const auto line = [&](const Vec2& n, double gap, double w, double A) {
+    return HalfPlane{n, std::min(brakingBound(gap, -w, A, dt), n.dot(u_b))};
+  };
   std::vector<HalfPlane> lines;
   for (const Vec2& q : points) {
     const double d = (h - q).norm();
     if (!(d > 0.0)) continue;
     const Vec2 n = (h - q) / d;
     const double w = -n.dot(v), g = d - reach - config.margin;
-    lines.push_back({n, brakingBound(g, -w, decel(w), dt)});
+    lines.push_back(line(n, g, w, decel(w)));
     if (w > 0.0) lines.push_back(stoppingPointBound(n, v, g - stop(w, speed), a, dt));
   }
+  if (config.horizon && speed > 0.0) lines.push_back(line(-v / speed, safetyHorizonGap(config, p, robot.sensor_range), speed, a));
+  const std::size_t world_lines = lines.size();
   for (const SafetyNeighbor& j : neighbors) {
     const double d = (h - j.p_WH).norm();
     if (!(d > 0.0)) continue;
     const Vec2 n = (h - j.p_WH) / d;
     const double w = -n.dot(v), w_j = n.dot(j.v_WH), g = d - reach - j.reach - config.margin;
     const double s_i = stop(w, speed), s_j = stop(w_j, j.v_WH.norm());
-    lines.push_back({n, brakingBound(0.5 * (g + s_i - s_j), -w, decel(w), dt)});
+    lines.push_back(line(n, 0.5 * (g + s_i - s_j), w, decel(w)));
     if (w > 0.0) lines.push_back(stoppingPointBound(n, v, 0.5 * (g - s_i - s_j), a, dt));
   }
-  if (config.horizon && speed > 0.0)
-    lines.push_back({-v / speed, brakingBound(safetyHorizonGap(config, p, robot.sensor_range), -speed, a, dt)});
   SafetyResult r;
   r.u = u_nom;
+  Vec2 u = u_box;
   bool all = true;
   for (const HalfPlane& l : lines) all = all && l.n.dot(u_box) >= l.b - 1e-12 * (1.0 + std::abs(l.b));
-  if (all) return r;
-  const Qp2dResult qp = projectLeastViolating(u_nom, box, lines, 1e-12);
-  r.u = qp.u;
-  r.active = true;
-  r.infeasible = !qp.feasible;
-  r.violation = qp.violation;
+  if (!all) {
+    Qp2dResult qp = projectLeastViolating(u_nom, box, lines, 1e-12);
+    if (!qp.feasible && world_lines < lines.size()) {
+      const std::span<const HalfPlane> every(lines);
+      const Qp2dResult world = projectLeastViolating(u_nom, box, every.first(world_lines), 1e-12);
+      std::vector<HalfPlane> hard(box, box + 4);
+      for (std::size_t k = 0; k < world_lines; ++k)
+        hard.push_back({lines[k].n, lines[k].b - world.violation - 1e-12 * (1.0 + std::abs(lines[k].b))});
+      qp = projectLeastViolating(u_nom, hard, every.subspan(world_lines), 1e-12);
+      qp.violation = std::max(world.violation, qp.violation);
+      qp.feasible = false;
+    }
+    u = qp.u;
+    r.active = true;
+    r.infeasible = !qp.feasible;
+    r.violation = qp.violation;
+  }
+  bool u_b_inside = true;
+  for (const HalfPlane& l : box) u_b_inside = u_b_inside && l.n.dot(u_b) >= l.b - 1e-12 * (1.0 + std::abs(l.b));
+  const double keep = reach + config.margin;
+  if (!points.empty() && u_b_inside && !keepsBackupClear(h, v, u, a, dt, points, keep, 1e300, 1e-9)) {
+    double lo = 0.0, hi = 1.0;
+    for (int k = 0; k < 20; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (keepsBackupClear(h, v, u_b + mid * (u - u_b), a, dt, points, keep, 1e300, 1e-9) ? lo : hi) = mid;
+    }
+    u = u_b + lo * (u - u_b);
+    r.active = true;
+    r.guarded = true;
+  }
+  if (r.active) r.u = u;
   return r;
 }
 
@@ -168,10 +200,17 @@ TEST(SafetyIdle, LeavingOutIdleLinesChangesNoBit) {
     const double dt = rng.uniform(0.005, 0.2);
     const SafetyResult got = filterHandleAcceleration(config, robot, u_nom, points, others, dt, scratch);
     const SafetyResult want = filterWithEveryLine(config, robot, u_nom, points, others, dt);
-    ASSERT_EQ(got.u, want.u) << "trial " << trial;  // bit for bit
+    // Bit for bit, except in the infeasible fallback: its second stage holds the world's lines
+    // as hard lines, idle ones among them in the reference, and Seidel's 1-D steps then round
+    // differently (measured: 1e-11 m/s² in 1 of 20,000 crowds).
+    if (want.infeasible)
+      ASSERT_LE((got.u - want.u).norm(), 1e-9 * (1.0 + want.u.norm())) << "trial " << trial;
+    else
+      ASSERT_EQ(got.u, want.u) << "trial " << trial;
     ASSERT_EQ(got.active, want.active) << "trial " << trial;
     ASSERT_EQ(got.infeasible, want.infeasible) << "trial " << trial;
-    ASSERT_EQ(got.violation, want.violation) << "trial " << trial;
+    ASSERT_NEAR(got.violation, want.violation, want.infeasible ? 1e-9 : 0.0) << "trial " << trial;
+    ASSERT_EQ(got.guarded, want.guarded) << "trial " << trial;
     active += want.active;
     infeasible += want.infeasible;
   }

@@ -55,7 +55,7 @@ static_assert(fieldCount<FormationSpec>() == 4, "FormationSpec changed: write th
 static_assert(fieldCount<Formation>() == 2, "Formation changed: write the new field in writeFormation");
 static_assert(fieldCount<Edge>() == 3, "Edge changed: write the new field in writeFormation");
 static_assert(fieldCount<ControllerSpec>() == 6, "ControllerSpec changed: write the new field in writeController");
-static_assert(fieldCount<SafetyConfig>() == 5, "SafetyConfig changed: write the new field in writeController");
+static_assert(fieldCount<SafetyConfig>() == 6, "SafetyConfig changed: write the new field in writeController");
 static_assert(fieldCount<EscapeConfig>() == 13, "EscapeConfig changed: write the new field in writeController");
 static_assert(fieldCount<LeaderPath>() == 3, "LeaderPath changed: write the new field in writeLeader");
 static_assert(fieldCount<LeaderPacing>() == 3, "LeaderPacing changed: write the new field in writeLeader");
@@ -209,7 +209,8 @@ void writeController(std::ostream& y, const ControllerSpec& c) {
   // other values have no effect (the loader's warning about them is not carried over).
   if (const SafetyConfig& s = c.safety; s.enabled)
     y << "  safety: {enabled: true, margin: " << yamlNumber(s.margin) << ", range: " << yamlNumber(s.range)
-      << ", decel: " << yamlNumber(s.decel) << ", horizon: " << boolean(s.horizon) << "}\n";
+      << ", decel: " << yamlNumber(s.decel) << ", horizon: " << boolean(s.horizon)
+      << ", memory: " << yamlNumber(s.memory) << "}\n";
   if (const EscapeConfig& e = c.escape; e.enabled)
     y << "  escape: {enabled: true, margin: " << yamlNumber(e.margin) << ", lookahead: " << yamlNumber(e.lookahead)
       << ", replan_period: " << yamlNumber(e.replan_period) << ", blocked_timeout: " << yamlNumber(e.blocked_timeout)

@@ -11,12 +11,13 @@ namespace formsim::scenario_yaml {
 SafetyConfig readSafety(const Value& section, const RobotBodyDef& robot, std::vector<std::string>& warnings) {
   SafetyConfig config;
   if (!section.isNull() && !section.isMap()) section.expected("a map like {enabled: true, margin: 0.1}");
-  const MapReader map = section.map({"enabled", "margin", "range", "decel", "horizon"});
+  const MapReader map = section.map({"enabled", "margin", "range", "decel", "horizon", "memory"});
   config.enabled = map.boolean("enabled", config.enabled);
   config.margin = map.number("margin", config.margin, Range::nonNegative());
   config.range = map.number("range", config.range, Range::positive());
   config.decel = map.number("decel", config.decel, Range::positive());
   config.horizon = map.boolean("horizon", config.horizon);
+  config.memory = map.number("memory", config.memory, Range::closed(0.0, 3600.0));
   if (!config.enabled) {
     const auto keys = map.keys();
     if (std::any_of(keys.begin(), keys.end(), [](const std::string& k) { return k != "enabled"; }))

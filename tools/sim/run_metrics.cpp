@@ -273,7 +273,7 @@ json RunMetrics::toJson(const Simulation& sim, double wall_seconds, const std::s
   if (spec_.controller.safety.enabled) {  // docs/safety.md
     const SafetyStats& st = sim.safetyStats();
     j["safety"] = {{"active_robot_steps", st.active_robot_steps}, {"active_steps", st.active_steps},
-                   {"infeasible_robot_steps", st.infeasible_robot_steps}};
+                   {"infeasible_robot_steps", st.infeasible_robot_steps}, {"guarded_robot_steps", st.guarded_robot_steps}};
   }
   j["max_lateral_speed"] = sim.world().maxLateralSpeed();
   j["steps"] = sim.stepIndex();

@@ -92,6 +92,7 @@ Simulation::Simulation(const ScenarioSpec& spec)
   }
   grid_cell_ = std::max(1.0, law_->nearbyRadius() + spec.robot.params.handle_length);
   if (spec.controller.safety.enabled) ray_hits_.resize(n);
+  if (spec.controller.safety.enabled && spec.controller.safety.memory > 0.0) memory_.resize(n);
   if (spec.controller.escape.enabled) {
     escape_ = std::make_unique<EscapeLayer>(spec.controller.escape, spec.obstacles, spec.robot.params.radius, spec.count,
                                             spec.sim.dt);
@@ -275,9 +276,9 @@ void Simulation::senseAndControl() {
 
   // Phase 2b: filter, a const function of the snapshot for each robot, like phase 2 (it reads
   // the robot's own command only). Counts per chunk, summed (integers: any order).
-  step_active_ = step_infeasible_ = 0;
+  step_active_ = step_infeasible_ = step_guarded_ = 0;
   if (spec_.controller.safety.enabled) {
-    for (Scratch& scratch : scratch_) scratch.safety_active = scratch.safety_infeasible = 0;
+    for (Scratch& scratch : scratch_) scratch.safety_active = scratch.safety_infeasible = scratch.safety_guarded = 0;
     forEachChunk([this](int c, int begin, int end) {
       Scratch& scratch = scratch_[static_cast<std::size_t>(c)];
       for (int i = begin; i < end; ++i) filterCommand(i, scratch);
@@ -285,6 +286,7 @@ void Simulation::senseAndControl() {
     for (const Scratch& scratch : scratch_) {
       step_active_ += scratch.safety_active;
       step_infeasible_ += scratch.safety_infeasible;
+      step_guarded_ += scratch.safety_guarded;
     }
   }
 
@@ -304,8 +306,15 @@ void Simulation::filterCommand(int i, Scratch& scratch) {
   RobotSnapshot& snap = snapshot_[k];
   const SafetyConfig& config = spec_.controller.safety;
   const Vec2& h = snap.handle.p_WH;
-  // Its own rays' hits (scratch.points: the observation's buffer, free again after phase 2).
+  // Its own rays' hits (scratch.points: the observation's buffer, free again after phase 2),
+  // and the hits it remembers (core/obstacle_memory.hpp), this step's among them. Points that
+  // were within the sensor range of the axle stay of interest up to R + L from h.
   safetySurfacePoints(h, ray_hits_[k], spec_.robot.sensor.rays, scratch.points);
+  if (!memory_.empty()) {
+    ObstacleMemory& memory = memory_[k];
+    memory.update(time(), h, ray_hits_[k], config.memory, spec_.robot.sensor.range + params_[k].handle_length);
+    scratch.points.insert(scratch.points.end(), memory.points().begin(), memory.points().end());
+  }
   // The robots whose handle point is within range of h, ascending (the grid holds the handle
   // points in its own order, read front to back).
   scratch.ids.clear();
@@ -331,6 +340,7 @@ void Simulation::filterCommand(int i, Scratch& scratch) {
   setCommand(i, Command{CommandKind::HandleAcceleration, r.u});
   ++scratch.safety_active;
   if (r.infeasible) ++scratch.safety_infeasible;
+  if (r.guarded) ++scratch.safety_guarded;
 }
 
 Vec2 Simulation::placeOffsetW(std::size_t p) const {
@@ -446,6 +456,7 @@ void Simulation::advance() {
   }
   safety_stats_.active_robot_steps += step_active_;
   safety_stats_.infeasible_robot_steps += step_infeasible_;
+  safety_stats_.guarded_robot_steps += step_guarded_;
   if (step_active_ > 0) ++safety_stats_.active_steps;
   if (spec_.pacing.enabled && time() >= spec_.leader.start_time) {
     leader_s_ += spec_.leader.speed * pacing_factor_ * spec_.sim.dt;

@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "core/controller.hpp"
+#include "core/obstacle_memory.hpp"
 #include "core/safety_filter.hpp"
 #include "core/escape.hpp"
 #include "core/leader_path.hpp"
@@ -74,6 +75,7 @@ struct SafetyStats {
   std::int64_t active_robot_steps = 0;      ///< robot-steps whose command it changed
   std::int64_t infeasible_robot_steps = 0;  ///< robot-steps with no command meeting every constraint
   std::int64_t active_steps = 0;            ///< steps in which it changed at least one robot's command
+  std::int64_t guarded_robot_steps = 0;     ///< robot-steps whose command the exact check moved toward the backup
 };
 
 /// Wall time spent in each phase, accumulated over the steps since it was attached [s].
@@ -175,7 +177,7 @@ class Simulation {
     // phase 2b
     std::vector<SafetyNeighbor> safety_neighbors;
     std::vector<HalfPlane> safety_planes;
-    std::int64_t safety_active = 0, safety_infeasible = 0;
+    std::int64_t safety_active = 0, safety_infeasible = 0, safety_guarded = 0;
   };
   void senseRobot(int i);
   /// The neighbour lists (CSR below) of the places the robots hold (place_of_).
@@ -224,8 +226,9 @@ class Simulation {
   CellGrid safety_grid_;  ///< the handle points, for the safety layer (built only when it is on)
   std::vector<std::vector<SensedObstacle>> sensed_;
   std::vector<std::vector<RayHitPoint>> ray_hits_;  ///< every ray's hit, for phase 2b (safety on only)
+  std::vector<ObstacleMemory> memory_;  ///< each robot's remembered hits (controller.safety.memory > 0)
   SafetyStats safety_stats_;
-  std::int64_t step_active_ = 0, step_infeasible_ = 0;  ///< phase 2b's counts of the current step
+  std::int64_t step_active_ = 0, step_infeasible_ = 0, step_guarded_ = 0;  ///< phase 2b's counts of the current step
   std::vector<UnicycleState> states_;
   SwarmView swarm_;
   std::vector<WheelInput> inputs_;
