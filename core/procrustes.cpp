@@ -59,14 +59,21 @@ ProcrustesFit procrustesFit(std::span<const Vec2> points, std::span<const Vec2> 
     o[i] = offsets[i] - oc;
     o_sq += o[i].squaredNorm();
   }
+  fit.points_centroid = hc;
+  fit.offsets_centroid = oc;
   const RotationFit proper = fitRotation(h, o, false);
   const RotationFit mirrored = fitRotation(h, o, true);
   fit.error = proper.rms;
   fit.rotation = proper.angle;
   fit.mirrored = mirrored.rms < proper.rms;
   fit.error_mirrored = std::min(proper.rms, mirrored.rms);
-  fit.scale = o_sq > 0.0 ? std::hypot(proper.c, proper.s) / o_sq : 1.0;
+  // The better similarity fit of the two (header): a mirror image keeps its size.
+  fit.scale = o_sq > 0.0 ? std::max(std::hypot(proper.c, proper.s), std::hypot(mirrored.c, mirrored.s)) / o_sq : 1.0;
   return fit;
+}
+
+Vec2 fittedPlace(const ProcrustesFit& fit, const Vec2& offset) {
+  return fit.points_centroid + rotate(offset - fit.offsets_centroid, fit.rotation);
 }
 
 }  // namespace formsim

@@ -159,6 +159,17 @@ bool castRayFanCulled(const detail::ObstacleIndex& index, const detail::RayFan& 
 
 }  // namespace
 
+double robotContactSkin(ChassisShape chassis) {
+  // Box2D's manifolds (b2Collide*) touch below the sum of the two shapes' m_radius: a circle's
+  // is its own radius (already in the chassis disk), a polygon's is b2_polygonRadius.
+  return chassis == ChassisShape::Box ? 2.0 * static_cast<double>(b2_polygonRadius) : 0.0;
+}
+
+double obstacleContactSkin(const Obstacle& obstacle, ChassisShape chassis) {
+  const double own = std::holds_alternative<CircleObstacle>(obstacle.shape) ? 0.0 : static_cast<double>(b2_polygonRadius);
+  return own + 0.5 * robotContactSkin(chassis);
+}
+
 struct PhysicsWorld::Impl {
   explicit Impl(const PhysicsConfig& c) : config(c), world(b2Vec2(0.0f, 0.0f)) {}
 

@@ -93,6 +93,18 @@ struct SensedObstacle {
   double distance;  ///< its range from the axle centre [m], in [0, R]
 };
 
+/// How far apart [m] (>= 0) Box2D already counts two shapes as touching: polygons (boxes,
+/// polygon obstacles, a box chassis) and a wall's edges carry a skin of b2_polygonRadius (1 cm,
+/// 2 × b2_linearSlop) around their declared outline, circles (a disk chassis, circle obstacles)
+/// none. A robot with this chassis starts a contact with the obstacle once the distance from
+/// its chassis to the obstacle's declared surface is below obstacleContactSkin; two robots,
+/// below robotContactSkin. The solver then keeps them about b2_linearSlop inside that skin, so
+/// a resting contact leaves a gap of about 5 mm between the declared outlines (RunMetrics
+/// measures clearances against the skin, docs/outputs.md, so that a counted contact has a
+/// clearance <= 0).
+double obstacleContactSkin(const Obstacle& obstacle, ChassisShape chassis);
+double robotContactSkin(ChassisShape chassis);
+
 class PhysicsWorld {
  public:
   /// Builds the world: one static body per obstacle (index = position in `obstacles`) and one

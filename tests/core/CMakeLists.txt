@@ -10,6 +10,7 @@ add_executable(formsim_core_tests
   test_path_planner.cpp
   test_potential_controller.cpp
   test_procrustes.cpp
+  test_procrustes_scale.cpp
   test_qp2d.cpp
   test_rng.cpp
   test_robot_model.cpp

@@ -165,14 +165,16 @@ TEST(Procrustes, AgreesWithBruteForceRotationSearch) {
     EXPECT_NEAR(residualAt(h, o, fit.rotation), fit.error, 1e-12) << trial;
     // The placement orientation of the graph controller's metrics is the same rotation.
     EXPECT_NEAR(std::remainder(fitPlacement(h, o).orientation - fit.rotation, 2 * kPi), 0.0, 1e-12);
-    // The scale minimises the similarity residual: a slightly other scale is worse.
+    // The scale minimises the residual of the similarity fit allowing a reflection (the better
+    // of the proper and the mirrored copy, each at its best rotation): another scale is worse.
     auto similarity = [&](double s) {
-      std::vector<Vec2> so;
+      std::vector<Vec2> so, som;
       for (const Vec2& p : o) so.push_back(s * p);
-      return residualAt(h, so, fit.rotation);
+      for (const Vec2& p : mirroredY(o)) som.push_back(s * p);
+      return std::min(bruteForceMin(h, so), bruteForceMin(h, som));
     };
-    EXPECT_LE(similarity(fit.scale), similarity(fit.scale * 1.01) + 1e-12);
-    EXPECT_LE(similarity(fit.scale), similarity(fit.scale * 0.99) + 1e-12);
+    EXPECT_LE(similarity(fit.scale), similarity(fit.scale * 1.01) + 1e-9);
+    EXPECT_LE(similarity(fit.scale), similarity(fit.scale * 0.99) + 1e-9);
   }
 }
 

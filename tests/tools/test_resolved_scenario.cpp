@@ -152,6 +152,7 @@ void expectSameSpec(const ScenarioSpec& a, const ScenarioSpec& b) {
   const OutputSpec &p = a.output, &q = b.output;
   EXPECT_EQ(p.trajectory_every, q.trajectory_every);
   expectSame(p.convergence_tolerance, q.convergence_tolerance, "output.convergence_tolerance");
+  expectSame(p.arrival_window, q.arrival_window, "output.arrival_window");
   EXPECT_EQ(p.frames, q.frames);
   expectSame(p.fps, q.fps, "output.fps");
   expectSame(p.speedup, q.speedup, "output.speedup");

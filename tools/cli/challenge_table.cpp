@@ -19,6 +19,7 @@
 #include "cli/json_path.hpp"
 #include "cli/text_file.hpp"
 #include "os/printable.hpp"
+#include "physics/physics_world.hpp"
 #include "os/signals.hpp"
 #include "scenario/error.hpp"
 #include "scenario/loader.hpp"
@@ -155,11 +156,12 @@ std::string challengeTable(const ChallengeOptions& o) {
           "challenge's result.\n\n";
   }
   std::vector<std::string> notes;
-  md << "| Scenario | Configuration | Zero contacts | Re-formed | Mean time through [s] | Smallest clearance [m] | Blocked |\n"
-     << "| --- | --- | --- | --- | --- | --- | --- |\n";
+  md << "| Scenario | Configuration | Zero contacts | Arrived | In shape | Mean time through [s] | Smallest clearance [m] "
+        "| Blocked |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (std::size_t f = 0; f < files.size(); ++f) {
     for (std::size_t c = 0; c < configs().size(); ++c) {
-      int runs = 0, clean = 0, reformed = 0, through = 0, blocked = 0, failed = 0;
+      int runs = 0, clean = 0, arrived = 0, reformed = 0, through = 0, blocked = 0, failed = 0;
       double time_sum = 0.0, clearance = std::numeric_limits<double>::infinity();
       std::string error;
       for (const Job& j : jobs) {
@@ -174,13 +176,17 @@ std::string challengeTable(const ChallengeOptions& o) {
         if (!m.is_object()) continue;
         const auto rr = numberAt(m, {"collisions", "robot_robot"}), ro = numberAt(m, {"collisions", "robot_obstacle"});
         if (rr && ro && *rr == 0 && *ro == 0) ++clean;
-        if (m.contains("reformed") && m["reformed"].is_boolean() && m["reformed"].get<bool>()) ++reformed;
+        auto isTrue = [&](const char* key) { return m.contains(key) && m[key].is_boolean() && m[key].get<bool>(); };
+        if (isTrue("arrived")) ++arrived;
+        if (isTrue("reformed")) ++reformed;
         if (const auto t = numberAt(m, {"converged_time"})) {
           ++through;
           time_sum += *t;
         }
+        // Chassis to chassis against Box2D's contact surfaces, as min_obstacle_clearance is: a
+        // box chassis carries a skin (physics_world.hpp robotContactSkin), a disk none.
         if (const auto d = numberAt(m, {"min_robot_distance"}))
-          clearance = std::min(clearance, *d - 2.0 * j.spec->robot.params.radius);
+          clearance = std::min(clearance, *d - 2.0 * j.spec->robot.params.radius - robotContactSkin(j.spec->robot.chassis));
         if (const auto d = numberAt(m, {"min_obstacle_clearance"})) clearance = std::min(clearance, *d);
         if (m.contains("blocked") && m["blocked"].is_object() && m["blocked"].value("ended_run", false)) ++blocked;
       }
@@ -194,10 +200,10 @@ std::string challengeTable(const ChallengeOptions& o) {
         if (const auto at = why.find(": --set "); at != std::string::npos) why = why.substr(at + 2);  // no file path
         auto it = std::find(notes.begin(), notes.end(), why);
         if (it == notes.end()) it = notes.insert(notes.end(), why);
-        md << "n/a [" << (it - notes.begin()) + 1 << "] | | | | |\n";
+        md << "n/a [" << (it - notes.begin()) + 1 << "] | | | | | |\n";
         continue;
       }
-      md << clean << "/" << runs << " | " << reformed << "/" << runs << " | "
+      md << clean << "/" << runs << " | " << arrived << "/" << runs << " | " << reformed << "/" << runs << " | "
          << (through > 0 ? fixed(time_sum / through, 1) + (through < runs ? " (" + std::to_string(through) + " runs)" : "")
                          : std::string("–"))
          << " | " << (std::isfinite(clearance) ? fixed(clearance, 3) : std::string("–")) << " | " << blocked
@@ -205,11 +211,14 @@ std::string challengeTable(const ChallengeOptions& o) {
     }
   }
   md << "\nSeeds 1.." << o.seeds << " of each file (random starts). Zero contacts: no robot–robot and no robot–obstacle "
-     << "contact in the run. Re-formed: "
-     << "metrics.json `reformed` (the Procrustes shape error under output.convergence_tolerance)"
-     << ". Mean time through: converged_time, averaged over the runs that converged (how many when not all). Smallest "
-     << "clearance: the least of min_robot_distance − 2 × chassis radius and min_obstacle_clearance over the runs "
-     << "(negative: overlap). Blocked: runs the escape layer ended on a blocked robot.\n";
+     << "contact in the run. Arrived: metrics.json `arrived` (every robot within output.convergence_tolerance, at "
+     << "most 0.5 m, of its own place over the last output.arrival_window seconds). In shape: metrics.json "
+     << "`reformed` (the Procrustes shape error under the tolerance, wherever the swarm stands: also behind a wall). "
+     << "Mean time through: converged_time, averaged over the runs that converged (how many when not all). Smallest "
+     << "clearance: the least of min_robot_distance − 2 × chassis radius and min_obstacle_clearance over the runs, "
+     << "both measured to Box2D's contact surfaces (obstacles' polygons and walls grown by its 1 cm skin, "
+     << "docs/outputs.md): negative means a contact, and a run with a contact has a negative one. Blocked: runs "
+     << "the escape layer ended on a blocked robot.\n";
   for (std::size_t k = 0; k < notes.size(); ++k) md << "\n[" << k + 1 << "] " << notes[k] << "\n";
   return md.str();
 }

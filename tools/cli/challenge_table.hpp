@@ -8,11 +8,13 @@
 // (A build without the safety layer runs "safety off" as the file is, and reports the safety
 // configurations as not available.)
 // Per scenario and configuration: runs with zero contacts (robot–robot and robot–obstacle),
-// runs re-formed at the end (metrics.json `reformed` when the build writes it: the Procrustes
-// shape error under the convergence tolerance; else the formation error under it), the mean
-// time to get through (converged_time, over the runs that converged), the smallest clearance
-// (chassis to chassis, min_robot_distance − 2 × radius, and chassis to obstacle) over the
-// runs, and the runs the escape layer ended blocked. A configuration the build or the law
+// runs arrived (metrics.json `arrived`: every robot at its own place at the end, for the
+// arrival window), runs in shape (metrics.json `reformed`: the Procrustes shape error under
+// the convergence tolerance, anywhere), the mean time to get through (converged_time, over the
+// runs that converged), the smallest clearance (chassis to chassis, min_robot_distance − 2 ×
+// radius − the chassis' contact skin, and chassis to obstacle, min_obstacle_clearance, both to
+// Box2D's contact surfaces so that a contact is a clearance <= 0) over the runs, and the runs
+// the escape layer ended blocked. A configuration the build or the law
 // does not support (no safety layer; escape with a law of distances) is reported as such.
 
 #include <string>

@@ -160,11 +160,12 @@ void planLeader(const LeaderPlanRequest& plan, ScenarioSpec& spec) {
 }
 
 OutputSpec readOutput(const Value& section, const SimSpec& sim) {
-  MapReader map = section.map({"trajectory_every", "convergence_tolerance", "frames", "fps", "speedup", "size",
+  MapReader map = section.map({"trajectory_every", "convergence_tolerance", "arrival_window", "frames", "fps", "speedup", "size",
                                "video", "follow", "rays", "sensing", "trail", "plots", "gl"});
   OutputSpec out;
   out.trajectory_every = static_cast<int>(map.integer("trajectory_every", out.trajectory_every, 1, 1000000000));
   out.convergence_tolerance = map.number("convergence_tolerance", out.convergence_tolerance, Range::positive());
+  out.arrival_window = map.number("arrival_window", out.arrival_window, Range::nonNegative());
   out.frames = map.boolean("frames", out.frames);
   out.fps = map.number("fps", out.fps, Range{0.0, 240.0, true, false, false});
   out.speedup = map.number("speedup", out.speedup, Range::positive());

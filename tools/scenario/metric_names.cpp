@@ -94,6 +94,7 @@ std::vector<MetricName> metricNames(int count, FormationKind formation) {
       {"shape_error.final", N}, {"shape_error.max", N},
       {"procrustes_error.final", N}, {"procrustes_error.max", N},
       {"procrustes_error_mirrored.final", N}, {"procrustes_scale.final", N}, {"reformed", B},
+      {"arrived", B}, {"arrived_robots", N}, {"arrived_time", N}, {"arrival_window", N}, {"arrival_tolerance", N},
       {"convergence_tolerance", N}, {"converged_time", N},
       {"final_offsets." + robots + ".[2]", N}, {"final_leader.[2]", N},
       {"max_lateral_speed", N}, {"steps", N}, {"sim_seconds", N}, {"wall_seconds", N},

@@ -66,7 +66,7 @@ static_assert(fieldCount<CircleObstacle>() == 2, "CircleObstacle changed: write 
 static_assert(fieldCount<PolygonObstacle>() == 1, "PolygonObstacle changed: write the new field in writeObstacles");
 static_assert(fieldCount<WallObstacle>() == 2, "WallObstacle changed: write the new field in writeObstacles");
 static_assert(std::variant_size_v<ObstacleShape> == 4, "a new obstacle kind: write it in writeObstacles");
-static_assert(fieldCount<OutputSpec>() == 14, "OutputSpec changed: write the new field in writeOutput");
+static_assert(fieldCount<OutputSpec>() == 15, "OutputSpec changed: write the new field in writeOutput");
 static_assert(fieldCount<Expectation>() == 5, "Expectation changed: write the new field in writeExpect");
 
 std::string point(const Vec2& p) {
@@ -263,6 +263,7 @@ void writeOutput(std::ostream& y, const OutputSpec& o) {
   y << "output:\n"
     << "  trajectory_every: " << o.trajectory_every << "\n"
     << "  convergence_tolerance: " << yamlNumber(o.convergence_tolerance) << "\n"
+    << "  arrival_window: " << yamlNumber(o.arrival_window) << "\n"
     << "  frames: " << boolean(o.frames) << "\n"
     << "  video: " << boolean(o.video) << "\n"
     << "  fps: " << yamlNumber(o.fps) << "\n"

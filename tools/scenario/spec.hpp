@@ -104,6 +104,10 @@ struct OutputSpec {
   int trajectory_every = 1;          ///< record trajectory.csv every N steps, >= 1
   double convergence_tolerance = 0.1;///< [m]: converged_time is the first time after which the
                                      ///< formation error stays below this, > 0
+  /// [s], >= 0 and finite: metrics.json `arrived` needs every robot within the convergence
+  /// tolerance (at most 0.5 m) of its own place at every step of the run's last this many
+  /// seconds (docs/outputs.md); 0: at the last step only. A run shorter than it never arrives.
+  double arrival_window = 2.0;
   bool frames = false;               ///< write DIR/frames/frame_NNNNNN.png
   double fps = 30.0;                 ///< frames per second of video time, in (0, 240]
   double speedup = 1.0;              ///< sim seconds per video second, > 0

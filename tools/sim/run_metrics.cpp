@@ -21,6 +21,9 @@ void setProcrustes(MetricsSample& s, const ProcrustesFit& fit) {
   s.procrustes_error_mirrored = fit.error_mirrored;
   s.procrustes_scale = fit.scale;
 }
+double searchRange(const ScenarioSpec& spec, double max_skin) {
+  return std::max(spec.robot.sensor.range, spec.robot.params.radius + max_skin);
+}
 }  // namespace
 
 RunMetrics::RunMetrics(const ScenarioSpec& spec) : spec_(spec) {
@@ -30,9 +33,17 @@ RunMetrics::RunMetrics(const ScenarioSpec& spec) : spec_(spec) {
   // Every obstacle within the sensor range R of a point has its bounds grown by R over that
   // point: the grid's cell of the point lists it (then the exact distance decides, as
   // PhysicsWorld::obstaclesNear would). The slack covers rounding in the growth.
-  const double range = spec.robot.sensor.range;
-  grow_ = range * (1.0 + 1e-9) + 1e-9;
   const std::size_t n = spec.obstacles.size();
+  skin_.resize(n);
+  double max_skin = 0.0;
+  for (std::size_t m = 0; m < n; ++m) {
+    skin_[m] = obstacleContactSkin(spec.obstacles[m], spec.robot.chassis);
+    max_skin = std::max(max_skin, skin_[m]);
+  }
+  // The sensor range, or farther when a chassis could touch an obstacle beyond it (a sensor
+  // shorter than radius + skin): every contact is seen by the clearance.
+  const double range = searchRange(spec, max_skin);
+  grow_ = range * (1.0 + 1e-9) + 1e-9;
   box_lo_.resize(n);
   box_hi_.resize(n);
   std::vector<Vec2> lo(n), hi(n);  // the grown boxes, for the grid
@@ -42,6 +53,8 @@ RunMetrics::RunMetrics(const ScenarioSpec& spec) : spec_(spec) {
     hi[m] = box_hi_[m] + Vec2::Constant(grow_);
   }
   obstacle_grid_.buildBoxes(lo, hi, std::max(range, 1e-3));
+  search_range_ = range;
+  arrival_tolerance_ = std::min(spec.output.convergence_tolerance, kMaxArrivalTolerance);
 }
 
 MetricsSample RunMetrics::sample(const Simulation& sim) {
@@ -49,6 +62,7 @@ MetricsSample RunMetrics::sample(const Simulation& sim) {
   s.t = sim.time();
   const auto p_WH = sim.handlePositions();
   const auto snap = sim.snapshot();
+  ProcrustesFit fit;  // without groups: the fit whose places a law of distances arrives at
   if (sim.hasGroups()) {
     // Each robot against its own leader's place (place_W = q_VL,g + o_i).
     double sum = 0;
@@ -67,12 +81,15 @@ MetricsSample RunMetrics::sample(const Simulation& sim) {
       s.formation_error = edgeDistanceError(p_WH, spec_.formation.edges);
     }
     s.shape_error = shapeError(p_WH, sim.offsetsW());
-    setProcrustes(s, procrustesFit(p_WH, sim.offsetsW()));
+    fit = procrustesFit(p_WH, sim.offsetsW());
+    setProcrustes(s, fit);
   }
 
   const bool potential = spec_.controller.formation == FormationKind::Places;
   const double radius = spec_.robot.params.radius;
-  const double range = spec_.robot.sensor.range;
+  const double range = search_range_;
+  const double arrival_sq = arrival_tolerance_ * arrival_tolerance_;
+  const auto offsets = sim.offsetsW();
   const CellGrid& grid = sim.axleGrid();
   const auto axles = sim.axlePositions();
   chunks_.resize(static_cast<std::size_t>(sim.threadCount()));
@@ -82,6 +99,7 @@ MetricsSample RunMetrics::sample(const Simulation& sim) {
     r.min_obstacle_clearance.reset();
     r.max_robot_error = 0;
     r.max_robot_error_robot = -1;
+    r.arrived = 0;
     // The chunk's smallest squared robot distance and obstacle clearance so far. Each
     // search only looks where it could still find a smaller one (the box shrinks to the
     // best distance; an obstacle whose bounding box is farther than the best clearance is
@@ -97,6 +115,10 @@ MetricsSample RunMetrics::sample(const Simulation& sim) {
           r.max_robot_error_robot = i;
         }
       }
+      // Its own place: the one it holds (place_W, after any reassignment), or for a law of
+      // distances its place in the proper rigid fit. Squared, strict: as the formation error.
+      const Vec2 own = potential ? snap[k].place_W : fittedPlace(fit, offsets[k]);
+      if ((snap[k].handle.p_WH - own).squaredNorm() < arrival_sq) ++r.arrived;
       const Vec2& p_i = snap[k].state.p_WA;
       // Pairs (i, j > i) from the snapshot's grid of axles.
       const double reach = std::min(horizon_, std::sqrt(best_sq));
@@ -115,10 +137,11 @@ MetricsSample RunMetrics::sample(const Simulation& sim) {
         // distance (inside them the signed distance can be negative: always measure). The
         // 1e-9 m margin keeps rounding in either distance from skipping a smaller one.
         const Vec2 gap = (box_lo_[km] - p_i).cwiseMax(p_i - box_hi_[km]).cwiseMax(0.0);
-        if (gap.squaredNorm() > 0.0 && gap.norm() - radius >= best_clearance + 1e-9) return;
+        if (gap.squaredNorm() > 0.0 && gap.norm() - radius - skin_[km] >= best_clearance + 1e-9) return;
         const double sd = signedDistance(spec_.obstacles[km], p_i);
         if (sd > range) return;  // the test of PhysicsWorld::obstaclesNear
-        const double cl = sd - radius;
+        // Against the contact surface: Box2D's skin is where its contacts begin.
+        const double cl = sd - radius - skin_[km];
         if (cl < best_clearance) best_clearance = cl;
       });
     }
@@ -129,7 +152,9 @@ MetricsSample RunMetrics::sample(const Simulation& sim) {
   });
   // Combined in chunk order with the serial loop's strict comparisons: the first robot (by
   // index) with the largest error wins, as it would in one pass.
+  int arrived = 0;
   for (const ChunkResult& r : chunks_) {
+    arrived += r.arrived;
     if (r.max_robot_error_robot >= 0 && r.max_robot_error > max_robot_error_) {
       max_robot_error_ = r.max_robot_error;
       max_robot_error_robot_ = r.max_robot_error_robot;
@@ -157,6 +182,12 @@ MetricsSample RunMetrics::sample(const Simulation& sim) {
   if (s.formation_error >= spec_.output.convergence_tolerance) last_violation_time_ = s.t;
   last_time_ = s.t;
   any_sample_ = true;
+  arrived_robots_ = arrived;
+  if (arrived < static_cast<int>(snap.size()) || snap.empty()) {
+    arrived_since_.reset();
+  } else if (!arrived_since_) {
+    arrived_since_ = s.t;
+  }
   if (s.min_robot_distance && (!min_robot_distance_ || *s.min_robot_distance < *min_robot_distance_)) {
     min_robot_distance_ = s.min_robot_distance;
     min_robot_distance_time_ = s.t;
@@ -247,6 +278,15 @@ json RunMetrics::toJson(const Simulation& sim, double wall_seconds, const std::s
   j["procrustes_error_mirrored"] = {{"final", final_procrustes_mirrored_}};
   j["procrustes_scale"] = {{"final", final_procrustes_scale_}};
   j["reformed"] = any_sample_ && final_procrustes_ < spec_.output.convergence_tolerance;
+  // In shape is not in place: every robot at its own place for the whole window (header).
+  // The window is compared with a nanosecond's slack, as times are k·dt rounded.
+  const bool arrived = any_sample_ && arrived_since_ &&
+                       last_time_ - *arrived_since_ >= spec_.output.arrival_window - 1e-9;
+  j["arrived"] = arrived;
+  j["arrived_robots"] = any_sample_ ? arrived_robots_ : 0;
+  j["arrived_time"] = arrived ? json(*arrived_since_) : json(nullptr);
+  j["arrival_window"] = spec_.output.arrival_window;
+  j["arrival_tolerance"] = arrival_tolerance_;
   j["convergence_tolerance"] = spec_.output.convergence_tolerance;
   // A formation whose final shape is wrong has not converged, however small its errors
   // (shapeConverged: the graph law's folded shapes).

@@ -15,12 +15,25 @@
 //    folded over keeps every edge length). The time stays the edge error's: for a rigid
 //    graph a fold cannot come or go without edges changing length, which resets the time;
 //  - reformed: the final (proper, not mirrored) Procrustes error is below the tolerance, for
-//    any controller: the robots stand in the offsets' shape, the right way round;
+//    any controller: the robots stand in the offsets' shape, the right way round — anywhere
+//    (a swarm stuck behind a wall in shape is reformed);
+//  - arrived: every robot within the arrival tolerance (convergence_tolerance, at most
+//    kMaxArrivalTolerance) of its own place at every step of the last output.arrival_window
+//    seconds. Its own place: the place it holds, q_VL + o_p with p = placeOf(i) (laws of
+//    places; the escape layer may reassign p); for a law of distances (no leader places),
+//    its place in the best proper rigid fit of the offsets onto the handle points
+//    (core/procrustes.hpp fittedPlace): a mirror image does not arrive. arrived_robots: how
+//    many are within it at the end; arrived_time: the first step of the streak that lasts to
+//    the end (null unless arrived);
 //  - min_robot_distance: smallest axle-to-axle distance of two robots [m], searched among
 //    pairs within `robot_distance_horizon` (null if no two robots ever came that close);
 //  - min_obstacle_clearance: smallest distance from a robot's chassis (a disk of its radius)
-//    to an obstacle surface [m], among obstacles within the sensor range (null if none ever was);
-//    negative when a chassis overlaps an obstacle;
+//    to an obstacle's contact surface [m] — its declared surface grown by Box2D's skin
+//    (physics/physics_world.hpp obstacleContactSkin: 1 cm for polygons and walls, 0 for
+//    circles) — among obstacles within the sensor range or touching (null if none ever was).
+//    Box2D starts a contact in a step from the poses at its start, which are this sample's,
+//    when this clearance is below 0: so a run with a robot–obstacle contact has
+//    min_obstacle_clearance < 0, up to Box2D's float rounding (micrometres; docs/outputs.md);
 //  - max_robot_error: the largest distance of any one robot from its place q_VL + o_i [m]
 //    (potential controller): the robot that fell behind the most, and when.
 // With groups (several leaders) the formation error is the RMS over robots of ‖h_i − place_i‖
@@ -54,6 +67,10 @@ struct MetricsSample {
 
 class RunMetrics {
  public:
+  /// The arrival tolerance is the convergence tolerance, but never more than this [m]: a loose
+  /// tolerance for the formation error does not make a robot half a metre off its place arrived.
+  static constexpr double kMaxArrivalTolerance = 0.5;
+
   explicit RunMetrics(const ScenarioSpec& spec);
   /// Measure the snapshot of the current step (after Simulation::senseAndControl).
   MetricsSample sample(const Simulation& sim);
@@ -66,6 +83,8 @@ class RunMetrics {
   std::int64_t robotRobotCollisions() const { return robot_robot_; }
   std::int64_t robotObstacleCollisions() const { return robot_obstacle_; }
   double robotDistanceHorizon() const { return horizon_; }
+  /// min(output.convergence_tolerance, kMaxArrivalTolerance) [m].
+  double arrivalTolerance() const { return arrival_tolerance_; }
 
  private:
   /// Whether the final shape lets the formation count as converged: always for the potential
@@ -84,12 +103,18 @@ class RunMetrics {
     std::optional<double> min_robot_distance, min_obstacle_clearance;
     double max_robot_error = 0;
     int max_robot_error_robot = -1;
+    int arrived = 0;  ///< robots within the arrival tolerance of their own place
   };
   std::vector<ChunkResult> chunks_;
   std::vector<Vec2> relative_;  ///< groups: h_i − q_VL,g(i)
   CellGrid obstacle_grid_;      ///< obstacles' boxes grown by the sensor range (static)
   std::vector<Vec2> box_lo_, box_hi_;  ///< the obstacles' bounding boxes [m]
-  double grow_ = 0.0;                  ///< the growth of the grid's boxes: the sensor range and a slack [m]
+  std::vector<double> skin_;           ///< per obstacle: Box2D's contact skin for this chassis [m]
+  double arrival_tolerance_ = 0.0;     ///< [m], see arrivalTolerance()
+  int arrived_robots_ = 0;             ///< at the last sample
+  std::optional<double> arrived_since_;  ///< first sample of the current all-arrived streak [s]
+  double grow_ = 0.0;                  ///< the growth of the grid's boxes: the search range and a slack [m]
+  double search_range_ = 0.0;          ///< obstacles within this of an axle are measured [m]
   std::vector<ContactEvent> events_;
   std::int64_t robot_robot_ = 0, robot_obstacle_ = 0;
   std::int64_t samples_ = 0;
