@@ -244,11 +244,15 @@ TEST(ContactClearance, ARobotDrivenIntoAWallHasAContactAndANonPositiveClearance)
     // Box2D's skin: the clearance is measured 1 cm outside the declared face.
     for (std::size_t k = 0; k < r.clearance.size(); ++k)
       ASSERT_NEAR(r.clearance[k], r.declared[k] - 0.01, 1e-6) << obstacle << " step " << k;
-    // The contact began in the step that started from the first pose with clearance <= 0:
-    // the two measures agree on when the robot touched, not only that it did.
+    // The two measures agree on when the robot touched, not only that it did: the contact
+    // began in the step that starts from the first pose with clearance <= 0, or — the robot
+    // arrives at about 1 cm per step, and Box2D's continuous collision (time of impact) stops
+    // it inside the step that would have crossed the skin — in the step before it.
     const auto step = static_cast<std::size_t>(std::lround(r.first_contact / 0.01)) - 1;
-    EXPECT_LE(r.clearance[step], 0.0) << obstacle;
-    EXPECT_GT(r.clearance[step - 1], 0.0) << obstacle;
+    std::size_t first_touch = 0;
+    while (first_touch < r.clearance.size() && r.clearance[first_touch] > 0.0) ++first_touch;
+    EXPECT_TRUE(first_touch == step || first_touch == step + 1) << obstacle << ": contact in step " << step
+                                                                << ", first clearance <= 0 at step " << first_touch;
     // Pressed against the face, Box2D keeps the chassis within its skin but off the declared
     // outline (about b2_linearSlop = 5 mm away): the old measure said "no contact" there.
     EXPECT_GT(r.declared.back(), 0.0) << obstacle;
@@ -268,6 +272,7 @@ TEST(ContactClearance, NoContactKeepsAPositiveClearance) {
   // The leader 0.8 m before the face: the robot stops 0.5 m short of it, no contact.
   std::string y = intoTheWall("box: {center: [1, 0], size: [2, 10]}");
   y.replace(y.find("position: [3, 0]"), 16, "position: [-0.8, 0]");
+  y.replace(y.find("duration: 8"), 11, "duration: 20");  // time to settle within 0.1 m for 2 s
   const ScenarioSpec spec = loadScenarioString(y, "short.yaml");
   const fs::path dir = fs::path(::testing::TempDir()) / "formsim_honest_short";
   fs::remove_all(dir);
