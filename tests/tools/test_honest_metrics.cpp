@@ -17,6 +17,7 @@
 
 #include "core/geometry.hpp"
 #include "core/metrics.hpp"
+#include "scenario/error.hpp"
 #include "scenario/loader.hpp"
 #include "sim/run.hpp"
 #include "sim/run_metrics.hpp"
@@ -190,10 +191,29 @@ TEST(Arrival, GraphLawArrivesAtTheRigidFitOfItsOffsetsNotAtItsMirrorImage) {
   EXPECT_EQ(bent["arrived_robots"].get<int>(), 3);
 }
 
+TEST(Arrival, WindowIsAValidatedKeyAndArrivedCanBeExpected) {
+  std::string y = fourRobots("potential", 0.1, 2.0);
+  // expect: may name the new keys (tools/scenario/metric_names.cpp); a boolean compares as 1 or 0.
+  EXPECT_NO_THROW(loadScenarioString(y + "expect: {arrived: 1, arrived_robots: {min: 4}, arrived_time: {max: 5}}\n", "e.yaml"));
+  for (const char* bad : {"-1", ".inf", ".nan", "soon"}) {
+    std::string b = y;
+    b.replace(b.find("arrival_window: 2"), 17, std::string("arrival_window: ") + bad);
+    try {
+      loadScenarioString(b, "bad.yaml");
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const ScenarioError& e) {
+      EXPECT_EQ(e.file(), "bad.yaml");
+      EXPECT_EQ(e.line(), 10) << bad;  // the output line
+      EXPECT_GT(e.column(), 1) << bad;
+      EXPECT_NE(e.key().find("arrival_window"), std::string::npos) << e.what();
+    }
+  }
+}
+
 // ---- clearances and contacts ------------------------------------------------------------
 
 /// One robot driven into a wall (a box whose face is at x = 0) through the real physics.
-/// The leader's place for it is 3 m inside the wall and the law has no obstacle term
+/// The leader (its place) is 1 m behind the wall and the law has no obstacle term
 /// (k_ob = 0), so it drives into the face and stays pressed against it.
 std::string intoTheWall(const std::string& obstacle) {
   std::ostringstream y;

@@ -32,8 +32,10 @@
 //    (physics/physics_world.hpp obstacleContactSkin: 1 cm for polygons and walls, 0 for
 //    circles) — among obstacles within the sensor range or touching (null if none ever was).
 //    Box2D starts a contact in a step from the poses at its start, which are this sample's,
-//    when this clearance is below 0: so a run with a robot–obstacle contact has
-//    min_obstacle_clearance < 0, up to Box2D's float rounding (micrometres; docs/outputs.md);
+//    when this clearance is below 0 (or mid-step, by its time of impact, and the next step
+//    starts inside the skin): so a run with a robot–obstacle contact has
+//    min_obstacle_clearance <= 0, up to Box2D's float rounding (micrometres) and a glancing
+//    touch begun and ended within one step (docs/outputs.md, "Clearances and contacts");
 //  - max_robot_error: the largest distance of any one robot from its place q_VL + o_i [m]
 //    (potential controller): the robot that fell behind the most, and when.
 // With groups (several leaders) the formation error is the RMS over robots of ‖h_i − place_i‖
