@@ -71,7 +71,7 @@ std::vector<MetricName> metricNames(const ScenarioSpec& spec) {
   if (spec.controller.safety.enabled)
     names.insert(names.end(), {{"safety.active_robot_steps", MetricKind::Number},
                                {"safety.active_steps", MetricKind::Number},
-                               {"safety.infeasible_robot_steps", MetricKind::Number}});
+                               {"safety.infeasible_robot_steps", MetricKind::Number}, {"safety.guarded_robot_steps", MetricKind::Number}});
   return names;
 }
 
