@@ -13,6 +13,7 @@ add_library(formsim_core STATIC
   convex_region.cpp
   escape.cpp
   escape_roadmap.cpp
+  hull_grid.cpp
   graph_controller.cpp
   leader_follower_controller.cpp
   leader_path.cpp
@@ -30,6 +31,7 @@ add_library(formsim_core STATIC
   safety_filter.cpp
   saturation.cpp
   shapes.cpp
+  stop_request.cpp
   stopping_point_barrier.cpp
   unicycle_integrator.cpp
 )

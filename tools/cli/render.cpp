@@ -8,6 +8,8 @@
 #include "cli/subcommands.hpp"
 #include "os/dir.hpp"
 #include "os/printable.hpp"
+#include "os/signals.hpp"
+#include "plot/error.hpp"
 #include "replay/render_run.hpp"
 #include "render/gl_module.hpp"
 #include "sim/run.hpp"
@@ -64,6 +66,12 @@ int renderCommand(RenderArgs& a) {
   RenderReport report;
   try {
     report = renderRecordedRun(r, a.quiet ? printNothing : printNotes);
+  } catch (const ReadStopped& e) {
+    // Stopped while the folder was read: nothing was written; the process ends by the signal
+    // (runCli re-raises it).
+    std::fprintf(stderr, "formsim: render interrupted by %s before the first frame; nothing was written\n",
+                 os::stopSignal() == SIGTERM ? "SIGTERM" : "SIGINT");
+    return kExitRunFailed;
   } catch (const RenderInputError& e) {
     std::fprintf(stderr, "formsim: render: %s; nothing was written\n", terminalSafe(e.what()).c_str());
     return kExitBadInput;

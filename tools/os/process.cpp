@@ -1,6 +1,7 @@
 #include "os/process.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -13,6 +14,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <string_view>
+
+#include "os/signals.hpp"
 
 extern char** environ;
 
@@ -287,6 +290,40 @@ std::string readTail(int fd, std::size_t keep) {
     cut = true;
   }
   return cut ? "..." + text : text;
+}
+
+std::optional<std::string> readTailUnlessStopped(int fd, std::size_t keep) {
+  std::string text;
+  bool cut = false;
+  char buf[4096];
+  for (;;) {
+    if (stopSignal() != 0) return std::nullopt;
+    pollfd p{fd, POLLIN, 0};
+    const int r = ::poll(&p, 1, 100);
+    if (r < 0 && errno != EINTR) break;
+    if (r <= 0) continue;  // the slice passed (or a signal): check the flag again
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
+    if (n <= 0) break;
+    text.append(buf, static_cast<std::size_t>(n));
+    if (text.size() > 2 * keep) {
+      text.erase(0, text.size() - keep);
+      cut = true;
+    }
+  }
+  if (text.size() > keep) {
+    text.erase(0, text.size() - keep);
+    cut = true;
+  }
+  return cut ? "..." + text : text;
+}
+
+std::optional<int> waitUnlessStopped(Child& child) {
+  for (;;) {
+    if (const std::optional<int> status = child.tryWait()) return status;
+    if (stopSignal() != 0) return std::nullopt;
+    sleepUnlessStopped(20);
+  }
 }
 
 }  // namespace formsim::os

@@ -106,4 +106,13 @@ int exitCode(int wait_status);
 /// Reads fd to its end (EINTR retried), keeping the last `keep` bytes ("..." before a cut).
 std::string readTail(int fd, std::size_t keep);
 
+/// As readTail, but waiting in poll() in 100 ms slices and checking stopSignal() between
+/// them (os/signals.hpp): nothing when a stop was requested before the end of the stream, so
+/// a child that writes nothing for a long time never holds formsim past a Ctrl-C.
+std::optional<std::string> readTailUnlessStopped(int fd, std::size_t keep);
+
+/// Waits for the child to end, checking stopSignal() every 20 ms: its wait status, or nothing
+/// when a stop was requested first (the child is then still running; kill it or wait).
+std::optional<int> waitUnlessStopped(Child& child);
+
 }  // namespace formsim::os

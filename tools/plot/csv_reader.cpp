@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "os/signals.hpp"
 #include "plot/error.hpp"
 
 namespace formsim {
@@ -71,6 +72,10 @@ PlotCsvReader::PlotCsvReader(std::string path, const std::vector<std::string>& h
 }
 
 bool PlotCsvReader::next() {
+  // Every reader of a run folder (plot, view, render) goes through here: a stop request is
+  // seen within a few thousand rows, whatever the file's size.
+  if ((line_ & 4095) == 0 && os::stopSignal() != 0)
+    throw ReadStopped(path_ + ": reading stopped at line " + std::to_string(line_) + " (a stop was requested)");
   if (!readLine(in_, text_)) {
     if (in_.bad()) fail("read error after this line");
     return false;

@@ -22,6 +22,14 @@ class GnuplotNotFoundError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A stop was requested (SIGINT or SIGTERM, os::stopSignal()) while a run folder was read or
+/// drawn: the readers check the flag every few thousand rows, so a huge folder is left
+/// promptly. Nothing of this call is left under a final name. The command ends by the signal.
+class ReadStopped : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Plotting failed after the input was read: DIR/plots cannot be written, or gnuplot failed
 /// (the message carries gnuplot's error output). No PNG of this call is left in place.
 /// Exit code 1.

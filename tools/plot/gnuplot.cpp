@@ -2,6 +2,9 @@
 
 #include <sys/wait.h>
 
+#include <csignal>
+#include <optional>
+
 #include <thread>
 #include <vector>
 
@@ -97,13 +100,22 @@ void runGnuplot(const std::string& gnuplot_path, int dir_fd, const std::string& 
   } catch (const os::SpawnError& e) {
     throw PlotError(std::string(e.what()) + " for " + display_dir + "/" + script);
   }
-  // Read stderr to its end (gnuplot exits and closes it), keeping the tail.
-  const std::string errors = child.stderrFd() >= 0 ? os::readTail(child.stderrFd(), kErrorKeep) : std::string();
-  const int status = child.wait();
+  // Read stderr to its end (gnuplot exits and closes it), keeping the tail; a stop request
+  // meanwhile ends gnuplot (its temporary picture is the caller's to remove).
+  std::optional<std::string> errors = std::string();
+  if (child.stderrFd() >= 0) errors = os::readTailUnlessStopped(child.stderrFd(), kErrorKeep);
+  std::optional<int> waited;
+  if (errors) waited = os::waitUnlessStopped(child);
+  if (!waited) {
+    child.kill(SIGTERM);
+    child.wait();
+    throw ReadStopped("gnuplot stopped for " + display_dir + "/" + script + ": a stop was requested");
+  }
+  const int status = *waited;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     // posix_spawn reports a failed exec of the child as exit status 127.
     throw PlotError("gnuplot failed (" + os::describeStatus(status) + ") running " + display_dir + "/" + script +
-                    (log_fd >= 0 ? std::string() : ": " + trimmed(errors)));
+                    (log_fd >= 0 ? std::string() : ": " + trimmed(*errors)));
   }
 }
 

@@ -48,7 +48,7 @@ std::string shortNumber(double v) {
 Obstacle readObstacle(const JsonFile& f, const json& o, const std::string& name) {
   if (!o.is_object()) f.fail(name, "expected an object, found " + shownJson(o));
   Obstacle ob;
-  if (const json* n = f.find(o, "name")) ob.name = f.string(*n, name + ".name");
+  if (const json* n = f.find(o, "name")) ob.name = shownName(f.string(*n, name + ".name"));
   const std::string kind = f.string(f.get(o, "kind", name + ".kind"), name + ".kind");
   if (kind == "box") {
     BoxObstacle b;
@@ -66,7 +66,9 @@ Obstacle readObstacle(const JsonFile& f, const json& o, const std::string& name)
   } else if (kind == "polygon") {
     PolygonObstacle p;
     p.vertices = f.points(f.get(o, "points", name + ".points"), name + ".points");
-    if (p.vertices.size() < 3) f.fail(name + ".points", "a polygon needs at least 3 points");
+    if (p.vertices.size() < 3 || p.vertices.size() > kMaxRunPolygonVertices)
+      f.fail(name + ".points", "expected a polygon of 3 to " + std::to_string(kMaxRunPolygonVertices) + " points (the scenario format's), found " +
+                                   std::to_string(p.vertices.size()));
     ob.shape = p;
   } else if (kind == "wall") {
     WallObstacle w;

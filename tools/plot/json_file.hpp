@@ -26,6 +26,26 @@ namespace formsim {
 /// far above what a run writes, far below memory.
 inline constexpr std::size_t kMaxRunJsonFileBytes = std::size_t{256} << 20;
 
+/// The most robots a run folder may have (ScenarioSpec::kMaxRobots, docs/scenario-format.md):
+/// a larger count is refused before anything is sized by it.
+inline constexpr int kMaxRunRobots = 100000;
+/// The most vertices of a polygon obstacle (the scenario format's 3..8, Box2D's limit): a
+/// folder formsim wrote never has more, and drawing one is quadratic in its size.
+inline constexpr std::size_t kMaxRunPolygonVertices = 8;
+/// The most bytes of a scenario or obstacle name that a title or label shows: names have no
+/// length limit in the format, but a frame or plot redraws its title, so a 50 MB name made
+/// render and plot run for minutes (issue 26). Longer names are cut (shownName).
+inline constexpr std::size_t kMaxShownNameBytes = 200;
+
+/// `name` as titles and labels show it: itself when at most kMaxShownNameBytes, else its
+/// first bytes up to that many, cut at a UTF-8 character boundary, with "..." after.
+inline std::string shownName(const std::string& name) {
+  if (name.size() <= kMaxShownNameBytes) return name;
+  std::size_t cut = kMaxShownNameBytes;
+  while (cut > 0 && (static_cast<unsigned char>(name[cut]) & 0xC0u) == 0x80u) --cut;  // not inside a character
+  return name.substr(0, cut) + "...";
+}
+
 /// A JSON value as a message shows it, bounded whatever the document: a number, true, false
 /// or null as JSON writes it; a string quoted and cut at 60 bytes; an array or object by its
 /// kind and size, its items only when they are few and all scalars ("[1, 2]", "an array of

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -13,6 +14,7 @@
 
 #include "os/dir.hpp"
 #include "os/printable.hpp"
+#include "os/signals.hpp"
 #include "plot/gnuplot.hpp"
 #include "plot/run_reader.hpp"
 #include "plot/scripts.hpp"
@@ -26,6 +28,10 @@ namespace fs = std::filesystem;
 }  // namespace
 
 PlotResult writePlots(const std::string& run_dir, const PlotOptions& options) {
+  // SIGINT and SIGTERM stop the reading (ReadStopped from the CSV readers) and gnuplot
+  // (runGnuplot ends it); no PNG of this call is then left (the temporaries are removed), and
+  // the command ends by the signal. The command's session, when a command runs this.
+  const os::StopSignals stop_signals;
   validatePlotOptions(options);
   const std::string gnuplot = findGnuplot(options.gnuplot);
   if (gnuplot.empty()) {
@@ -48,6 +54,7 @@ PlotResult writePlots(const std::string& run_dir, const PlotOptions& options) {
     throw RunReadError(e.what());
   }
   const RunData data = readRun(run_dir, options.max_points);
+  if (os::stopSignal() != 0) throw ReadStopped(run_dir + ": stopped before the plots were written");
 
   os::Dir plots;
   try {
@@ -77,6 +84,8 @@ PlotResult writePlots(const std::string& run_dir, const PlotOptions& options) {
         throw PlotError("gnuplot ran " + plots.pathOf(stem + ".gp") + " but wrote no picture");
       }
     }
+    // All three or none: a stop after the last gnuplot still leaves the old PNGs.
+    if (os::stopSignal() != 0) throw ReadStopped(run_dir + ": stopped before the plots were put in place");
     PlotResult result;
     for (std::size_t k = 0; k < stems.size(); ++k) {
       plots.commit(temps[k], stems[k] + ".png");
@@ -104,6 +113,10 @@ int plotRun(const std::string& run_dir, const PlotOptions& options) {
                    (fs::path(run_dir) / "plots").string().c_str());
     }
     return 0;
+  } catch (const ReadStopped&) {
+    std::fprintf(stderr, "formsim: plot: interrupted by %s; no plot was replaced\n",
+                 os::stopSignal() == SIGTERM ? "SIGTERM" : "SIGINT");
+    return 1;  // runCli then ends the process by the signal
   } catch (const RunReadError& e) {
     std::fprintf(stderr, "formsim: plot: %s\n", terminalSafe(e.what()).c_str());
     return 2;

@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 void readScenario(const std::string& path, RunInfo& info) {
   const JsonFile f(path);
   const json& r = f.root();
-  info.name = f.string(f.get(r, "name", "name"), "name");
+  info.name = shownName(f.string(f.get(r, "name", "name"), "name"));
   info.controller = f.string(f.get(r, "controller", "controller"), "controller");
   // The formation's meaning: offsets around the leader ("places") or a distance graph
   // ("edges"); folders written before formation_kind existed name only potential or graph.
@@ -40,7 +40,8 @@ void readScenario(const std::string& path, RunInfo& info) {
   if (kind != "places" && kind != "edges") f.fail("formation_kind", "expected places or edges, found '" + kind + "'");
   info.places = kind == "places";
   info.count = f.integer(f.get(r, "count", "count"), "count");
-  if (info.count < 1) f.fail("count", "expected at least 1 robot");
+  if (info.count < 1 || info.count > kMaxRunRobots)
+    f.fail("count", "expected 1 to " + std::to_string(kMaxRunRobots) + " robots, found " + std::to_string(info.count));
   const json& robot = f.get(r, "robot", "robot");
   info.robot_radius = f.number(f.get(robot, "radius", "robot.radius"), "robot.radius");
   if (!(info.robot_radius > 0)) f.fail("robot.radius", "must be > 0");

@@ -31,9 +31,10 @@ void readScenario(const std::string& path, RecordedRun& run) {
   const JsonFile f(path);
   const json& r = f.root();
   FrameSetup& s = run.setup;
-  s.title = f.string(f.get(r, "name", "name"), "name");
+  s.title = shownName(f.string(f.get(r, "name", "name"), "name"));
   s.count = f.integer(f.get(r, "count", "count"), "count");
-  if (s.count < 1) f.fail("count", "expected at least 1 robot");
+  if (s.count < 1 || s.count > kMaxRunRobots)
+    f.fail("count", "expected 1 to " + std::to_string(kMaxRunRobots) + " robots, found " + std::to_string(s.count));
   std::string kind = "places";
   if (const json* k = f.find(r, "formation_kind")) {
     kind = f.string(*k, "formation_kind");
@@ -46,8 +47,13 @@ void readScenario(const std::string& path, RecordedRun& run) {
   const json& sim = f.get(r, "sim", "sim");
   s.dt = f.number(f.get(sim, "dt", "sim.dt"), "sim.dt");
   s.duration = f.number(f.get(sim, "duration", "sim.duration"), "sim.duration");
-  if (!(s.dt > 0)) f.fail("sim.dt", "must be > 0");
+  // The scenario format's ranges, and what follows from them: render walks the run step by
+  // step (k · dt), so a dt of 1e-300 would be 1e300 steps, which no run writes (issue 26).
+  if (!(s.dt > 0 && s.dt <= 1)) f.fail("sim.dt", "expected a time step in (0, 1] s, found " + shortNumber(s.dt));
   if (!(s.duration >= 0)) f.fail("sim.duration", "must be >= 0");
+  if (!(s.duration / s.dt <= SimSpec::kMaxSteps))
+    f.fail("sim.duration", "expected at most " + shortNumber(SimSpec::kMaxSteps) + " steps (duration / dt), found " +
+                               shortNumber(s.duration) + " s / " + shortNumber(s.dt) + " s = " + shortNumber(s.duration / s.dt));
 
   const json& robot = f.get(r, "robot", "robot");
   s.robot_radius = f.number(f.get(robot, "radius", "robot.radius"), "robot.radius");
@@ -83,6 +89,8 @@ void readScenario(const std::string& path, RecordedRun& run) {
   for (const auto& [i, j] : readFormationLinks(f, formation, s.places, s.count)) s.links.push_back({i, j});
 
   const json& start = f.array(f.get(r, "start", "start"), "start");
+  if (static_cast<int>(start.size()) != s.count)
+    f.fail("start", "expected one start per robot (" + std::to_string(s.count) + "), found " + std::to_string(start.size()));
   for (std::size_t i = 0; i < start.size(); ++i) {
     const std::string name = "start[" + std::to_string(i) + "]";
     const json& st = start[i];
@@ -114,7 +122,7 @@ void readScenario(const std::string& path, RecordedRun& run) {
 void readMetrics(const std::string& path, RecordedRun& run) {
   const JsonFile f(path);
   const json& r = f.root();
-  run.status = f.string(f.get(r, "status", "status"), "status");
+  run.status = shownName(f.string(f.get(r, "status", "status"), "status"));  // shown in a note
   if (const json* p = f.find(r, "leader_pacing")) run.pacing = boolean(f, *p, "leader_pacing");
   const json* collisions = f.find(r, "collisions");
   if (!collisions) return;  // a run that was killed: metrics.json says "running" and no more
@@ -126,6 +134,10 @@ void readMetrics(const std::string& path, RecordedRun& run) {
     if (!e.is_object()) f.fail(name, "expected an object, found " + shownJson(e));
     ContactEvent c{};
     c.time = f.number(f.get(e, "time", name + ".time"), name + ".time");
+    // A contact is drawn at its step, time / dt: a time outside the run has no step.
+    const double last = run.setup.duration + run.setup.dt;
+    if (!(c.time >= 0 && c.time <= last))
+      f.fail(name + ".time", "expected a time in the run, 0.." + shortNumber(last) + " s, found " + shortNumber(c.time));
     const std::string kind = f.string(f.get(e, "kind", name + ".kind"), name + ".kind");
     const char* key = nullptr;
     if (kind == "robot_robot") {

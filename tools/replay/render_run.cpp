@@ -136,6 +136,10 @@ std::string defaultRenderFolder(const std::string& dir) { return (fs::path(dir) 
 
 RenderReport renderRecordedRun(const RenderRequest& request, void (*on_notes)(const std::vector<std::string>&)) {
   const auto wall_start = std::chrono::steady_clock::now();
+  // The stop session, from the first byte read: SIGINT and SIGTERM stop the reading (the
+  // readers throw ReadStopped, nothing written) as well as the drawing (the frames so far are
+  // kept, the video finished). The command's, when a command runs this.
+  std::optional<os::StopSignals> stop_signals(std::in_place);
   RecordedRun run;
   try {
     run = openRecordedRun(request.dir);
@@ -200,11 +204,9 @@ RenderReport renderRecordedRun(const RenderRequest& request, void (*on_notes)(co
   }
   if (on_notes) on_notes(report.notes);
 
+  if (os::stopSignal() != 0) throw ReadStopped(run.dir + ": stopped before the first frame");
   const os::Dir out = openOutputFolder(report.out, "formsim render");
   FrameRecorder recorder(setup, out);
-  // The stop session: the command's, when a command runs this (a stop request during an
-  // earlier run of the same command stops this one too), else this run's own.
-  std::optional<os::StopSignals> stop_signals(std::in_place);
 
   const double dt = setup.dt;
   const std::vector<ContactEvent> no_contacts;
@@ -222,7 +224,7 @@ RenderReport renderRecordedRun(const RenderRequest& request, void (*on_notes)(co
   std::vector<int> place_of;  // robot -> place (places.csv), applied up to the current step
   std::size_t next_place = 0;
 
-  for (;;) {
+  for (;;) try {
     if (os::stopSignal() != 0) break;
     const bool frames_left = recorder.framesLeft() && recorder.nextFrameTime() <= setup.to;
     std::optional<std::int64_t> k;
@@ -298,6 +300,8 @@ RenderReport renderRecordedRun(const RenderRequest& request, void (*on_notes)(co
     }
     recorder.onStep(state);
     last_step = *k;
+  } catch (const ReadStopped&) {
+    break;  // a stop seen by a reader: end as at the loop's own check, the frames so far kept
   }
   recorder.finish();
   report.stopped_by = os::stopSignal();

@@ -15,6 +15,7 @@
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include "core/path_planner.hpp"
@@ -363,6 +364,11 @@ ScenarioSpec loadScenarioString(const std::string& yaml_text, const std::string&
   try {
     scanYamlText(yaml_text, source_name, /*is_override=*/false);
     documents = YAML::LoadAll(yaml_text);
+  } catch (const YAML::DeepRecursion& e) {
+    // scanYamlText refuses deep nesting first; this is the net for yaml-cpp's own guard.
+    throw ScenarioError("maps and lists are nested too deep here (the limit is " + std::to_string(kMaxYamlNesting) + ")",
+                        source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0,
+                        "");
   } catch (const YAML::ParserException& e) {
     throw ScenarioError("YAML syntax error: " + e.msg, source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0,
                         e.mark.column >= 0 ? e.mark.column + 1 : 0, "");

@@ -38,12 +38,14 @@ class Scanner : public YAML::EventHandler {
   void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
                        YAML::EmitterStyle::value) override {
     checkTag(mark, tag);
+    enter(mark);
   }
-  void OnSequenceEnd() override {}
+  void OnSequenceEnd() override { --depth_; }
   void OnMapStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t, YAML::EmitterStyle::value) override {
     checkTag(mark, tag);
+    enter(mark);
   }
-  void OnMapEnd() override {}
+  void OnMapEnd() override { --depth_; }
 
   const YAML::Mark& documentMark() const { return mark_; }
 
@@ -62,8 +64,17 @@ class Scanner : public YAML::EventHandler {
                    "': write the value without a tag (quote it to make it a string)");
   }
 
+  // A map or list opened at `mark`, inside depth_ others: refused past kMaxYamlNesting, at
+  // its place, before yaml-cpp's own recursion guard ends the parse with "bad file".
+  void enter(const YAML::Mark& mark) {
+    if (++depth_ > kMaxYamlNesting)
+      fail(mark, "maps and lists are nested more than " + std::to_string(kMaxYamlNesting) +
+                     " deep here (the limit of a scenario file; a scenario needs fewer than 10 levels)");
+  }
+
   std::string where_;
   bool is_override_;
+  int depth_ = 0;
   YAML::Mark mark_ = YAML::Mark::null_mark();
 };
 

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/stop_request.hpp"
 #include "os/dir.hpp"
 #include "os/printable.hpp"
 #include "os/signals.hpp"
@@ -110,6 +111,8 @@ const nlohmann::json* lookup(const nlohmann::json& doc, const std::string& dotte
   return node;
 }
 
+bool stopSignalled() { return os::stopSignal() != 0; }
+
 /// What metrics.json says while the run is under way, or when it failed before the first step.
 constexpr const char* kRunningMessage =
     "the run has started and not ended; if no formsim process is writing this folder, it was killed";
@@ -203,8 +206,26 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   // earlier run of the same command stops this one too), else this run's own.
   g_interrupted_by.store(0);
   std::optional<os::StopSignals> stop_signals(std::in_place);
+  // Core's long computations (the escape road map's build, seconds with thousands of
+  // obstacles) stop on the same flag (core/stop_request.hpp).
+  setStopQuery(&stopSignalled);
 
-  Simulation sim(spec);
+  std::optional<Simulation> built;
+  try {
+    built.emplace(spec);
+  } catch (const StopRequested& e) {
+    const int sig = os::stopSignal();
+    g_interrupted_by.store(sig);
+    const std::string why = std::string("interrupted by ") + (sig == SIGTERM ? "SIGTERM" : "SIGINT") +
+                            " before the first step (" + e.what() + ")";
+    try {
+      out.writeAtomically("metrics.json", unfinishedJson(spec, "interrupted", why));
+    } catch (const std::exception&) {
+    }
+    std::fprintf(stderr, "formsim: run interrupted: %s\n", why.c_str());
+    return kExitRunFailed;
+  }
+  Simulation& sim = *built;
   RunMetrics metrics(spec);
   Progress progress(options.quiet, sim.totalSteps());
   const auto wall_start = std::chrono::steady_clock::now();
