@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
+#include <optional>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -21,6 +23,7 @@
 #include "cli/bench_workload.hpp"
 #include "os/printable.hpp"
 #include "os/process.hpp"
+#include "os/signals.hpp"
 #include "cli/subcommands.hpp"
 #include "sim/run.hpp"
 #include "sim/csv_writer.hpp"
@@ -34,6 +37,16 @@ namespace formsim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+/// SIGINT or SIGTERM during a measurement: bench stops at the next step, writes nothing (no
+/// --json file, its temporary folders removed on the way out) and ends by the signal.
+struct BenchStopped : std::runtime_error {
+  BenchStopped() : std::runtime_error("stopped") {}
+};
+
+void stopIfAsked() {
+  if (os::stopSignal() != 0) throw BenchStopped();
+}
 
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
@@ -81,6 +94,7 @@ PipelineTimes runPipeline(const ScenarioSpec& spec, int warmup, int steps, const
   StepTiming timing;
   double record = 0, total = 0;
   for (int s = 0; s < warmup + steps; ++s) {
+    stopIfAsked();
     const bool timed = s >= warmup;
     if (s == warmup) sim.setTiming(&timing);
     const Clock::time_point start = Clock::now();
@@ -153,6 +167,7 @@ double runFloor(const ScenarioSpec& spec, int warmup, int steps) {
   const std::vector<WheelInput> inputs(defs.size());  // F = 0, T = 0
   double total = 0;
   for (int s = 0; s < warmup + steps; ++s) {
+    stopIfAsked();
     const Clock::time_point start = Clock::now();
     world.applyInputs(inputs);
     world.step(spec.sim.dt);
@@ -187,14 +202,27 @@ double memoryPerRobot(const BenchWorkloadDef& def, int warmup, int steps) {
   char spec[256];
   std::snprintf(spec, sizeof spec, "%d,%llu,%d,%.17g,%d,%d", def.robots, static_cast<unsigned long long>(def.seed),
                 def.threads, def.duration, warmup, steps);
+  os::Child child;
   try {
     os::SpawnOptions o;
     o.out = os::Stream::pipe();
     o.err = os::Stream::null();
-    os::Child child = os::spawn("/proc/self/exe", {"formsim", "bench", "--memory-child", spec}, o);
-    const std::string text = os::readTail(child.stdoutFd(), 256);
-    if (os::exitCode(child.wait()) != 0) return -1;
-    return std::stod(text);
+    // Its own group: bench decides how it ends (a SIGTERM to bench alone must not leave it).
+    o.own_process_group = true;
+    child = os::spawn("/proc/self/exe", {"formsim", "bench", "--memory-child", spec}, o);
+  } catch (const std::exception&) {
+    return -1;
+  }
+  const std::optional<std::string> text = os::readTailUnlessStopped(child.stdoutFd(), 256);
+  const std::optional<int> status = text ? os::waitUnlessStopped(child) : std::nullopt;
+  if (!status) {
+    child.kill(SIGTERM);
+    child.wait();
+    throw BenchStopped();
+  }
+  if (os::exitCode(*status) != 0) return -1;
+  try {
+    return std::stod(*text);
   } catch (const std::exception&) {
     return -1;
   }
@@ -243,6 +271,7 @@ nlohmann::json renderBench(const BenchOptions& options) {
   LiveFrameRecorder recorder(spec, out_dir);
   double seconds = 0;
   for (;;) {
+    stopIfAsked();
     sim.senseAndControl();
     const Clock::time_point start = Clock::now();
     recorder.onStep(sim);
@@ -292,6 +321,9 @@ void validate(const BenchOptions& o) {
 
 int runBench(const BenchOptions& options) {
   validate(options);
+  // SIGINT and SIGTERM end the measurement at the next step (BenchStopped); nothing is
+  // written then, and the command ends by the signal.
+  const os::StopSignals stop_signals;
   const double dt = 1.0 / 60.0;
   nlohmann::json doc;
   doc["machine"] = {{"cpu", cpuModel()}, {"hardware_threads", std::thread::hardware_concurrency()}};
@@ -410,8 +442,10 @@ int runBench(const BenchOptions& options) {
                 options.gl.c_str(), r["frames"].get<long long>(), r["seconds"].get<double>(), r["frames_per_second"].get<double>());
     doc["render"] = r;
   }
+  stopIfAsked();  // a stop during the last measurement: no --json file from a cut run
   if (!options.json_path.empty()) {
-    // The stream buffers: a full disk (or /dev/full) shows only when it is flushed and closed.
+    // Written inside the stop session: a signal now lets the write finish (SA_RESTART), so
+    // the file is never cut short. The stream buffers: a full disk (or /dev/full) shows only when it is flushed and closed.
     std::ofstream out(options.json_path);
     out << doc.dump(2) << "\n";
     out.flush();
@@ -463,6 +497,10 @@ Subcommand addBenchCommand(CLI::App& app) {
             a->opts.safety = !a->no_safety;
             try {
               return runBench(a->opts);
+            } catch (const BenchStopped&) {
+              std::fprintf(stderr, "formsim: bench: interrupted by %s; nothing was written\n",
+                           os::stopSignal() == SIGTERM ? "SIGTERM" : "SIGINT");
+              return kExitRunFailed;  // runCli then ends the process by the signal
             } catch (const std::invalid_argument& e) {
               std::fprintf(stderr, "formsim: %s\n", terminalSafe(e.what()).c_str());
               return kExitBadInput;

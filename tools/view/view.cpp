@@ -1,17 +1,23 @@
 #include "view/view.hpp"
 
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <new>
 
 #include "os/dir.hpp"
 #include "os/printable.hpp"
+#include "os/signals.hpp"
 #include "plot/error.hpp"
 #include "view/page_writer.hpp"
 
 namespace formsim::view {
 
 ViewResult writeView(const std::string& run_dir, const ViewOptions& options) {
+  // SIGINT and SIGTERM stop the reading (the CSV readers throw ReadStopped); view.html is
+  // then not replaced, and the command ends by the signal. The command's session when a
+  // command runs this.
+  const os::StopSignals stop_signals;
   os::Dir dir;
   try {
     dir = os::Dir::open(run_dir, /*create=*/false);
@@ -21,6 +27,7 @@ ViewResult writeView(const std::string& run_dir, const ViewOptions& options) {
   }
   const ViewData data = readViewData(run_dir, options.limits);
   const std::string page = pageHtml(data);
+  if (os::stopSignal() != 0) throw ReadStopped(run_dir + ": stopped before view.html was written");
   dir.writeAtomically("view.html", page);
   ViewResult r;
   r.path = dir.pathOf("view.html");
@@ -50,6 +57,10 @@ int viewRun(const std::string& run_dir, const ViewOptions& options) {
                        file, options.limits.max_points);
     }
     return 0;
+  } catch (const ReadStopped&) {
+    std::fprintf(stderr, "formsim: view: interrupted by %s; view.html was not written\n",
+                 os::stopSignal() == SIGTERM ? "SIGTERM" : "SIGINT");
+    return 1;  // runCli then ends the process by the signal
   } catch (const RunReadError& e) {
     std::fprintf(stderr, "formsim: view: %s\n", terminalSafe(e.what()).c_str());
     return 2;
