@@ -239,6 +239,9 @@ int memoryChild(const std::string& spec) {
     return kExitBadInput;
   }
   def.seed = seed;
+  // Ended by bench with SIGTERM when bench is stopped: it then stops at the next step too
+  // (measureMemoryHere gives -1) and removes its temporary folder on the way out.
+  const os::StopSignals stop_signals;
   std::printf("%.17g\n", measureMemoryHere(def, warmup, steps));
   return std::fflush(stdout) == 0 ? kExitOk : kExitRunFailed;
 }
