@@ -65,10 +65,12 @@ Obstacle readObstacle(const JsonFile& f, const json& o, const std::string& name)
     ob.shape = c;
   } else if (kind == "polygon") {
     PolygonObstacle p;
-    p.vertices = f.points(f.get(o, "points", name + ".points"), name + ".points");
-    if (p.vertices.size() < 3 || p.vertices.size() > kMaxRunPolygonVertices)
-      f.fail(name + ".points", "expected a polygon of 3 to " + std::to_string(kMaxRunPolygonVertices) + " points (the scenario format's), found " +
-                                   std::to_string(p.vertices.size()));
+    const json& points = f.array(f.get(o, "points", name + ".points"), name + ".points");
+    // The size first: a million points are refused before any of them is read.
+    if (points.size() < 3 || points.size() > kMaxRunPolygonVertices)
+      f.fail(name + ".points", "expected a polygon of 3 to " + std::to_string(kMaxRunPolygonVertices) +
+                                   " points (the scenario format's), found " + std::to_string(points.size()));
+    p.vertices = f.points(points, name + ".points");
     ob.shape = p;
   } else if (kind == "wall") {
     WallObstacle w;
