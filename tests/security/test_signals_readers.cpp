@@ -241,6 +241,24 @@ TEST_P(ReaderSignals, BenchStopsEndsItsChildAndWritesNoJson) {
   EXPECT_TRUE(fs::is_empty(dir / "tmp")) << "a temporary folder was left in " << (dir / "tmp");
 }
 
+TEST_P(ReaderSignals, RunStopsDuringTheEscapeRoadMapBuild) {
+  // 2,000 trees with the escape layer: its road map's build took minutes before issue 26 and
+  // ignored Ctrl-C; it now takes seconds and checks the stop flag once per node.
+  const int sig = GetParam();
+  const fs::path dir = workDir(std::to_string(sig));
+  const fs::path field = dir / "field.yaml";
+  const std::string make = "/usr/bin/python3 '" FORMSIM_SOURCE_DIR "/tests/hardening/obstacle_field.py' 2000 > '" +
+                           field.string() + "'";
+  ASSERT_EQ(std::system(make.c_str()), 0);
+  const fs::path out = dir / "out";
+  // metrics.json says "running" once the folder is claimed; the build starts right after.
+  const Stopped s = stopWhile({"run", field.string(), "--out", out.string(), "--quiet"},
+                              [&](pid_t) { return fs::exists(out / "scenario.json"); }, sig);
+  expectEndedBy(s, sig);
+  const std::string metrics = readFile(out / "metrics.json");
+  EXPECT_NE(metrics.find("\"status\": \"interrupted\""), std::string::npos) << metrics;
+}
+
 INSTANTIATE_TEST_SUITE_P(Signals, ReaderSignals, ::testing::Values(SIGINT, SIGTERM),
                          [](const ::testing::TestParamInfo<int>& i) { return i.param == SIGINT ? "SIGINT" : "SIGTERM"; });
 
