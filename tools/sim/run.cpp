@@ -9,6 +9,7 @@
 #include <csignal>
 #include <cstdio>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 
@@ -113,6 +114,34 @@ const nlohmann::json* lookup(const nlohmann::json& doc, const std::string& dotte
 
 bool stopSignalled() { return os::stopSignal() != 0; }
 
+/// Core's stop query (core/stop_request.hpp) while a run builds its Simulation: installed by
+/// the first of the runs building at once (threads of a challenge), removed by the last, so
+/// that nothing outside a run (a Python Simulation after an interrupted run, whose stop
+/// request is never cleared) is stopped by a stale request.
+class RunStopQuery {
+ public:
+  RunStopQuery() {
+    const std::lock_guard<std::mutex> lock(mutex());
+    if (users()++ == 0) setStopQuery(&stopSignalled);
+  }
+  ~RunStopQuery() {
+    const std::lock_guard<std::mutex> lock(mutex());
+    if (--users() == 0) setStopQuery(nullptr);
+  }
+  RunStopQuery(const RunStopQuery&) = delete;
+  RunStopQuery& operator=(const RunStopQuery&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static int& users() {
+    static int n = 0;
+    return n;
+  }
+};
+
 /// What metrics.json says while the run is under way, or when it failed before the first step.
 constexpr const char* kRunningMessage =
     "the run has started and not ended; if no formsim process is writing this folder, it was killed";
@@ -206,12 +235,11 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   // earlier run of the same command stops this one too), else this run's own.
   g_interrupted_by.store(0);
   std::optional<os::StopSignals> stop_signals(std::in_place);
-  // Core's long computations (the escape road map's build, seconds with thousands of
-  // obstacles) stop on the same flag (core/stop_request.hpp).
-  setStopQuery(&stopSignalled);
-
   std::optional<Simulation> built;
   try {
+    // Core's long computations (the escape road map's build, seconds with thousands of
+    // obstacles) stop on the same flag.
+    const RunStopQuery stop_query;
     built.emplace(spec);
   } catch (const StopRequested& e) {
     const int sig = os::stopSignal();
