@@ -3,8 +3,8 @@
 2,000 obstacles). The layout is a jittered grid, 2.5 m apart, with jitter and radii from a
 fixed linear congruential sequence: the same N gives the same bytes on every machine.
 
-    /usr/bin/python3 tests/hardening/obstacle_field.py 2000 > /tmp/field2000.yaml
-    build/tools/formsim run /tmp/field2000.yaml --out /tmp/field2000 --set sim.duration=2
+    /usr/bin/python3 tests/hardening/obstacle_field.py 2000 > out/field2000.yaml
+    build/tools/formsim run out/field2000.yaml --out out/field2000
 
 Six robots in a diamond follow the leader along the field's middle row (a lane kept free), so
 robots whose places are behind trees take detours: the road map is built and queried.
