@@ -48,7 +48,7 @@ std::string shortNumber(double v) {
 Obstacle readObstacle(const JsonFile& f, const json& o, const std::string& name) {
   if (!o.is_object()) f.fail(name, "expected an object, found " + shownJson(o));
   Obstacle ob;
-  if (const json* n = f.find(o, "name")) ob.name = f.string(*n, name + ".name");
+  if (const json* n = f.find(o, "name")) ob.name = shownName(f.string(*n, name + ".name"));
   const std::string kind = f.string(f.get(o, "kind", name + ".kind"), name + ".kind");
   if (kind == "box") {
     BoxObstacle b;
@@ -65,8 +65,12 @@ Obstacle readObstacle(const JsonFile& f, const json& o, const std::string& name)
     ob.shape = c;
   } else if (kind == "polygon") {
     PolygonObstacle p;
-    p.vertices = f.points(f.get(o, "points", name + ".points"), name + ".points");
-    if (p.vertices.size() < 3) f.fail(name + ".points", "a polygon needs at least 3 points");
+    const json& points = f.array(f.get(o, "points", name + ".points"), name + ".points");
+    // The size first: a million points are refused before any of them is read.
+    if (points.size() < 3 || points.size() > kMaxRunPolygonVertices)
+      f.fail(name + ".points", "expected a polygon of 3 to " + std::to_string(kMaxRunPolygonVertices) +
+                                   " points (the scenario format's), found " + std::to_string(points.size()));
+    p.vertices = f.points(points, name + ".points");
     ob.shape = p;
   } else if (kind == "wall") {
     WallObstacle w;

@@ -9,11 +9,13 @@
 #include <csignal>
 #include <cstdio>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "core/stop_request.hpp"
 #include "os/dir.hpp"
 #include "os/printable.hpp"
 #include "os/signals.hpp"
@@ -110,6 +112,36 @@ const nlohmann::json* lookup(const nlohmann::json& doc, const std::string& dotte
   return node;
 }
 
+bool stopSignalled() { return os::stopSignal() != 0; }
+
+/// Core's stop query (core/stop_request.hpp) while a run builds its Simulation: installed by
+/// the first of the runs building at once (threads of a challenge), removed by the last, so
+/// that nothing outside a run (a Python Simulation after an interrupted run, whose stop
+/// request is never cleared) is stopped by a stale request.
+class RunStopQuery {
+ public:
+  RunStopQuery() {
+    const std::lock_guard<std::mutex> lock(mutex());
+    if (users()++ == 0) setStopQuery(&stopSignalled);
+  }
+  ~RunStopQuery() {
+    const std::lock_guard<std::mutex> lock(mutex());
+    if (--users() == 0) setStopQuery(nullptr);
+  }
+  RunStopQuery(const RunStopQuery&) = delete;
+  RunStopQuery& operator=(const RunStopQuery&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static int& users() {
+    static int n = 0;
+    return n;
+  }
+};
+
 /// What metrics.json says while the run is under way, or when it failed before the first step.
 constexpr const char* kRunningMessage =
     "the run has started and not ended; if no formsim process is writing this folder, it was killed";
@@ -203,8 +235,25 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   // earlier run of the same command stops this one too), else this run's own.
   g_interrupted_by.store(0);
   std::optional<os::StopSignals> stop_signals(std::in_place);
-
-  Simulation sim(spec);
+  std::optional<Simulation> built;
+  try {
+    // Core's long computations (the escape road map's build, seconds with thousands of
+    // obstacles) stop on the same flag.
+    const RunStopQuery stop_query;
+    built.emplace(spec);
+  } catch (const StopRequested& e) {
+    const int sig = os::stopSignal();
+    g_interrupted_by.store(sig);
+    const std::string why = std::string("interrupted by ") + (sig == SIGTERM ? "SIGTERM" : "SIGINT") +
+                            " before the first step (" + e.what() + ")";
+    try {
+      out.writeAtomically("metrics.json", unfinishedJson(spec, "interrupted", why));
+    } catch (const std::exception&) {
+    }
+    std::fprintf(stderr, "formsim: run interrupted: %s\n", why.c_str());
+    return kExitRunFailed;
+  }
+  Simulation& sim = *built;
   RunMetrics metrics(spec);
   Progress progress(options.quiet, sim.totalSteps());
   const auto wall_start = std::chrono::steady_clock::now();
