@@ -12,6 +12,7 @@ add_library(formsim_core STATIC
   controller_registry.cpp
   convex_region.cpp
   escape.cpp
+  escape_goal.cpp
   escape_roadmap.cpp
   graph_controller.cpp
   leader_follower_controller.cpp

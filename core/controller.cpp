@@ -28,6 +28,27 @@ Vec2 handleAccelerationOf(const UnicycleState& state, const RobotParams& params,
          handleDrift(state, params.handle_length);
 }
 
+bool filterable(CommandKind kind) {
+  switch (kind) {
+    // Each ends as wheel inputs computed from the snapshot alone, so its ḧ is known and the
+    // filter can replace it by the nearest safe ḧ.
+    case CommandKind::HandleAcceleration:
+    case CommandKind::UnicycleVelocity:
+    case CommandKind::WheelInput:
+      return true;
+  }
+  return false;  // a value outside the enumeration (a cast): refused, not run unfiltered
+}
+
+const char* commandKindName(CommandKind kind) {
+  switch (kind) {
+    case CommandKind::HandleAcceleration: return "handle_acceleration";
+    case CommandKind::UnicycleVelocity: return "unicycle_velocity";
+    case CommandKind::WheelInput: return "wheel_input";
+  }
+  return "unknown";
+}
+
 void Controller::controlBatch(std::span<const Observation> robots, std::span<Command> out) const {
   assert(robots.size() == out.size());
   for (std::size_t k = 0; k < robots.size(); ++k) out[k] = control(robots[k]);

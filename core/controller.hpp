@@ -83,6 +83,15 @@ WheelInput wheelInputFor(const Command& command, const UnicycleState& state, con
 /// The handle acceleration ḧ = M(θ) [F/m, T/J]ᵀ + c that wheel inputs give (docs/model.md §1).
 Vec2 handleAccelerationOf(const UnicycleState& state, const RobotParams& params, const WheelInput& input);
 
+/// True when a command of this kind has a handle acceleration known before it is applied
+/// (wheelInputFor, then handleAccelerationOf): the quantity the safety layer filters
+/// (docs/safety.md, "Every law, every door"). All three kinds have one today; the switch has no
+/// default so that a new kind must answer here, and a law that returns a kind answering false
+/// is refused by Simulation with the law's name and the kind, never run unfiltered.
+bool filterable(CommandKind kind);
+/// The kind's name as laws write it ("handle_acceleration", "unicycle_velocity", "wheel_input").
+const char* commandKindName(CommandKind kind);
+
 class Controller {
  public:
   virtual ~Controller() = default;

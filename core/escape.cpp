@@ -229,22 +229,15 @@ void EscapeLayer::adjust(Observation& obs, std::int64_t step) {
   const Vec2 start = map_->pushOut(h);
   const Vec2 g = goalOf(obs);
   r.goal = g;
-  // The law's place becomes `place`; detached: no leader motion, no neighbours (see header).
-  auto tell = [&obs](const Vec2& place, bool detached) {
+  // The law's place becomes `place`; detached: a leader at rest beyond it and a stand-in
+  // neighbour, so that every law's target is `place` (core/escape_goal.hpp).
+  auto tell = [&obs, &r, this](const Vec2& place, bool detached) {
     if (detached) {
-      obs.offset_W = Vec2::Zero();
-      obs.leader.p_WVL = place;
-      obs.leader.v_WVL = Vec2::Zero();
-      obs.leader.a_WVL = Vec2::Zero();
-      obs.neighbor_id = {};
-      obs.neighbor_p_WH = {};
-      obs.neighbor_v_WH = {};
-      obs.neighbor_offset_W = {};
-      obs.neighbor_distance = {};
+      tellDetached(obs, place, config_.lookahead, r.detached);
     } else {
       obs.offset_W = place - obs.leader.p_WVL;
+      obs.place_W = place;
     }
-    obs.place_W = place;
   };
 
   // Yielding: backing away, the law told the point behind and nothing else (see header).

@@ -22,12 +22,16 @@
 //      the current g every step). The law is told a place on the line from h toward the point
 //      `lookahead` along that path, as far from h as the path's remaining length (so the
 //      attraction is the one the law would feel from its real place, but along the way round
-//      it), a leader at rest (the feed-forward of a leader on the other side of a wall would
-//      push into the wall) and no formation neighbours (their springs pull straight at the
-//      trap; the robot rejoins them when it has line of sight again).
+//      it), with the robot detached from its formation: a leader at rest (the feed-forward of
+//      a leader on the other side of a wall would push into the wall) and, instead of its
+//      formation neighbours (their springs pull straight at the trap; the robot rejoins them
+//      when it has line of sight again), one stand-in neighbour, both placed so that every
+//      law's target is the told place (core/escape_goal.hpp: an offset law's q_VL + o_i, a
+//      neighbour term's h_j + o_i − o_j, a graph's point at d_ij from h_j, leader_follower's
+//      q_L + r_d with a defined bearing).
 //   4. Blocked. When no such path exists (the free space separates h from g, e.g. a gap
-//      narrower than 2c), robot i is blocked: it is told to hold where it is (place = h, leader
-//      at rest, no neighbours), so it brakes instead of pushing into the gap, and its blocked
+//      narrower than 2c), robot i is blocked: it is told to hold where it is (place = h,
+//      detached as in 3), so it brakes instead of pushing into the gap, and its blocked
 //      record (since when, where) is kept. A robot blocked for blocked_timeout ends the run
 //      (Simulation::blockedOut()), with the record in metrics.json's `blocked`.
 //
@@ -68,7 +72,7 @@
 //      obstacle, and only the others moving lets it go round, e.g. along its obstacle toward
 //      them), or else less way left, or else the lower id. A yielding robot backs away, for
 //      yield_time seconds, toward the point D behind its handle point (opposite its first
-//      leg), told a leader at rest and no neighbours, and records itself neither held nor
+//      leg), detached as in 3, and records itself neither held nor
 //      stalled. Every robot that must yield does so at the same step (decided from step
 //      k − 1's records, whatever the order or thread), so the clog opens from its tail.
 
@@ -90,6 +94,7 @@
 #include <vector>
 
 #include "core/controller.hpp"
+#include "core/escape_goal.hpp"
 #include "core/escape_roadmap.hpp"
 #include "core/geometry.hpp"
 #include "core/types.hpp"
@@ -193,6 +198,7 @@ class EscapeLayer {
     double applied_scale = 1.0;
     std::vector<Vec2> neighbor_offset;   ///< the scaled neighbour offsets the law is told
     std::vector<double> neighbor_distance;
+    DetachedNeighbor detached;           ///< the stand-in neighbour of a detached robot
   };
   /// Applies the opening's scale to obs (offsets, place, neighbours); returns the scale.
   double open(Observation& obs, Robot& r);

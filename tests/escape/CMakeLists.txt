@@ -11,6 +11,16 @@ add_executable(test_escape_yield test_escape_yield.cpp)
 target_link_libraries(test_escape_yield PRIVATE formsim_sim formsim_scenario GTest::gtest_main formsim_warnings)
 target_include_directories(test_escape_yield PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(test_escape_yield PROPERTIES LABELS escape)
+# What a detached robot's law is told (core/escape_goal.hpp), for each built-in law.
+add_executable(test_escape_goal test_escape_goal.cpp)
+target_link_libraries(test_escape_goal PRIVATE formsim_core GTest::gtest_main formsim_warnings)
+gtest_discover_tests(test_escape_goal PROPERTIES LABELS escape)
+# The layers behind a C++ law registered by name (the Python doors: tests/python/test_layers.py).
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(test_every_law test_every_law.cpp)
+target_link_libraries(test_every_law PRIVATE formsim_sim formsim_scenario nlohmann_json::nlohmann_json GTest::gtest_main
+  formsim_warnings)
+gtest_discover_tests(test_every_law PROPERTIES LABELS escape)
 add_executable(test_place_assignment test_place_assignment.cpp)
 target_link_libraries(test_place_assignment PRIVATE formsim_sim formsim_scenario GTest::gtest_main formsim_warnings)
 target_include_directories(test_place_assignment PRIVATE ${PROJECT_SOURCE_DIR})

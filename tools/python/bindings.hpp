@@ -26,7 +26,8 @@ struct Spec {
 Spec loadSpec(std::string path, std::string text, std::string source_name, LoadOptions options);
 /// The same scenario with more `KEY=VALUE` overrides (after the spec's own).
 Spec withOverrides(const Spec& spec, const std::vector<std::string>& overrides);
-/// A copy of the spec whose law is the Python callable `fn` (named `name` in metrics.json).
+/// A copy of the spec whose law is the Python callable `fn` (named `name` in metrics.json), with
+/// the spec's own controller.safety and controller.escape layers behind it.
 std::shared_ptr<const ScenarioSpec> withPythonLaw(const ScenarioSpec& spec, py::object fn, const std::string& name,
                                                   double nearby_radius);
 

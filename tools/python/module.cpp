@@ -36,6 +36,11 @@ std::shared_ptr<const ScenarioSpec> withPythonLaw(const ScenarioSpec& spec, py::
   auto law = std::make_shared<const PythonLaw>(std::make_shared<PyRef>(std::move(fn)), name,
                                                std::make_shared<PyRef>(py::dict()), nearby_radius);
   copy->controller = makeControllerSpec(name, spec.controller.formation, law);
+  // The layers behind the law are the scenario's, whatever law runs (docs/safety.md, "Every law,
+  // every door"): a Python law passed as controller= runs with the file's controller.safety and
+  // controller.escape exactly as the same law registered by name would.
+  copy->controller.safety = spec.controller.safety;
+  copy->controller.escape = spec.controller.escape;
   return copy;
 }
 

@@ -303,6 +303,13 @@ void Simulation::filterCommand(int i, Scratch& scratch) {
   const auto k = static_cast<std::size_t>(i);
   RobotSnapshot& snap = snapshot_[k];
   const SafetyConfig& config = spec_.controller.safety;
+  // A command the layer cannot filter ends the run with a message, never goes out unfiltered
+  // (every kind can be filtered today: core/controller.hpp, filterable).
+  if (!filterable(snap.command.kind))
+    throw std::runtime_error("controller.safety: the law '" + spec_.controller.type + "' returned for robot " +
+                             std::to_string(i) + " a command of kind " + commandKindName(snap.command.kind) +
+                             ", which the safety layer cannot filter; turn controller.safety off or return "
+                             "handle_acceleration, unicycle_velocity or wheel_input");
   const Vec2& h = snap.handle.p_WH;
   // Its own rays' hits (scratch.points: the observation's buffer, free again after phase 2).
   safetySurfacePoints(h, ray_hits_[k], spec_.robot.sensor.rays, scratch.points);
