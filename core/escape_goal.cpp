@@ -20,10 +20,10 @@ void tellDetached(Observation& obs, const Vec2& place, double lead, DetachedNeig
   obs.offset_W = -lead * u;
   obs.place_W = place;
   storage.id[0] = obs.id;
-  storage.p_WH[0] = q;
-  storage.v_WH[0] = Vec2::Zero();
-  storage.offset_W[0] = Vec2::Zero();
-  storage.distance[0] = lead;
+  storage.p_WH[0] = place;
+  storage.v_WH[0] = obs.handle.v_WH;
+  storage.offset_W[0] = obs.offset_W + d;  // o_j − o_i = h_j − h_i: in formation with the robot
+  storage.distance[0] = 0.0;
   obs.neighbor_id = storage.id;
   obs.neighbor_p_WH = storage.p_WH;
   obs.neighbor_v_WH = storage.v_WH;

@@ -110,20 +110,39 @@ TEST(EscapeGoal, AHoldGivesNoPushForEveryLaw) {
   }
 }
 
-TEST(EscapeGoal, TheStandInIsNoOtherRobot) {
-  // One neighbour at the told leader's point with the robot's own id: leader_follower's leader
-  // robot (the first neighbour j < i) is then none, so it follows the told leader.
+TEST(EscapeGoal, TheStandInIsInFormationWithTheRobotAndNoOtherRobot) {
+  // One neighbour on the waypoint with the robot's own id (leader_follower's leader robot, the
+  // first neighbour j < i, is then none: it follows the told leader), in formation with the
+  // robot for displacement terms, at desired distance 0 for distance laws.
   Scene scene;
   Observation o = scene.observation(Vec2(0, 0), 0.3);
+  o.handle.v_WH = Vec2(0.2, -0.1);
   DetachedNeighbor storage;
   tellDetached(o, Vec2(5, 5), 2.0, storage);
   ASSERT_EQ(o.neighbor_id.size(), 1u);
   EXPECT_EQ(o.neighbor_id[0], o.id);
-  EXPECT_EQ(o.neighbor_p_WH[0], o.leader.p_WVL);
-  EXPECT_DOUBLE_EQ(o.neighbor_distance[0], 2.0);
-  EXPECT_DOUBLE_EQ((o.neighbor_offset_W[0] - o.offset_W).norm(), 2.0);  // d_ij = ‖o_j − o_i‖
+  EXPECT_EQ(o.neighbor_p_WH[0], Vec2(5, 5));
+  EXPECT_EQ(o.neighbor_v_WH[0], o.handle.v_WH);
+  EXPECT_LT(((o.neighbor_p_WH[0] - o.handle.p_WH) - (o.neighbor_offset_W[0] - o.offset_W)).norm(), 1e-12);
+  EXPECT_EQ(o.neighbor_distance[0], 0.0);
   EXPECT_EQ(o.leader.v_WVL, Vec2::Zero());
+  EXPECT_DOUBLE_EQ((o.leader.p_WVL - o.place_W).norm(), 2.0);  // the told leader, `lead` beyond
   EXPECT_EQ(o.place_W, Vec2(5, 5));
+}
+
+TEST(EscapeGoal, ConsensusPullsAsFromItsPlaceAlone) {
+  // The stand-in adds no pull to a displacement law: consensus's command is its leader terms'
+  // −k_l (h − w) − k_d ḣ (defaults k_l = 0.5 1/s², k_d = 1 1/s), as from its real place with
+  // its neighbours holding theirs.
+  const auto law = builtin("consensus");
+  Scene scene;
+  Observation o = scene.observation(Vec2(1, 2), 0.4);
+  o.handle.v_WH = Vec2(0.1, 0.3);
+  const Vec2 w = o.handle.p_WH + Vec2(6, -2);
+  DetachedNeighbor storage;
+  tellDetached(o, w, 1.0, storage);
+  const Vec2 expected = -0.5 * (o.handle.p_WH - w) - 1.0 * o.handle.v_WH;
+  EXPECT_LT((law->control(o).value - expected).norm(), 1e-12);
 }
 
 TEST(EscapeGoal, TheOldRewriteLeftLeaderFollowerWithoutATarget) {
