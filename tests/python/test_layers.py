@@ -59,7 +59,8 @@ def load(controller, layers):
     return formsim.load(swap(c), name="swap.yaml")
 
 
-# The four doors of this file: (name, controller text of the file, law passed as controller=).
+# The doors of this file, each as (name, the spec's controller, the law passed as controller=);
+# the velocity laws return unicycle_velocity commands.
 DOORS = [
     ("builtin", BUILTIN, None),
     ("python_run", BUILTIN, track),
@@ -93,7 +94,7 @@ def test_safety_and_escape_apply_through_every_door(tmp_path, door, controller, 
     r = formsim.run(load(controller, [SAFETY, ESCAPE]), out=tmp_path / "both", controller=law)
     assert r.ok, r.metrics.get("message")
     assert "safety" in r.metrics and "blocked" in r.metrics and "places" in r.metrics
-    assert r.metrics["blocked"] == []
+    assert r.metrics["blocked"]["robots"] == [] and not r.metrics["blocked"]["ended_run"]
     assert collisions(r.metrics) == 0
 
 
