@@ -1,8 +1,9 @@
 // What the escape layer tells a detached robot's law (core/escape_goal.hpp): for each of the
 // five built-in laws, a robot at rest whose observation is rewritten for a detour toward w gets
 // a command whose handle acceleration points toward w (positive component along w − h), over
-// headings all round and waypoints near and far; a hold (w = h) gives no push; and the old
-// rewrite (a leader at rest on w, zero offset, no neighbours) fails the first test for
+// headings all round and waypoints near and far; a hold (w = h) gives no push; the stand-in
+// neighbour adds no pull to a displacement law (consensus pulls as from its place alone); and
+// the old rewrite (a leader at rest on w, zero offset, no neighbours) fails the first test for
 // leader_follower, which is why the rewrite exists.
 
 #include <cmath>
