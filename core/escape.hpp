@@ -104,7 +104,8 @@ namespace formsim {
 struct EscapeConfig {
   bool enabled = false;
   double margin = 0.1;           ///< [m] >= 0: clearance kept beyond the chassis bounding radius
-  double lookahead = 1.0;        ///< [m] > 0: how far along the detour the robot aims
+  double lookahead = 1.0;        ///< [m] > 0: how far along the detour the robot aims (and the
+                                 ///< told leader stands beyond a detached robot's place, core/escape_goal.hpp)
   double replan_period = 1.0;    ///< [s] > 0: a detour is replanned this often
   double blocked_timeout = 20.0; ///< [s] > 0: a robot blocked this long ends the run
   int circle_segments = 12;      ///< N in 8..256: the polygon of each inflated corner
