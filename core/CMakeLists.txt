@@ -13,6 +13,7 @@ add_library(formsim_core STATIC
   controller_registry.cpp
   convex_region.cpp
   escape.cpp
+  escape_goal.cpp
   escape_roadmap.cpp
   hull_grid.cpp
   graph_controller.cpp
