@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/challenge_table.hpp"
+#include "core/controller_registry.hpp"
 #include "cli/data_dir.hpp"
 #include "cli/subcommands.hpp"
 #include "os/printable.hpp"
@@ -24,6 +25,9 @@ Subcommand addChallengeCommand(CLI::App& app) {
                   "source-tree scenarios)");
   cmd->add_option("--seeds", o->seeds, "seeds 1..N of every file and configuration")->check(CLI::Range(1, 10000))->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "runs at once (1..64)")->check(CLI::Range(1, 64))->capture_default_str();
+  cmd->add_option("--law", o->law,
+                  "run every file with this law (a name of 'formsim controllers', its default parameters) instead "
+                  "of the file's own; a file the law cannot run is reported n/a");
   cmd->add_flag("--quiet", o->quiet, "no progress on stderr");
   cmd->add_flag("--force", o->force, "replace the runs of an earlier challenge in DIR (else such a DIR is refused)");
   return {cmd, [o] {
@@ -36,6 +40,13 @@ Subcommand addChallengeCommand(CLI::App& app) {
                 return static_cast<int>(kExitBadInput);
               }
               o->scenario_dir = dir + "/challenge";
+            }
+            if (!o->law.empty() && findController(o->law) == nullptr) {
+              std::string names;
+              for (const ControllerInfo* info : registeredControllers()) names += (names.empty() ? "" : ", ") + info->name;
+              std::fprintf(stderr, "formsim: challenge: --law %s: no such law (the laws are %s)\n",
+                           terminalSafe(o->law).c_str(), names.c_str());
+              return static_cast<int>(kExitBadInput);
             }
             try {
               // One stop session for all the runs: Ctrl-C or SIGTERM ends the current runs as

@@ -89,7 +89,10 @@ std::string challengeTable(const ChallengeOptions& o) {
         j.seed = seed;
         j.dir = (fs::path(o.out_dir) / files[f].stem() / (std::string(configs()[c].name) + "_seed" + std::to_string(seed))).string();
         LoadOptions lo;
-        lo.overrides = configs()[c].overrides;
+        // --law: the file's controller section replaced by the law alone (its defaults), then
+        // the configuration's layers on top.
+        if (!o.law.empty()) lo.overrides.push_back("controller={type: " + o.law + "}");
+        lo.overrides.insert(lo.overrides.end(), configs()[c].overrides.begin(), configs()[c].overrides.end());
         lo.seed = static_cast<std::uint64_t>(seed);
         try {
           j.spec = loadScenarioFile(files[f].string(), lo);
@@ -210,7 +213,9 @@ std::string challengeTable(const ChallengeOptions& o) {
          << (failed > 0 ? " (" + std::to_string(failed) + " failed)" : "") << " |\n";
     }
   }
-  md << "\nSeeds 1.." << o.seeds << " of each file (random starts). Zero contacts: no robot–robot and no robot–obstacle "
+  md << "\nSeeds 1.." << o.seeds << " of each file (random starts)"
+     << (o.law.empty() ? std::string(", each with its own law") : ", each file's law replaced by `" + o.law + "` with its default parameters")
+     << ". Zero contacts: no robot–robot and no robot–obstacle "
      << "contact in the run. Arrived: metrics.json `arrived` (every robot within output.convergence_tolerance, at "
      << "most 0.5 m, of its own place over the last output.arrival_window seconds). In shape: metrics.json "
      << "`reformed` (the Procrustes shape error under the tolerance, wherever the swarm stands: also behind a wall). "

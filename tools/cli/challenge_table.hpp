@@ -28,6 +28,9 @@ struct ChallengeOptions {
   int jobs = 2;              ///< runs at once, >= 1
   bool quiet = false;
   bool force = false;        ///< replace the runs of an earlier challenge in out_dir (--force)
+  /// A built-in or registered law that replaces each file's (with that law's default
+  /// parameters; the layers as each configuration says); empty: the file's own law (--law).
+  std::string law;
 };
 
 /// Runs everything and returns the table in Markdown (with its footnotes). Throws
