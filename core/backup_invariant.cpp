@@ -19,12 +19,11 @@ Vec2 backupStop(const Vec2& v_WH, double a, double dt) {
   assert(a > 0.0 && dt > 0.0);
   const double speed = v_WH.norm();
   if (!(speed > 0.0)) return Vec2::Zero();
-  // n steps at −a v̂ (each runs s dt − a dt²/2 at the speed s it starts with), then one at
-  // −v/dt from the speed left, s_r = speed − n a dt in (0, a dt], which runs s_r dt/2.
+  // n steps at −a v̂ leave the speeds s − k a dt > 0 (k = 1..n), each run for dt; the step at
+  // −v/dt that follows leaves 0 and runs nothing.
   const double n = std::max(0.0, std::ceil(speed / (a * dt)) - 1.0);
-  const double rest = speed - n * a * dt;
-  const double length = n * speed * dt - 0.5 * a * dt * dt * n * n + 0.5 * rest * dt;
-  return v_WH * (length / speed);
+  const double length = dt * (n * speed - 0.5 * a * dt * n * (n + 1.0));
+  return v_WH * (std::max(0.0, length) / speed);
 }
 
 double backupClearance(const Vec2& p_WH, const Vec2& v_WH, double a, double dt, const Vec2& p_W) {
@@ -33,34 +32,15 @@ double backupClearance(const Vec2& p_WH, const Vec2& v_WH, double a, double dt, 
 
 double stepClearance(const Vec2& p_WH, const Vec2& v_WH, const Vec2& u, double dt, const Vec2& p_W) {
   assert(dt > 0.0);
-  const Vec2 chord = v_WH * dt + 0.5 * dt * dt * u;
-  const double length = chord.norm();
-  if (!(length > 0.0)) {
-    // No net motion: the path is h + u (t² − t dt)/2 (v = −u dt/2), within ‖u‖dt²/8 of h.
-    return (p_WH - p_W).norm() - u.norm() * dt * dt / 8.0;
-  }
-  const Vec2 c = chord / length;
-  const Vec2 c_perp(-c.y(), c.x());
-  // Along the chord: s(t) = v_c t + u_c t²/2 over [0, dt], its range from the ends and the vertex.
-  const double v_c = c.dot(v_WH), u_c = c.dot(u);
-  double lo = std::min(0.0, length), hi = std::max(0.0, length);
-  if (u_c != 0.0) {
-    const double t_vertex = -v_c / u_c;
-    if (t_vertex > 0.0 && t_vertex < dt) {
-      const double s = v_c * t_vertex + 0.5 * u_c * t_vertex * t_vertex;
-      lo = std::min(lo, s);
-      hi = std::max(hi, s);
-    }
-  }
-  const double sag = std::abs(c_perp.dot(u)) * dt * dt / 8.0;
-  const Vec2 nearest = closestPointOnSegment(p_WH + lo * c, p_WH + hi * c, p_W);
-  return (nearest - p_W).norm() - sag;
+  // The step as the physics takes it: v' = v + u dt, then h' = h + v' dt along a straight line.
+  const Vec2 h_next = p_WH + (v_WH + u * dt) * dt;
+  return (closestPointOnSegment(p_WH, h_next, p_W) - p_W).norm();
 }
 
 bool keepsBackupClear(const Vec2& p_WH, const Vec2& v_WH, const Vec2& u, double a, double dt,
                       std::span<const Vec2> points, double keep, double reach, double tolerance) {
-  const Vec2 h_next = p_WH + v_WH * dt + 0.5 * dt * dt * u;
   const Vec2 v_next = v_WH + u * dt;
+  const Vec2 h_next = p_WH + v_next * dt;
   const double need = keep - tolerance;
   const double far_sq = (keep + reach) * (keep + reach);
   for (const Vec2& p : points) {

@@ -1,33 +1,29 @@
 #pragma once
 // The safety layer's guarantee, checked exactly (docs/safety.md §4, "The guarantee").
 //
+// The step is the one the physics takes: Box2D integrates semi-implicitly, v' = v + u dt and
+// then h' = h + v' dt, the body moving along the straight segment [h, h'] (not the parabola of
+// a zero-order hold, which runs u dt²/2 less per step: at dt = 0.05 s and 20 m/s² that is
+// 2.5 cm a step, a quarter of the default margin in four steps).
+//
 // The backup of a robot is to brake along its own handle velocity v at a until it stops:
 // u_b = −a v/‖v‖ (−v/dt when it stops within the step). Its handle point then runs along the
-// straight *backup segment* [h, h + σ(v)]: n steps at −a v̂ while the speed s exceeds a dt,
-// n = ⌈s/(a dt)⌉ − 1, then one at −v/dt from the speed left, s_r = s − n a dt ∈ (0, a dt], so
-// ‖σ(v)‖ = n s dt − a dt² n²/2 + s_r dt/2 (at most s²/(2a) + a dt²/8; σ(0) = 0). A step of the
-// backup leaves the segment's end where it is: h' + σ(v') = h + σ(v). A state (h, v) is *safe*
-// for a fixed
-// surface point p when that segment keeps at least D from p:
+// straight *backup segment* [h, h + σ(v)]: n steps at −a v̂ leave the speeds s − k a dt > 0
+// (k = 1..n, n = ⌈s/(a dt)⌉ − 1, s = ‖v‖), each run for dt, and the step at −v/dt that
+// follows leaves 0: ‖σ(v)‖ = dt (n s − a dt n(n + 1)/2) (σ(0) = 0). A step of the backup
+// leaves the segment's end where it is: h' + σ(v') = h + σ(v). A state (h, v) is *safe* for a
+// fixed surface point p when that segment keeps at least D from p:
 //
 //     clearance(h, v, p) = dist(p, [h, h + σ(v)]) ≥ D,
 //
 // D = r + L + margin (the protective disk, docs/safety.md §1). The invariant: a command u
 // held for one step is *safe for p* when, from a safe state,
-//   (i)  the handle's path during the step keeps D from p, and
+//   (i)  the handle's path during the step, [h, h'], keeps D from p, and
 //   (ii) the next state (h', v') is safe for p again.
-// The backup itself is always safe for p: its path lies on the backup segment, and its next
-// segment is the rest of the same segment (h' + σ(v') = h + σ(v) exactly). So a robot that
-// only ever sends commands safe for every point it knows, from a safe state, never brings its
-// protective disk within D of any of them, by induction over the steps, whatever its
-// neighbours do.
-//
-// (i) is bounded without solving a quartic: with the chord c = h' − h of the step, the path
-// h(t) = h + v t + u t²/2 lies on the chord's line up to |u⊥| dt²/8 (u⊥ the part of u across
-// the chord; the across part of the path is u⊥ (t² − t dt)/2), and along it within the range
-// of s(t) = ĉ·(v t + u t²/2) over [0, dt] (its ends and, if inside, its vertex). So its least
-// distance from p is at least the distance from p to that stretch of the chord's line minus
-// |u⊥| dt²/8: conservative, and exact for the backup (u_b is along v, hence along the chord).
+// The backup itself is always safe for p: its step [h, h'] lies on the backup segment, and its
+// next segment is the rest of the same segment. So a robot that only ever sends commands safe
+// for every point it knows, from a safe state, never brings its protective disk within D of
+// any of them, by induction over the steps, whatever its neighbours do.
 
 #include <span>
 
@@ -45,8 +41,8 @@ Vec2 backupStop(const Vec2& v_WH, double a, double dt);
 /// dist(p, [h, h + σ(v)]) [m]: how near the backup from (h, v) comes to p.
 double backupClearance(const Vec2& p_WH, const Vec2& v_WH, double a, double dt, const Vec2& p_W);
 
-/// A lower bound [m] of the least distance from p of the handle's path during one step with u
-/// held (see above). Exact when u is along the chord.
+/// The least distance [m] from p of the handle's path during one step with u held: the segment
+/// [h, h + (v + u dt) dt] (see above).
 double stepClearance(const Vec2& p_WH, const Vec2& v_WH, const Vec2& u, double dt, const Vec2& p_W);
 
 /// True when u is safe for every point of `points` whose current state is safe

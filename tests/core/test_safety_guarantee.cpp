@@ -4,8 +4,8 @@
 // clear, whatever its neighbours do (receding, approaching, already inside the margin), with
 // walls, corners and thin walls, and the motor box.
 //
-// The check here is independent of core/backup_invariant.cpp's bound: the step's path is the
-// exact parabola, sampled at 65 instants, and the next backup segment is sampled along its length.
+// The check here is independent of core/backup_invariant.cpp: the step's path is sampled at
+// 65 points, and the next backup is stepped to rest and sampled along its way.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -26,30 +26,25 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// The least distance from p of the handle's exact path during the step (the parabola at 65
-// instants) and of the next backup segment (at 65 points). The sampling error is at most half
-// the spacing of the samples, returned too, so a test can allow for it and no more.
+// The least distance from p of the handle's path during the step and of the next backup, as
+// the physics takes the step (semi-implicit: v' = v + u dt, h' = h + v' dt, along the segment
+// [h, h']). The next backup is stepped here, step by step to rest, not taken from backupStop.
 struct Exact {
-  double path = 0.0, backup = 0.0, resolution = 0.0;
+  double path = 0.0, backup = 0.0, resolution = 1e-9;
 };
 
 Exact exactClearances(const Vec2& h, const Vec2& v, const Vec2& u, double a, double dt, const Vec2& p) {
-  constexpr int kSamples = 64;
   Exact e;
-  e.path = e.backup = 1e300;
-  double spacing = 0.0;
-  Vec2 last = h;
-  for (int k = 0; k <= kSamples; ++k) {
-    const double t = dt * k / kSamples;
-    const Vec2 x = h + v * t + 0.5 * u * t * t;
-    e.path = std::min(e.path, (x - p).norm());
-    spacing = std::max(spacing, (x - last).norm());
-    last = x;
+  const Vec2 v1 = v + u * dt, h1 = h + v1 * dt;
+  e.path = (closestPointOnSegment(h, h1, p) - p).norm();
+  // Braking along v1 keeps its direction: the backup runs along v̂1, its speed stepped to rest.
+  double run = 0.0;
+  for (double speed = v1.norm(); speed > 0.0;) {
+    speed = speed > a * dt ? speed - a * dt : 0.0;
+    run += speed * dt;
   }
-  const Vec2 h1 = h + v * dt + 0.5 * u * dt * dt, v1 = v + u * dt;
-  const Vec2 stop = backupStop(v1, a, dt);
-  for (int k = 0; k <= kSamples; ++k) e.backup = std::min(e.backup, (h1 + stop * (double(k) / kSamples) - p).norm());
-  e.resolution = 0.5 * std::max(spacing, stop.norm() / kSamples) + 1e-9;
+  const Vec2 stop = v1.norm() > 0.0 ? Vec2(h1 + v1.normalized() * run) : h1;
+  e.backup = (closestPointOnSegment(h1, stop, p) - p).norm();
   return e;
 }
 
@@ -196,7 +191,7 @@ void randomCrowd(Rng& rng, Counts& counts) {
   // Points beyond what the step and the next backup can reach (triangle inequality, from the
   // u sent) cannot be approached: the exact sampling is spent on the others.
   const Vec2 v1 = v + u * dt;
-  const double reach_out = v.norm() * dt + 0.5 * u.norm() * dt * dt + backupStop(v1, a, dt).norm() + 1e-6;
+  const double reach_out = v1.norm() * dt + v1.squaredNorm() / (2.0 * a) + 1e-6;
   for (const Vec2& p : points) {
     if ((p - h).norm() > keep + reach_out) continue;
     if (backupClearance(h, v, a, dt, p) < keep) continue;
@@ -302,11 +297,11 @@ TEST(SafetyGuarantee, ClosedLoopNeverReachesASensedPoint) {
       const Vec2 u_nom = (aim - h).normalized() * 5.0;
       const SafetyResult r = filterHandleAcceleration(config, robot, u_nom, points, {}, dt, scratch);
       const Vec2 u = r.u;
-      const double reach_out = v.norm() * dt + 0.5 * u.norm() * dt * dt + 1e-6;
+      const double reach_out = (v + u * dt).norm() * dt + 1e-6;
       for (const Vec2& p : points)
         if ((p - h).norm() <= keep + reach_out) least = std::min(least, exactClearances(h, v, u, a, dt, p).path);
-      h = h + v * dt + 0.5 * u * dt * dt;
-      v = v + u * dt;
+      v = v + u * dt;  // as the physics steps (semi-implicit)
+      h = h + v * dt;
     }
     EXPECT_GE(least, keep - 1e-6) << "episode " << episode;
   }

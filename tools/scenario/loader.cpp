@@ -337,6 +337,7 @@ ScenarioSpec readScenario(const Value& top, const LoadOptions& options) {
   spec.obstacles = readObstacles(sectionOrAbsent(map, "obstacles"));
   if (plan) planLeader(*plan, spec);
   spec.start = readStart(robots.require("start"), spec.count, spec.robot, spec.obstacles, spec.seed);
+  warnStartsInsideClearance(spec, spec.warnings);
   spec.output = readOutput(sectionOrAbsent(map, "output"), spec.sim);
   spec.expect = readExpect(sectionOrAbsent(map, "expect"), spec);
   spec.seed_given = map.has("seed") || options.seed.has_value();

@@ -2,7 +2,10 @@
 // It is not a parameter of one law, so it is read here, next to the law's declared keys.
 
 #include <algorithm>
+#include <numeric>
 
+#include "core/geometry.hpp"
+#include "core/robot_model.hpp"
 #include "core/safety_filter.hpp"
 #include "scenario/sections.hpp"
 
@@ -51,6 +54,56 @@ SafetyConfig readSafety(const Value& section, const RobotBodyDef& robot, std::ve
                        "planned is not guaranteed");
   }
   return config;
+}
+
+void warnStartsInsideClearance(const ScenarioSpec& spec, std::vector<std::string>& warnings) {
+  const SafetyConfig& config = spec.controller.safety;
+  if (!config.enabled) return;
+  const RobotParams& p = spec.robot.params;
+  const double reach = p.radius + p.handle_length;
+  const double keep = 2.0 * reach + config.margin;
+  const auto n = spec.start.states.size();
+  std::vector<Vec2> h(n);
+  for (std::size_t i = 0; i < n; ++i) h[i] = handleState(spec.start.states[i], p.handle_length).p_WH;
+  // A sweep along x: only pairs within `keep` in x are compared.
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return h[a].x() < h[b].x(); });
+  std::size_t pairs = 0, first_i = 0, first_j = 0;
+  double first_d = 0.0;
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t b = a + 1; b < n && h[order[b]].x() - h[order[a]].x() < keep; ++b) {
+      const double d = (h[order[a]] - h[order[b]]).norm();
+      if (!(d < keep)) continue;
+      if (pairs++ == 0) {
+        first_i = std::min(order[a], order[b]);
+        first_j = std::max(order[a], order[b]);
+        first_d = d;
+      }
+    }
+  }
+  if (pairs > 0)
+    warnings.push_back("controller.safety: " + std::to_string(pairs) + " pair" + (pairs == 1 ? "" : "s") +
+                       " of robots start inside the clearance the layer keeps (handle points " + numberText(keep) +
+                       " m apart: 2 (radius + handle_length) + margin), e.g. robots " + std::to_string(first_i) + " and " +
+                       std::to_string(first_j) + " at " + numberText(first_d) +
+                       " m; the layer keeps such a pair from closing but does not push it apart (docs/safety.md §3)");
+  // Robots × obstacles distance tests: left out above 10⁷ (a scene that large takes seconds here).
+  if (static_cast<double>(n) * static_cast<double>(spec.obstacles.size()) > 1e7) return;
+  std::size_t near_obstacles = 0, first_robot = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (const Obstacle& o : spec.obstacles) {
+      if (signedDistance(o, h[i]) < reach + config.margin) {
+        if (near_obstacles++ == 0) first_robot = i;
+        break;
+      }
+    }
+  }
+  if (near_obstacles > 0)
+    warnings.push_back("controller.safety: " + std::to_string(near_obstacles) + " robot" + (near_obstacles == 1 ? "" : "s") +
+                       " start with the handle point nearer than radius + handle_length + margin = " +
+                       numberText(reach + config.margin) + " m to an obstacle, e.g. robot " + std::to_string(first_robot) +
+                       "; the layer's guarantee starts only once it is clear (docs/safety.md §4)");
 }
 
 }  // namespace formsim::scenario_yaml

@@ -28,6 +28,13 @@ ControllerSpec readController(const Value& section, const RobotBodyDef& robot, s
 /// `controller.safety:` (a null node: the layer is off).
 SafetyConfig readSafety(const Value& section, const RobotBodyDef& robot, std::vector<std::string>& warnings);
 
+/// With controller.safety on: a warning when starts lie inside the clearance the layer keeps
+/// (two handle points nearer than 2 (radius + handle_length) + margin, or a handle point nearer
+/// than radius + handle_length + margin to an obstacle), which the layer holds but does not
+/// push apart (docs/safety.md §3). O(N log N) for N robots, plus the pairs found; the obstacle
+/// test is left out when robots × obstacles exceeds 10⁷.
+void warnStartsInsideClearance(const ScenarioSpec& spec, std::vector<std::string>& warnings);
+
 /// `formation:` for `count` robots; the edges (and the rigidity warning) only for the graph
 /// controller.
 FormationSpec readFormation(const Value& section, int count, const ControllerSpec& controller,
