@@ -1,15 +1,18 @@
 #!/usr/bin/env bash
-# Fuzzes the scenario loader (GitHub issue 7; target: tests/fuzz/fuzz_scenario.cpp) and the
-# command line (issue 16; tests/fuzz/fuzz_cli.cpp: argv and --set values of `validate`) with
-# libFuzzer, two thirds of SECONDS on the first, one third on the second.
+# Fuzzes the scenario loader (GitHub issue 7; target: tests/fuzz/fuzz_scenario.cpp), the
+# command line (issue 16; tests/fuzz/fuzz_cli.cpp: argv and --set values of `validate`) and the
+# readers of a stranger's run folder (issue 26; tests/fuzz/fuzz_run_folder.cpp: plot, render,
+# view, rerun, sweep --collect) with libFuzzer: half of SECONDS on the first, a quarter on each
+# of the others.
 # The build is the instrumented tree of tools/sanitize.sh (tools/ci/instrumented_build.sh:
 # clang, -fsanitize=fuzzer-no-link,address,undefined on all of formsim's code, -fsanitize=fuzzer
-# on the targets), so after tools/sanitize.sh only the two targets are linked here. Seeds the
+# on the targets), so after tools/sanitize.sh only the three targets are linked here. Seeds the
 # corpus with every scenario file of the repo and runs for SECONDS (default 60). Prints the
 # number of executions. Exits non-zero on a finding (crash, escaped exception, hang, leak,
 # sanitizer report); the input is saved as BUILD/artifacts/crash-* (or timeout-*, leak-*): add it
-# to tests/fuzz/regressions/ (regressions_cli/ for fuzz_cli) with the fix, so fuzz.regressions
-# and fuzz.cli_regressions (normal build) keep it fixed.
+# to tests/fuzz/regressions/ (regressions_cli/ for fuzz_cli, regressions_folder/ for
+# fuzz_run_folder) with the fix, so fuzz.regressions, fuzz.cli_regressions and
+# fuzz.run_folder_regressions (normal build) keep it fixed.
 # Usage: bash tools/fuzz.sh [SECONDS]      (build dir: $FORMSIM_SAN_BUILD_DIR or build-san)
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -19,7 +22,7 @@ seconds=${1:-60}
 build_dir=${FORMSIM_SAN_BUILD_DIR:-build-san}
 # shellcheck source=tools/ci/instrumented_build.sh
 source tools/ci/instrumented_build.sh
-instrumented_build "$build_dir" fuzz_scenario fuzz_cli
+instrumented_build "$build_dir" fuzz_scenario fuzz_cli fuzz_run_folder
 
 # Seeds: every scenario file in the repo, copied fresh each time (BUILD/seeds); what the
 # fuzzer finds interesting accumulates in BUILD/corpus across runs.
@@ -35,8 +38,10 @@ echo "fuzz: $n seed files, $seconds s" >&2
 
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1"
 export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
-scenario_seconds=$((seconds * 2 / 3))
-cli_seconds=$((seconds - scenario_seconds))
+# The shares add up to SECONDS whatever it is (the remainder of the divisions goes to the folder).
+scenario_seconds=$((seconds / 2))
+cli_seconds=$((seconds / 4))
+folder_seconds=$((seconds - scenario_seconds - cli_seconds))
 
 # The command-line target's seeds: its regression corpus (NUL-separated scenario text and
 # arguments) and every scenario file as a scenario with no arguments.
@@ -45,6 +50,13 @@ rm -rf "$cli_seeds"
 mkdir -p "$cli_seeds" "$cli_corpus"
 cp tests/fuzz/regressions_cli/* "$cli_seeds/"
 cp "$seeds"/* "$cli_seeds/"
+
+# The run-folder target's seeds: its regression corpus ('\0'-separated files of run folders,
+# cut from real runs to a few time steps so that inputs stay small).
+folder_seeds="$build_dir/seeds_folder" folder_corpus="$build_dir/corpus_folder"
+rm -rf "$folder_seeds"
+mkdir -p "$folder_seeds" "$folder_corpus"
+cp tests/fuzz/regressions_folder/* "$folder_seeds/"
 
 # fuzz TARGET SECONDS CORPUS SEEDS [libFuzzer options...]: runs one target; prints its
 # executions; exits on a finding.
@@ -70,3 +82,6 @@ fuzz() {
 fuzz fuzz_scenario "$scenario_seconds" "$corpus" "$seeds"
 # -close_fd_mask=3: validate's messages for every input would flood the log.
 fuzz fuzz_cli "$cli_seconds" "$cli_corpus" "$cli_seeds" -close_fd_mask=3
+# -close_fd_mask=3: sweep --collect warns on stderr for every input (no gnuplot on the
+# target's PATH, so no summary.png).
+fuzz fuzz_run_folder "$folder_seconds" "$folder_corpus" "$folder_seeds" -close_fd_mask=3
