@@ -143,7 +143,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // reads them.
   readOnce("openRecordedRun", [&] {
     const formsim::RecordedRun recorded = formsim::openRecordedRun(dir);
-    const int count = static_cast<int>(recorded.setup.count);
+    const int count = recorded.setup.count;
     formsim::StepReader steps(recorded);
     std::vector<formsim::PointReader> points;
     if (recorded.has_sensed) points.emplace_back(dir, "sensed.csv", count);
