@@ -82,7 +82,8 @@ inline nlohmann::json readRunJson(const std::string& path) {
   if (!text) throw RunReadError(path + ": no such file");
   try {
     return nlohmann::json::parse(*text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // Not only parse_error: a number beyond double's range ("1e9999") is out_of_range (406).
     throw RunReadError(path + ": not valid JSON: " + e.what());
   }
 }
