@@ -36,11 +36,6 @@ constexpr int kGuardHalvings = 20;
 // The distance [m] the guarantee's check lets rounding take off a clearance.
 constexpr double kGuardTolerance = 1e-9;
 
-bool inside(const Vec2& u, const HalfPlane (&box)[4]) {
-  for (const HalfPlane& c : box)
-    if (c.n.dot(u) < c.b - kTolerance * (1.0 + std::abs(c.b))) return false;
-  return true;
-}
 
 }  // namespace
 
@@ -207,7 +202,7 @@ SafetyResult filterHandleAcceleration(const SafetyConfig& config, const SafetyRo
   // The lines above plan along the line to h and linearise the stopping point; what they let
   // through is checked exactly here, and moved toward u_b, on the segment between them (inside
   // the box and every line, both convex), as far as the check allows.
-  if (!surface_points.empty() && inside(u_b, box)) {
+  if (!surface_points.empty() && satisfiesAll(u_b, box)) {
     if (!keepsBackupClear(h, v, u, a, dt, surface_points, keep, guard_reach, kGuardTolerance)) {
       double lo = 0.0, hi = 1.0;
       for (int k = 0; k < kGuardHalvings; ++k) {

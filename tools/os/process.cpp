@@ -271,6 +271,28 @@ int exitCode(int s) {
   return 1;
 }
 
+namespace {
+
+// The readers below keep the last `keep` bytes of what they read: appended, and cut back to
+// `keep` whenever it grows past twice that (so memory stays bounded however much comes).
+void keepTail(std::string& text, const char* data, std::size_t size, std::size_t keep, bool& cut) {
+  text.append(data, size);
+  if (text.size() > 2 * keep) {
+    text.erase(0, text.size() - keep);
+    cut = true;
+  }
+}
+
+std::string tailText(std::string text, std::size_t keep, bool cut) {
+  if (text.size() > keep) {
+    text.erase(0, text.size() - keep);
+    cut = true;
+  }
+  return cut ? "..." + text : text;
+}
+
+}  // namespace
+
 std::string readTail(int fd, std::size_t keep) {
   std::string text;
   bool cut = false;
@@ -279,17 +301,9 @@ std::string readTail(int fd, std::size_t keep) {
     const ssize_t n = ::read(fd, buf, sizeof buf);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
-    text.append(buf, static_cast<std::size_t>(n));
-    if (text.size() > 2 * keep) {
-      text.erase(0, text.size() - keep);
-      cut = true;
-    }
+    keepTail(text, buf, static_cast<std::size_t>(n), keep, cut);
   }
-  if (text.size() > keep) {
-    text.erase(0, text.size() - keep);
-    cut = true;
-  }
-  return cut ? "..." + text : text;
+  return tailText(text, keep, cut);
 }
 
 std::optional<std::string> readTailUnlessStopped(int fd, std::size_t keep) {
@@ -305,17 +319,9 @@ std::optional<std::string> readTailUnlessStopped(int fd, std::size_t keep) {
     const ssize_t n = ::read(fd, buf, sizeof buf);
     if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
     if (n <= 0) break;
-    text.append(buf, static_cast<std::size_t>(n));
-    if (text.size() > 2 * keep) {
-      text.erase(0, text.size() - keep);
-      cut = true;
-    }
+    keepTail(text, buf, static_cast<std::size_t>(n), keep, cut);
   }
-  if (text.size() > keep) {
-    text.erase(0, text.size() - keep);
-    cut = true;
-  }
-  return cut ? "..." + text : text;
+  return tailText(text, keep, cut);
 }
 
 std::optional<int> waitUnlessStopped(Child& child) {
