@@ -32,6 +32,7 @@ add_library(formsim_core STATIC
   robot_model.cpp
   safety_box.cpp
   safety_filter.cpp
+  crossing_rule.cpp
   saturation.cpp
   shapes.cpp
   stop_request.cpp

@@ -67,7 +67,7 @@ void safetySurfacePoints(const Vec2& p_WH, std::span<const RayHitPoint> hits, in
 
 SafetyResult filterHandleAcceleration(const SafetyConfig& config, const SafetyRobot& robot, const Vec2& u_nom,
                                       std::span<const Vec2> surface_points, std::span<const SafetyNeighbor> neighbors,
-                                      double dt, std::vector<HalfPlane>& scratch) {
+                                      double dt, std::vector<HalfPlane>& scratch, const Vec2* way) {
   assert(dt > 0.0 && config.decel > 0.0);
   const RobotParams& p = robot.params;
   const double L = p.handle_length;
@@ -218,6 +218,14 @@ SafetyResult filterHandleAcceleration(const SafetyConfig& config, const SafetyRo
     }
   }
   if (r.active) r.u = u;
+  // For the passing rule (core/crossing_rule.hpp): the share of the progress along the way that
+  // the robots' lines took away, against the world's lines alone (a wall ahead is no reason to
+  // turn; the horizon's speed bound least of all).
+  if (way && r.active && world_lines < scratch.size()) {
+    const std::span<const HalfPlane> lines(scratch);
+    const Qp2dResult world = projectLeastViolating(u_nom, box, lines.first(world_lines), kTolerance);
+    r.robots_blocked = blockedByFilter(*way, world.u, r.u);
+  }
   return r;
 }
 

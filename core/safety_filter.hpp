@@ -33,7 +33,9 @@
 #include <span>
 #include <vector>
 
+#include "core/crossing_rule.hpp"
 #include "core/qp2d.hpp"
+#include "core/safety_neighbor.hpp"
 #include "core/types.hpp"
 
 namespace formsim {
@@ -46,13 +48,7 @@ struct SafetyConfig {
   double decel = 1.0;   ///< a [m/s²] > 0: the braking deceleration each robot plans with (its share)
   bool horizon = true;  ///< bound the speed so the robot can stop before what its sensing cannot see
   double memory = 3.0;  ///< [s] in [0, 3600]: how long a ray's hit is kept clear of (core/obstacle_memory.hpp); 0: this step's hits only
-};
-
-/// A robot j within range, as robot i sees it (its own body's size and planned deceleration).
-struct SafetyNeighbor {
-  Vec2 p_WH = Vec2::Zero();  ///< h_j [m]
-  Vec2 v_WH = Vec2::Zero();  ///< ḣ_j [m/s]
-  double reach = 0.0;        ///< r_j + L_j [m]: its protective disk around h_j
+  CrossingConfig pass;  ///< the side robots turn to where paths cross (core/crossing_rule.hpp)
 };
 
 /// What robot i knows of itself.
@@ -71,6 +67,7 @@ struct SafetyResult {
   bool infeasible = false;  ///< no u met every constraint: the least-violating one (docs/safety.md)
   double violation = 0.0;   ///< its violation [m/s²] (0 when feasible; the world's lines first)
   bool guarded = false;     ///< the exact check moved u toward the backup (docs/safety.md §4)
+  double robots_blocked = 0.0;  ///< with `way`: the share of u_nom's progress along it that the robots' lines took away, in [0, 1]
 };
 
 /// The distance beyond which the horizon constraint assumes an unseen obstacle, as a gap
@@ -85,9 +82,10 @@ double safetyHorizonGap(const SafetyConfig& config, const RobotParams& params, d
 void safetySurfacePoints(const Vec2& p_WH, std::span<const RayHitPoint> hits, int rays, std::vector<Vec2>& out);
 
 /// Filters u_nom (the handle acceleration of the law's command, before motor limits).
-/// `scratch` holds the constraints (no allocation once grown). dt [s] > 0.
+/// `scratch` holds the constraints (no allocation once grown). dt [s] > 0. `way`: the unit
+/// vector to the robot's place, for robots_blocked (the passing rule, core/crossing_rule.hpp).
 SafetyResult filterHandleAcceleration(const SafetyConfig& config, const SafetyRobot& robot, const Vec2& u_nom,
                                       std::span<const Vec2> surface_points, std::span<const SafetyNeighbor> neighbors,
-                                      double dt, std::vector<HalfPlane>& scratch);
+                                      double dt, std::vector<HalfPlane>& scratch, const Vec2* way = nullptr);
 
 }  // namespace formsim

@@ -1,6 +1,7 @@
 add_executable(formsim_core_tests
   test_closed_loop.cpp
   test_controllers.cpp
+  test_crossing_rule.cpp
   test_formation_graph.cpp
   test_geometry.cpp
   test_graph_controller.cpp

@@ -55,7 +55,8 @@ static_assert(fieldCount<FormationSpec>() == 4, "FormationSpec changed: write th
 static_assert(fieldCount<Formation>() == 2, "Formation changed: write the new field in writeFormation");
 static_assert(fieldCount<Edge>() == 3, "Edge changed: write the new field in writeFormation");
 static_assert(fieldCount<ControllerSpec>() == 6, "ControllerSpec changed: write the new field in writeController");
-static_assert(fieldCount<SafetyConfig>() == 6, "SafetyConfig changed: write the new field in writeController");
+static_assert(fieldCount<SafetyConfig>() == 7, "SafetyConfig changed: write the new field in writeController");
+static_assert(fieldCount<CrossingConfig>() == 3, "CrossingConfig changed: write the new field in writeController");
 static_assert(fieldCount<EscapeConfig>() == 13, "EscapeConfig changed: write the new field in writeController");
 static_assert(fieldCount<LeaderPath>() == 3, "LeaderPath changed: write the new field in writeLeader");
 static_assert(fieldCount<LeaderPacing>() == 3, "LeaderPacing changed: write the new field in writeLeader");
@@ -86,6 +87,15 @@ std::string points(const std::vector<Vec2>& ps) {
 }
 
 const char* boolean(bool b) { return b ? "true" : "false"; }
+
+const char* passSideName(PassSide side) {
+  switch (side) {
+    case PassSide::Right: return "right";
+    case PassSide::Left: return "left";
+    case PassSide::Off: return "off";
+  }
+  return "off";
+}
 
 void writeSim(std::ostream& y, const SimSpec& s) {
   y << "sim:\n"
@@ -210,7 +220,8 @@ void writeController(std::ostream& y, const ControllerSpec& c) {
   if (const SafetyConfig& s = c.safety; s.enabled)
     y << "  safety: {enabled: true, margin: " << yamlNumber(s.margin) << ", range: " << yamlNumber(s.range)
       << ", decel: " << yamlNumber(s.decel) << ", horizon: " << boolean(s.horizon)
-      << ", memory: " << yamlNumber(s.memory) << "}\n";
+      << ", memory: " << yamlNumber(s.memory) << ", pass_side: " << passSideName(s.pass.side)
+      << ", pass_turn: " << yamlNumber(s.pass.max_turn) << ", pass_lookahead: " << yamlNumber(s.pass.lookahead) << "}\n";
   if (const EscapeConfig& e = c.escape; e.enabled)
     y << "  escape: {enabled: true, margin: " << yamlNumber(e.margin) << ", lookahead: " << yamlNumber(e.lookahead)
       << ", replan_period: " << yamlNumber(e.replan_period) << ", blocked_timeout: " << yamlNumber(e.blocked_timeout)

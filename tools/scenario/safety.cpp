@@ -2,6 +2,7 @@
 // It is not a parameter of one law, so it is read here, next to the law's declared keys.
 
 #include <algorithm>
+#include <numbers>
 #include <numeric>
 
 #include "core/geometry.hpp"
@@ -14,13 +15,21 @@ namespace formsim::scenario_yaml {
 SafetyConfig readSafety(const Value& section, const RobotBodyDef& robot, std::vector<std::string>& warnings) {
   SafetyConfig config;
   if (!section.isNull() && !section.isMap()) section.expected("a map like {enabled: true, margin: 0.1}");
-  const MapReader map = section.map({"enabled", "margin", "range", "decel", "horizon", "memory"});
+  const MapReader map =
+      section.map({"enabled", "margin", "range", "decel", "horizon", "memory", "pass_side", "pass_turn", "pass_turn_deg", "pass_lookahead"});
   config.enabled = map.boolean("enabled", config.enabled);
   config.margin = map.number("margin", config.margin, Range::nonNegative());
   config.range = map.number("range", config.range, Range::positive());
   config.decel = map.number("decel", config.decel, Range::positive());
   config.horizon = map.boolean("horizon", config.horizon);
   config.memory = map.number("memory", config.memory, Range::closed(0.0, 3600.0));
+  // Passing where paths cross (core/crossing_rule.hpp).
+  if (auto side = map.find("pass_side")) {
+    const std::string word = side->keyword({"right", "left", "off"});
+    config.pass.side = word == "right" ? PassSide::Right : word == "left" ? PassSide::Left : PassSide::Off;
+  }
+  if (auto turn = map.angle("pass_turn", "pass_turn_deg", Range::closed(0.0, std::numbers::pi))) config.pass.max_turn = *turn;
+  config.pass.lookahead = map.number("pass_lookahead", config.pass.lookahead, Range::positive());
   if (!config.enabled) {
     const auto keys = map.keys();
     if (std::any_of(keys.begin(), keys.end(), [](const std::string& k) { return k != "enabled"; }))

@@ -15,6 +15,10 @@
 namespace formsim {
 namespace {
 
+// The passing rule filters a second time only when the filter took away this much more of the
+// law's progress than the robots ahead explained (a tenth: a second QP for a real block only).
+constexpr double kBlockedStep = 0.1;
+
 PhysicsConfig physicsConfig(const ScenarioSpec& spec) {
   PhysicsConfig config;
   config.velocity_iterations = spec.sim.velocity_iterations;
@@ -93,6 +97,8 @@ Simulation::Simulation(const ScenarioSpec& spec)
   grid_cell_ = std::max(1.0, law_->nearbyRadius() + spec.robot.params.handle_length);
   if (spec.controller.safety.enabled) ray_hits_.resize(n);
   if (spec.controller.safety.enabled && spec.controller.safety.memory > 0.0) memory_.resize(n);
+  pass_ = spec.controller.safety.enabled && spec.controller.safety.pass.side != PassSide::Off &&
+          spec.controller.formation == FormationKind::Places;
   if (spec.controller.escape.enabled) {
     escape_ = std::make_unique<EscapeLayer>(spec.controller.escape, spec.obstacles, spec.robot.params.radius, spec.count,
                                             spec.sim.dt);
@@ -338,13 +344,31 @@ void Simulation::filterCommand(int i, Scratch& scratch) {
   }
   const SafetyRobot robot{snap.state, snap.handle, params_[k], spec_.robot.max_force, spec_.robot.max_torque,
                           spec_.robot.sensor.range};
-  const SafetyResult r = filterHandleAcceleration(config, robot, snap.u, scratch.points, scratch.safety_neighbors,
-                                                  spec_.sim.dt, scratch.safety_planes);
+  // Where paths cross, the law's command is first turned by the passing rule
+  // (core/crossing_rule.hpp) toward the robot's side, as much as the robots ahead on the way
+  // to its own place (not a detour's: the escape layer's told place is the law's business)
+  // block it; when the robots' lines of the filter then still take away more of its progress
+  // than that, it is turned by that share instead and filtered again. Both from this step's snapshot.
+  const double reach = params_[k].radius + params_[k].handle_length;
+  const std::optional<Vec2> way = pass_ ? wayDirection(h, snap.place_W, reach) : std::nullopt;
+  double W = way ? blockedAhead(config.pass, h, snap.handle.v_WH, reach, *way, scratch.safety_neighbors, config.margin)
+                 : 0.0;
+  Vec2 u_sent = way ? turnToSide(config.pass, *way, snap.handle.v_WH, snap.u, W, config.decel) : snap.u;
+  SafetyResult r = filterHandleAcceleration(config, robot, u_sent, scratch.points, scratch.safety_neighbors,
+                                            spec_.sim.dt, scratch.safety_planes, way ? &*way : nullptr);
+  if (way && r.robots_blocked > W + kBlockedStep) {
+    W = r.robots_blocked;
+    u_sent = turnToSide(config.pass, *way, snap.handle.v_WH, snap.u, W, config.decel);
+    r = filterHandleAcceleration(config, robot, u_sent, scratch.points, scratch.safety_neighbors, spec_.sim.dt,
+                                 scratch.safety_planes);
+  }
   snap.u_nominal = snap.u;
   snap.safety_active = r.active;
   snap.safety_infeasible = r.infeasible;
-  if (!r.active) return;  // the law's command goes out unchanged
+  const bool pushed = u_sent != snap.u;
+  if (!r.active && !pushed) return;  // the law's command goes out unchanged
   setCommand(i, Command{CommandKind::HandleAcceleration, r.u});
+  if (!r.active) return;
   ++scratch.safety_active;
   if (r.infeasible) ++scratch.safety_infeasible;
   if (r.guarded) ++scratch.safety_guarded;
