@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <random>
@@ -197,6 +198,34 @@ void Dir::writeAtomically(const std::string& name, std::string_view content) con
   commit(temp, name);
 }
 
+void Dir::overwriteInPlace(const std::string& name, std::string_view content) const {
+  checkName(name);
+  const int fd = ::openat(fd_, name.c_str(), O_WRONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) throw FileError("cannot write " + pathOf(name) + ": " + why(errno));
+  struct stat st;
+  int err = 0;
+  if (::fstat(fd, &st) != 0) {
+    err = errno;
+  } else if (!S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw FileError("cannot write " + pathOf(name) + ": it is not a regular file");
+  } else if (static_cast<std::uint64_t>(st.st_size) < content.size()) {
+    ::close(fd);
+    throw FileError("cannot write " + pathOf(name) + " in place: " + std::to_string(content.size()) +
+                    " bytes do not fit in its " + std::to_string(st.st_size));
+  }
+  std::size_t done = 0;
+  while (err == 0 && done < content.size()) {
+    const ssize_t w = ::pwrite(fd, content.data() + done, content.size() - done, static_cast<off_t>(done));
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) err = w < 0 ? errno : EIO;
+    else done += static_cast<std::size_t>(w);
+  }
+  if (err == 0 && ::ftruncate(fd, static_cast<off_t>(content.size())) != 0) err = errno;
+  if (::close(fd) != 0 && err == 0) err = errno;
+  if (err != 0) throw FileError("cannot write " + pathOf(name) + ": " + why(err));
+}
+
 int Dir::openRead(const std::string& name) const {
   return ::openat(fd_, name.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
 }
@@ -238,6 +267,16 @@ bool Dir::exists(const std::string& name) const {
 bool Dir::isFolder(const std::string& name) const {
   struct stat st;
   return ::fstatat(fd_, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 && S_ISDIR(st.st_mode);
+}
+
+std::string describeWriteError(int err) {
+  switch (err) {
+    case ENOSPC: return "no space left on device";
+    case EFBIG: return "the file size limit (ulimit -f) was reached";
+    case EDQUOT: return "the disk quota was exceeded";
+    case EIO: return "an input/output error";
+    default: return why(err);
+  }
 }
 
 void writeFileAtomically(const std::string& path, std::string_view content) {

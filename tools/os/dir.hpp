@@ -75,6 +75,14 @@ class Dir {
   /// Writes `content` to `name` atomically (temp + rename). Throws FileError.
   void writeAtomically(const std::string& name, std::string_view content) const;
 
+  /// Overwrites the existing regular file `name` in place (no temporary, no new name) with
+  /// `content`, which must not be longer than the file: its blocks are already allocated, so
+  /// this works on a full disk or at the file size limit, where writeAtomically cannot. The
+  /// file is then cut to the content's length. For metrics.json's last word when the disk is
+  /// full (tools/sim/run.cpp); not atomic: a crash in the middle leaves a mixed file.
+  /// Throws FileError (also when `content` is longer than the file).
+  void overwriteInPlace(const std::string& name, std::string_view content) const;
+
   /// Opens an existing regular file for reading (O_NOFOLLOW); -1 with errno when not.
   int openRead(const std::string& name) const;
 
@@ -92,6 +100,11 @@ class Dir {
   int fd_ = -1;
   std::string path_;
 };
+
+/// What a failed write met, for a message that names the cause: "no space left on device",
+/// "the file size limit (ulimit -f) was reached", "the disk quota was exceeded", "an
+/// input/output error", else strerror's text.
+std::string describeWriteError(int err);
 
 /// Writes `content` to the file `path` atomically: its folder is opened (Dir::open, not
 /// created) and Dir::writeAtomically does the rest. A path the user named: a symbolic link or

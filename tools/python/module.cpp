@@ -7,6 +7,7 @@
 #include "python/bindings.hpp"
 #include "python/python_law.hpp"
 #include "python/step_view.hpp"
+#include "scenario/resolved_writer.hpp"
 #include "sim/csv_writer.hpp"
 
 namespace formsim::python {
@@ -85,6 +86,9 @@ PYBIND11_MODULE(_formsim, m) {
       .def_property_readonly("controller", [](const Spec& s) { return s.spec->controller.type; }, "controller.type")
       .def_property_readonly("warnings", [](const Spec& s) { return s.spec->warnings; })
       .def_property_readonly("overrides", [](const Spec& s) { return s.options.overrides; })
+      // The scenario as its run's resolved.yaml: what the tests compare two loads by
+      // (tests/python/test_dict_fuzz.py: a dict and its YAML text in a file load the same).
+      .def("_resolved_yaml", [](const Spec& s) { return resolvedScenarioYaml(*s.spec); })
       .def("with_overrides", &withOverrides, py::arg("overrides"),
            "the same scenario loaded again with more KEY=VALUE overrides")
       .def("__repr__", [](const Spec& s) {

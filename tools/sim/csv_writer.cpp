@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -21,8 +22,11 @@ std::string csvNumber(double value) {
   return std::string(buf, end);
 }
 
-CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header)
-    : path_(path), buffer_(kBufferSize) {
+CsvWriteError::CsvWriteError(const std::string& p, int e)
+    : std::runtime_error("cannot write " + p + ": " + std::strerror(e)), path(p), error(e) {}
+
+CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header, bool whole_steps)
+    : path_(path), whole_steps_(whole_steps), buffer_(kBufferSize) {
   // A path the caller named (it may be a device such as /dev/full): opened in place, but
   // never through a symbolic link.
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);
@@ -35,8 +39,9 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& he
   writeHeader(header);
 }
 
-CsvWriter::CsvWriter(const os::Dir& folder, const std::string& name, const std::vector<std::string>& header)
-    : path_(folder.pathOf(name)), buffer_(kBufferSize) {
+CsvWriter::CsvWriter(const os::Dir& folder, const std::string& name, const std::vector<std::string>& header,
+                     bool whole_steps)
+    : path_(folder.pathOf(name)), whole_steps_(whole_steps), buffer_(kBufferSize) {
   file_ = folder.createStream(name);
   writeHeader(header);
 }
@@ -52,6 +57,7 @@ void CsvWriter::writeHeader(const std::vector<std::string>& header) {
     used_ += h.size();
   }
   endRow();
+  if (whole_steps_) endStep();  // a file cut back to its header is still a CSV file
 }
 
 CsvWriter::~CsvWriter() {
@@ -98,6 +104,12 @@ void CsvWriter::endRow() {
   row_begin_ = used_;
 }
 
+void CsvWriter::endStep() {
+  if (!whole_steps_) return;
+  if (!row_start_) throw std::logic_error("CsvWriter::endStep inside a row of " + path_);
+  marks_.push_back(flushed_ + row_begin_);
+}
+
 void CsvWriter::spill() {
   // Only whole rows reach the file; the row being written moves to the front of the buffer.
   // A row longer than half the buffer grows it instead (no row of formsim comes near 1 MiB).
@@ -105,23 +117,95 @@ void CsvWriter::spill() {
     if (used_ + kMaxField + 1 > buffer_.size()) buffer_.resize(2 * buffer_.size());
     return;
   }
-  if (std::fwrite(buffer_.data(), 1, row_begin_, file_) != row_begin_) {
-    throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+  if (failed_) {
+    // The file was cut back and ends here: what the caller still writes is dropped.
+    used_ = row_begin_ = 0;
+    row_start_ = true;
+    return;
   }
+  writeOut(row_begin_);
   std::memmove(buffer_.data(), buffer_.data() + row_begin_, used_ - row_begin_);
   used_ -= row_begin_;
   row_begin_ = 0;
   if (used_ + kMaxField + 1 > buffer_.size()) buffer_.resize(2 * buffer_.size());
 }
 
+std::uint64_t CsvWriter::lastWholeEnd(std::uint64_t size, std::size_t written_now) const {
+  if (whole_steps_) {
+    // marks_ are in order: the last one inside the file, else the last one written before.
+    const auto past = std::upper_bound(marks_.begin(), marks_.end(), size);
+    return past == marks_.begin() ? file_step_ : *(past - 1);
+  }
+  // The newline that ends the last whole row of this write; before it, the file ended at a row.
+  for (std::size_t i = written_now; i > 0; --i)
+    if (buffer_[i - 1] == '\n') return flushed_ + i;
+  return flushed_;
+}
+
+void CsvWriter::writeOut(std::size_t n) {
+  // write(2) on the descriptor, not stdio: a short write says exactly how much reached the
+  // file, which is what the cut below needs.
+  const int fd = ::fileno(file_);
+  std::size_t done = 0;
+  int err = 0;
+  while (done < n) {
+    const ssize_t w = ::write(fd, buffer_.data() + done, n - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      err = w < 0 ? errno : EIO;
+      break;
+    }
+    done += static_cast<std::size_t>(w);
+  }
+  if (err != 0) {
+    // A full disk (ENOSPC), the file size limit (EFBIG, SIGXFSZ ignored), an I/O error: the
+    // part of a row (or step) that got in is cut off, so that the file ends with whole rows
+    // and every reader sees the run up to a step boundary. Shrinking a file needs no space.
+    failed_ = true;
+    const std::uint64_t end = lastWholeEnd(flushed_ + done, done);
+    if (end < flushed_ + done) (void)::ftruncate(fd, static_cast<off_t>(end));  // a device (/dev/full) cannot be cut
+    flushed_ = end;
+    marks_.clear();
+    throw CsvWriteError(path_, err);
+  }
+  flushed_ += n;
+  const auto past = std::upper_bound(marks_.begin(), marks_.end(), flushed_);
+  if (past != marks_.begin()) {
+    file_step_ = *(past - 1);
+    marks_.erase(marks_.begin(), past);
+  }
+}
+
 void CsvWriter::flush() {
-  if (!file_) return;
+  if (!file_ || failed_) return;
   spill();
-  if (std::fflush(file_) != 0) throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+}
+
+void CsvWriter::endAtLastStep() {
+  if (!file_ || failed_) return;
+  if (!whole_steps_) {
+    flush();
+    return;
+  }
+  const std::uint64_t end = marks_.empty() ? file_step_ : marks_.back();
+  if (end > flushed_) writeOut(static_cast<std::size_t>(end - flushed_));
+  // A step that spill() had already begun in the file is cut off too.
+  if (end < flushed_ && ::ftruncate(::fileno(file_), static_cast<off_t>(end)) == 0) flushed_ = end;
+  // The rest of the buffer belongs to the step that did not end: dropped.
+  used_ = row_begin_ = 0;
+  row_start_ = true;
+  marks_.clear();
+  file_step_ = flushed_;
 }
 
 void CsvWriter::close() {
   if (!file_) return;
+  if (failed_) {
+    // The failed write was reported when it happened; the file is already cut back.
+    std::fclose(file_);
+    file_ = nullptr;
+    return;
+  }
   flush();
   const int rc = std::fclose(file_);
   file_ = nullptr;

@@ -1,17 +1,29 @@
 #pragma once
 // Streaming CSV output for the per-step files (trajectory.csv, leader.csv, metrics.csv).
 // Rows reach the file whole, in one write each batch, so a folder whose process was killed
-// holds only whole rows. Numbers are written with std::to_chars: the shortest text that reads back to the same
+// holds only whole rows. A write that fails (a full disk, the file size limit, an I/O error)
+// cuts the file back to the end of its last whole row, or of its last whole step for a writer
+// that groups its rows by step, and the writer stops: the file never ends inside a row. Numbers are written with std::to_chars: the shortest text that reads back to the same
 // double, with no locale and no per-row allocation, so outputs are byte-identical run to run.
 
 #include <charconv>
+#include <cstdint>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "os/dir.hpp"
 
 namespace formsim {
+
+/// A failed write of a CSV file (CsvWriter). what() is "cannot write PATH: REASON"; the file
+/// was cut back to its last whole row (or step) before this was thrown.
+struct CsvWriteError : std::runtime_error {
+  CsvWriteError(const std::string& path, int error);
+  std::string path;  ///< the file, as the writer was given it
+  int error;         ///< errno of the failed write (ENOSPC, EFBIG, EIO, ...)
+};
 
 /// A number as every CSV file of formsim writes it (CsvWriter::field, the sweep's summaries):
 /// the shortest text that reads back to the same double (std::to_chars), no locale.
@@ -21,10 +33,14 @@ class CsvWriter {
  public:
   /// Opens `path` for writing (truncates; O_NOFOLLOW: a symbolic link there is an error).
   /// Throws std::runtime_error naming the path.
-  CsvWriter(const std::string& path, const std::vector<std::string>& header);
+  /// `whole_steps`: the rows come in groups that end with endStep(), and a failed write cuts
+  /// the file back to the end of the last whole group (a step of trajectory.csv is a row per
+  /// robot), not only of the last whole row.
+  CsvWriter(const std::string& path, const std::vector<std::string>& header, bool whole_steps = false);
   /// Creates `name` in the open folder (os::Dir::createStream: a fresh file, an old file or
   /// planted link of that name unlinked, never followed). Throws std::runtime_error.
-  CsvWriter(const os::Dir& folder, const std::string& name, const std::vector<std::string>& header);
+  CsvWriter(const os::Dir& folder, const std::string& name, const std::vector<std::string>& header,
+            bool whole_steps = false);
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
@@ -34,19 +50,36 @@ class CsvWriter {
   CsvWriter& field(int value) { return field(static_cast<long long>(value)); }
   CsvWriter& empty();  ///< an empty field (a missing value)
   void endRow();
+  /// The rows since the last endStep() are one whole step (only with whole_steps).
+  void endStep();
   /// Writes every whole row buffered to the file (a row being written stays buffered: the
   /// file only ever holds whole rows) and flushes it; throws on a write error (e.g. a full
   /// disk) naming the path.
   void flush();
+  /// For a run that ends early: writes the whole steps buffered and cuts the file back to the
+  /// end of the last whole step (rows of a step that was being written are dropped). Throws
+  /// like flush().
+  void endAtLastStep();
   /// flush() and close; throws like flush().
   void close();
+  /// Whether a write failed (the file is cut back and nothing more is written).
+  bool failed() const { return failed_; }
   const std::string& path() const { return path_; }
 
  private:
   void writeHeader(const std::vector<std::string>& header);
   void separator();
   void spill();
+  /// Writes buffer_[0, n) to the file; on an error cuts the file back and throws CsvWriteError.
+  void writeOut(std::size_t n);
+  /// The end of the last whole row (or step) among the first `size` bytes of the file.
+  std::uint64_t lastWholeEnd(std::uint64_t size, std::size_t written_now) const;
   std::string path_;
+  bool whole_steps_ = false;
+  bool failed_ = false;
+  std::uint64_t flushed_ = 0;    ///< bytes in the file (all of them whole rows, and with whole_steps whole steps except after spill)
+  std::uint64_t file_step_ = 0;  ///< the last step end at or before flushed_ (file offset)
+  std::vector<std::uint64_t> marks_;  ///< step ends past flushed_ (file offsets), in order
   std::FILE* file_ = nullptr;
   std::vector<char> buffer_;
   std::size_t used_ = 0;

@@ -156,6 +156,70 @@ std::string unfinishedJson(const ScenarioSpec& spec, const std::string& status, 
   return j.dump(2) + "\n";
 }
 
+/// The room metrics.json keeps from the start of a run [bytes]: the "running" document is
+/// padded to this size, so that on a full disk (or at the file size limit) a short document
+/// that says why the run ended can still replace it in place (os::Dir::overwriteInPlace). The
+/// full document can be far longer (collision events, offsets): it goes through the usual
+/// temporary file and rename whenever the disk lets it.
+constexpr std::size_t kMetricsRoom = 4096;
+
+/// The "running" document, padded with spaces (JSON allows them after the value) to kMetricsRoom.
+std::string reservedRunningJson(const ScenarioSpec& spec) {
+  std::string doc = unfinishedJson(spec, "running", kRunningMessage);
+  if (doc.size() < kMetricsRoom) doc.insert(doc.size() - 1, kMetricsRoom - doc.size(), ' ');
+  return doc;
+}
+
+/// A short document that fits in kMetricsRoom whatever the name and message: both are cut
+/// (as UTF-8, invalid bytes replaced) until it does.
+std::string shortJson(const ScenarioSpec& spec, const std::string& status, const std::string& message) {
+  std::size_t keep = kMetricsRoom;
+  for (;;) {
+    nlohmann::json j;
+    j["format"] = "formsim-metrics-1";
+    j["scenario"] = spec.name.size() > keep / 4 ? spec.name.substr(0, keep / 4) + "..." : spec.name;
+    j["status"] = status;
+    j["complete"] = false;
+    j["message"] = message.size() > keep / 2 ? message.substr(0, keep / 2) + "..." : message;
+    std::string doc = j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+    if (doc.size() <= kMetricsRoom || keep < 16) return doc;
+    keep /= 2;
+  }
+}
+
+/// Writes the run's last metrics.json: `doc` atomically (temporary file, rename) when the disk
+/// lets it, else, in place of the reserved "running" document, a short one that says the run
+/// failed, why, and how it had ended (said on stderr too).
+enum class LastMetrics { Full, Short, None };
+LastMetrics writeLastMetrics(const os::Dir& out, const ScenarioSpec& spec, const std::string& doc, const std::string& status,
+                      const std::string& message) {
+  try {
+    out.writeAtomically("metrics.json", doc);
+    return LastMetrics::Full;
+  } catch (const std::exception& e) {
+    const std::string ended = status == "complete" ? std::string("the run had completed")
+                                                   : "the run had ended as " + status + (message.empty() ? "" : ": " + message);
+    const std::string why = std::string(e.what()) + " (the full document did not fit; " + ended + ")";
+    try {
+      out.overwriteInPlace("metrics.json", shortJson(spec, "failed", why));
+      std::fprintf(stderr, "formsim: run failed: %s\n", terminalSafe(why).c_str());
+      return LastMetrics::Short;
+    } catch (const std::exception& e2) {
+      std::fprintf(stderr, "formsim: run %s, but %s; and %s\n", status.c_str(), terminalSafe(e.what()).c_str(),
+                   terminalSafe(e2.what()).c_str());
+      return LastMetrics::None;
+    }
+  }
+}
+
+/// What a failed CSV write says in metrics.json's message: the cause, the file, the step.
+std::string csvFailure(const CsvWriteError& e, std::int64_t step) {
+  const std::size_t slash = e.path.rfind('/');
+  const std::string name = slash == std::string::npos ? e.path : e.path.substr(slash + 1);
+  return os::describeWriteError(e.error) + " writing " + name + " at step " + std::to_string(step) +
+         ": the file ends at the last whole step";
+}
+
 }  // namespace
 
 int interruptingSignal() { return g_interrupted_by.load(); }
@@ -203,31 +267,40 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   claimRunFolder(out, options.force, options.inputs);
   // From here on the folder says what it holds: "running" until metrics.json is replaced at
   // the end, so a folder whose process was killed says it is incomplete (docs/outputs.md).
-  out.writeAtomically("metrics.json", unfinishedJson(spec, "running", kRunningMessage));
+  // Padded to kMetricsRoom: the room for the last word on a full disk (writeLastMetrics).
+  try {
+    out.writeAtomically("metrics.json", reservedRunningJson(spec));
+  } catch (const std::exception& e) {
+    // Not even 4 KiB fit (a full disk, ulimit -f): nothing of this run is in the folder.
+    std::fprintf(stderr, "formsim: run failed: %s\n", terminalSafe(e.what()).c_str());
+    return kExitRunFailed;
+  }
   std::unique_ptr<LiveFrameRecorder> frames;
   std::unique_ptr<CsvWriter> trajectory, leader, series, sensed, rays, places;
   try {
     out.writeAtomically("scenario.json", runSpecJson(spec).dump(2) + "\n");
     for (const auto& [name, content] : options.files) out.writeAtomically(name, content);
     if (spec.output.frames || spec.output.video) frames = std::make_unique<LiveFrameRecorder>(spec, out);
-    trajectory = std::make_unique<CsvWriter>(out, "trajectory.csv", trajectoryColumns());
-    leader = std::make_unique<CsvWriter>(out, "leader.csv", std::vector<std::string>{"t", "x", "y", "vx", "vy"});
+    // Grouped by step: a write that fails cuts each file back to its last whole step.
+    constexpr bool kSteps = true;
+    trajectory = std::make_unique<CsvWriter>(out, "trajectory.csv", trajectoryColumns(), kSteps);
+    leader = std::make_unique<CsvWriter>(out, "leader.csv", std::vector<std::string>{"t", "x", "y", "vx", "vy"}, kSteps);
     series = std::make_unique<CsvWriter>(
         out, "series.csv",
         std::vector<std::string>{"t", "formation_error", "shape_error", "min_robot_distance", "min_obstacle_clearance",
-                                 "procrustes_error", "procrustes_error_mirrored", "procrustes_scale"});
+                                 "procrustes_error", "procrustes_error_mirrored", "procrustes_scale"},
+        kSteps);
     if (spec.output.sensing) {
-      sensed = std::make_unique<CsvWriter>(out, "sensed.csv", sensingColumns());
-      rays = std::make_unique<CsvWriter>(out, "rays.csv", sensingColumns());
+      sensed = std::make_unique<CsvWriter>(out, "sensed.csv", sensingColumns(), kSteps);
+      rays = std::make_unique<CsvWriter>(out, "rays.csv", sensingColumns(), kSteps);
     }
-    if (writesPlaces(spec)) places = std::make_unique<CsvWriter>(out, "places.csv", placesColumns());
+    if (writesPlaces(spec)) places = std::make_unique<CsvWriter>(out, "places.csv", placesColumns(), kSteps);
   } catch (const std::exception& e) {
     // Passed the pre-flight, failed on the disk (full, or changed under us): a failed run.
-    std::fprintf(stderr, "formsim: run failed: %s\n", terminalSafe(e.what()).c_str());
-    try {
-      out.writeAtomically("metrics.json", unfinishedJson(spec, "failed", e.what()));
-    } catch (const std::exception&) {
-    }
+    std::string why = e.what();
+    if (const auto* csv = dynamic_cast<const CsvWriteError*>(&e)) why = csvFailure(*csv, 0);
+    std::fprintf(stderr, "formsim: run failed: %s\n", terminalSafe(why).c_str());
+    writeLastMetrics(out, spec, unfinishedJson(spec, "failed", why), "failed", why);
     return kExitRunFailed;
   }
 
@@ -246,10 +319,7 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     g_interrupted_by.store(sig);
     const std::string why = std::string("interrupted by ") + (sig == SIGTERM ? "SIGTERM" : "SIGINT") +
                             " before the first step (" + e.what() + ")";
-    try {
-      out.writeAtomically("metrics.json", unfinishedJson(spec, "interrupted", why));
-    } catch (const std::exception&) {
-    }
+    writeLastMetrics(out, spec, unfinishedJson(spec, "interrupted", why), "interrupted", why);
     std::fprintf(stderr, "formsim: run interrupted: %s\n", why.c_str());
     return kExitRunFailed;
   }
@@ -263,10 +333,11 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   std::vector<int> held_places;
   std::string status = "complete", message;
   int code = kExitOk;
+  std::int64_t k = 0;  // the step being recorded (for a failed write's message)
   try {
     for (;;) {
       sim.senseAndControl();
-      const std::int64_t k = sim.stepIndex();
+      k = sim.stepIndex();
       const double t = sim.time();
       const MetricsSample sample = metrics.sample(sim);
       if (places) writePlaceChanges(*places, sim, held_places);
@@ -288,6 +359,8 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
         series->endRow();
         if (sensed) writeSensedRows(*sensed, t, sim);
         if (rays) writeRayRows(*rays, t, sim, ray_ends);
+        for (CsvWriter* w : {trajectory.get(), leader.get(), series.get(), sensed.get(), rays.get(), places.get()})
+          if (w) w->endStep();
       }
       if (frames) frames->onStep(sim);
       progress.update(k, t, elapsed());
@@ -315,11 +388,13 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     status = os::stopSignal() != 0 ? "interrupted" : "failed";
     if (os::stopSignal() != 0) g_interrupted_by.store(os::stopSignal());
     message = e.what();
+    if (const auto* csv = dynamic_cast<const CsvWriteError*>(&e)) message = csvFailure(*csv, k);
     code = kExitRunFailed;
-    // Keep what was computed up to this moment.
+    // Keep what was computed up to this moment, in whole steps (a step cut short by the
+    // exception is dropped; a file whose write fails here is cut back by its writer).
     for (CsvWriter* w : {trajectory.get(), leader.get(), series.get(), sensed.get(), rays.get(), places.get()}) {
       try {
-        if (w) w->flush();
+        if (w) w->endAtLastStep();
       } catch (...) {
       }
     }
@@ -327,13 +402,9 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
   stop_signals.reset();
 
   const std::string doc = metrics.toJson(sim, elapsed(), status, message).dump(2) + "\n";
-  try {
-    out.writeAtomically("metrics.json", doc);
-  } catch (const std::exception& e) {
-    // E.g. the disk filled up during the run: the run happened, its summary could not be kept.
-    std::fprintf(stderr, "formsim: run %s, but %s\n", status.c_str(), terminalSafe(e.what()).c_str());
-    return kExitRunFailed;
-  }
+  // E.g. the disk filled up during the run: the run happened, and metrics.json says that it
+  // failed and why in the room kept for it (writeLastMetrics).
+  if (writeLastMetrics(out, spec, doc, status, message) != LastMetrics::Full) return kExitRunFailed;
 
   if (code != kExitOk) {
     std::fprintf(stderr, "formsim: run %s: %s\n", status.c_str(), printable(message).c_str());

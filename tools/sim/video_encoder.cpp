@@ -30,7 +30,7 @@ std::string tail(std::string t) {
 bool ffmpegAvailable() { return !os::findProgram("ffmpeg").empty(); }
 
 VideoEncoder::VideoEncoder(const os::Dir& folder, const std::string& name, int width, int height, double fps)
-    : path_(folder.pathOf(name)), width_(width), height_(height) {
+    : path_(folder.pathOf(name)), name_(name), width_(width), height_(height) {
   if (width <= 0 || height <= 0 || width % 2 != 0 || height % 2 != 0) {
     throw std::invalid_argument("video: width and height must be even and > 0 for yuv420p (got " +
                                 std::to_string(width) + "x" + std::to_string(height) + ")");
@@ -56,7 +56,7 @@ VideoEncoder::VideoEncoder(const os::Dir& folder, const std::string& name, int w
   std::snprintf(size, sizeof size, "%dx%d", width, height);
   std::snprintf(rate, sizeof rate, "%.6g", fps);
   const std::vector<std::string> args = {
-      "ffmpeg", "-nostdin", "-hide_banner", "-loglevel", "error", "-protocol_whitelist", "file,pipe",
+      "ffmpeg", "-nostdin", "-hide_banner", "-loglevel", "error", "-xerror", "-protocol_whitelist", "file,pipe",
       "-f", "rawvideo", "-pix_fmt", "rgba", "-s", size, "-r", rate, "-i", "pipe:0",
       "-c:v", "libx264", "-pix_fmt", "yuv420p", "-preset", "veryfast", "-crf", "20",
       "-movflags", "+faststart", "-f", "mp4", "-y", "file:/dev/fd/3"};
@@ -73,6 +73,9 @@ VideoEncoder::VideoEncoder(const os::Dir& folder, const std::string& name, int w
     throw std::runtime_error(std::string("video: ") + e.what());
   }
   ::close(out_fd);
+  // After the spawn, so that a low descriptor limit (ulimit -n) still lets ffmpeg start;
+  // without it a failed MP4 just stays (removeUnplayable).
+  dir_fd_ = ::fcntl(folder.fd(), F_DUPFD_CLOEXEC, 0);
   // A larger pipe (Linux: up to /proc/sys/fs/pipe-max-size, 1 MiB by default) means fewer
   // wake-ups per frame; the default 64 KiB is kept where that is refused.
   ::fcntl(child_.stdinFd(), F_SETPIPE_SZ, 1 << 20);
@@ -84,8 +87,13 @@ VideoEncoder::VideoEncoder(const os::Dir& folder, const std::string& name, int w
 VideoEncoder::~VideoEncoder() {
   if (!finished_) {
     finished_ = true;
-    stop();
+    if (!stop().empty()) removeUnplayable();
   }
+  if (dir_fd_ >= 0) ::close(dir_fd_);
+}
+
+void VideoEncoder::removeUnplayable() {
+  if (dir_fd_ >= 0) ::unlinkat(dir_fd_, name_.c_str(), 0);
 }
 
 void VideoEncoder::push(const render::Image& frame) {
@@ -102,8 +110,9 @@ void VideoEncoder::push(const render::Image& frame) {
     finished_ = true;
     std::string why = stop();
     if (why.empty()) why = std::strerror(err);
+    removeUnplayable();
     throw std::runtime_error("video: ffmpeg stopped while writing " + path_ + " (frame " + std::to_string(frames_) +
-                             "): " + why);
+                             "): " + why + " (the unplayable file was removed)");
   }
   ++frames_;
 }
@@ -112,7 +121,10 @@ void VideoEncoder::finish() {
   if (finished_) return;
   finished_ = true;
   const std::string why = stop();
-  if (!why.empty()) throw std::runtime_error("video: ffmpeg failed writing " + path_ + ": " + why);
+  if (!why.empty()) {
+    removeUnplayable();
+    throw std::runtime_error("video: ffmpeg failed writing " + path_ + ": " + why + " (the unplayable file was removed)");
+  }
 }
 
 std::string VideoEncoder::stop() {

@@ -17,12 +17,13 @@ namespace formsim {
 /// True when an executable named "ffmpeg" is found on PATH (os::findProgram).
 bool ffmpegAvailable();
 
-/// Runs `ffmpeg -nostdin -hide_banner -loglevel error -protocol_whitelist file,pipe -f rawvideo
+/// Runs `ffmpeg -nostdin -hide_banner -loglevel error -xerror -protocol_whitelist file,pipe -f rawvideo
 /// -pix_fmt rgba -s WxH -r FPS -i pipe:0 -c:v libx264 -pix_fmt yuv420p -preset veryfast -crf 20
 /// -movflags +faststart -f mp4 -y file:/dev/fd/3` in a process group of its own (a Ctrl-C to
 /// the terminal reaches formsim, which then ends the video cleanly) and writes each pushed
 /// frame to its standard input. The MP4 plays in browsers and presentation software (H.264,
-/// yuv420p, index at the front).
+/// yuv420p, index at the front). -xerror: ffmpeg 5 exits 0 after "Error writing trailer ...:
+/// File too large" (a full disk, ulimit -f); with it the exit status says that the MP4 failed.
 class VideoEncoder {
  public:
   /// folder/name: the MP4 to write (created fresh: an old file or link there is replaced).
@@ -45,7 +46,8 @@ class VideoEncoder {
   void push(const render::Image& frame);
 
   /// Closes the pipe and waits for ffmpeg to write the file; throws std::runtime_error with
-  /// the exit status and the tail of ffmpeg's error output if it failed. After a stop
+  /// the exit status and the tail of ffmpeg's error output if it failed (the unplayable MP4
+  /// is then removed, as after a failed push). After a stop
   /// request ffmpeg gets kStopGraceSeconds to finish, then it is killed (and that is an
   /// error). Calling it again does nothing.
   void finish();
@@ -61,7 +63,13 @@ class VideoEncoder {
   // description, empty when ffmpeg exited with status 0.
   std::string stop();
 
+  /// Removes the MP4 after ffmpeg failed (a full disk, the file size limit): a cut MP4 has
+  /// no index (+faststart writes it last) and must not stay under its final name.
+  void removeUnplayable();
+
   std::string path_;  // for messages
+  std::string name_;  // in the folder of dir_fd_
+  int dir_fd_ = -1;   // the output folder (a duplicate), for removeUnplayable
   int width_, height_;
   os::Child child_;
   std::thread stderr_reader_;
