@@ -6,8 +6,11 @@ A fixed-seed generator builds a few thousand dicts instead: hostile values anywh
 nesting up to and past the loader's 64 limit, NUL, control bytes, lone surrogates, characters
 outside the BMP, YAML-special strings, keys that are not strings, huge ints, nan/inf, bytes,
 tuples, sets, very long strings, cycles) and mutations of a valid scenario. For every one:
-  - formsim.load either returns a Spec or raises ValueError/TypeError whose message starts
-    with "formsim" (never another exception type, never a crash of the interpreter);
+  - formsim.load either returns a Spec, or raises the loader's ScenarioError (a ValueError
+    whose text is the CLI's message without its "formsim: ", so it starts with the name the
+    dict stands under: "<dict>:LINE:COL: key: ...", docs/python.md), or raises a ValueError or
+    TypeError whose message starts with "formsim" (the writer's); never another exception
+    type, never a crash of the interpreter;
   - a dict that loads gives the same resolved scenario as its YAML text written to a file
     and loaded with formsim.load(path), and a string it holds reads back as that string
     (the scenario's name is compared: the writer round-trips).
@@ -17,11 +20,14 @@ import fractions
 import math
 import os
 import random
+import reprlib
 import sys
 
 import formsim
 from formsim import _yaml
 
+SHORT = reprlib.Repr()  # a case in a message: bounded, and safe for deep or cyclic dicts
+SHORT.maxstring = SHORT.maxother = 200
 SEED = 20261222
 CASES = 3000
 
@@ -111,6 +117,8 @@ def hostile_value(rng, depth=0):
 def paths(node, prefix=()):
     """Every (path, container) below node: the places a mutation can go."""
     out = [prefix]
+    if len(prefix) > 8:  # a deep value from an earlier mutation: mutate near the top only
+        return out
     if isinstance(node, dict):
         for k, v in node.items():
             out += paths(v, prefix + (k,))
@@ -158,7 +166,8 @@ def case(rng, i):
         d["output"]["self"] = d  # a cycle
         return d
     if r < 0.8:
-        return hostile_value(rng)  # not a dict at all, mostly
+        v = hostile_value(rng)  # not a dict at all, mostly; a str or bytes would name a file
+        return [v] if isinstance(v, (str, bytes, bytearray)) else v
     return {hostile_key(rng): hostile_value(rng) for _ in range(rng.randint(0, 6))}
 
 
@@ -166,12 +175,16 @@ def load_checked(d, tmp_path, i):
     """formsim.load(d) under the properties of the module docstring."""
     try:
         spec = formsim.load(d)
+    except formsim.ScenarioError as e:
+        message = str(e)
+        assert message.startswith("<dict>:") and e.file == "<dict>", f"case {i}: a ScenarioError not at the dict: {message[:300]!r}"
+        return None
     except (ValueError, TypeError) as e:
         message = str(e)
         assert message.startswith("formsim"), f"case {i}: {type(e).__name__} without formsim's prefix: {message[:300]!r}"
         return None
     except BaseException as e:  # noqa: B902 - the property is that nothing else comes out
-        raise AssertionError(f"case {i}: load raised {type(e).__name__}: {str(e)[:300]!r} for {repr(d)[:300]}") from e
+        raise AssertionError(f"case {i}: load raised {type(e).__name__}: {str(e)[:300]!r} for {SHORT.repr(d)}") from e
     text = _yaml.dumps(d)
     path = os.path.join(tmp_path, "case.yaml")
     with open(path, "w", encoding="utf-8") as f:
@@ -214,7 +227,7 @@ def test_nesting_at_and_past_the_limit(tmp_path):
 def test_valid_strings_round_trip(tmp_path):
     """Names the loader must keep exactly as given: outside the BMP, YAML words, quotes."""
     for name in ["\U0001F600 swarm", "---", "*a", "&a", "!!python/object", "? x", "yes", "null", "~", "a: b",
-                 "# not a comment", "é中", "'quoted'", '"dq"', "back\\slash", "tab\there", ".inf", "0x10", "1e3"]:
+                 "# not a comment", "é中", "del\x7fhere", "nel\x85", "\u2028", "'quoted'", '"dq"', "back\\slash", "tab\there", ".inf", "0x10", "1e3"]:
         d = copy.deepcopy(VALID)
         d["name"] = name
         spec = load_checked(d, str(tmp_path), name)

@@ -82,6 +82,9 @@ def load(scenario, set=None, seed=None, name="<dict>"):
         return scenario.with_overrides(_overrides(set))
     if isinstance(scenario, dict):
         return _formsim._load_string(_yaml.dumps(scenario), name, _overrides(set), seed)
+    if not isinstance(scenario, (str, bytes, _os.PathLike)):
+        # os.fspath's own TypeError does not say what load takes.
+        raise TypeError(f"formsim: load: a scenario is a file path, a dict or a Spec, found {type(scenario).__name__}")
     return _formsim._load_file(_os.fspath(scenario), _overrides(set), seed)
 
 
