@@ -207,7 +207,9 @@ TEST(DiskFull, FramesAndVideoAreWholeOrAbsent) {
   const bool ffmpeg = std::system("command -v ffmpeg >/dev/null 2>&1") == 0;
   const fs::path s = scenario(dir, std::string("output: {frames: true, fps: 5, size: [320, 180]") +
                                        (ffmpeg ? ", video: true" : "") + "}\n");
-  for (const rlim_t limit : {rlim_t{9000}, rlim_t{40000}, rlim_t{150000}}) {
+  // 5000: a PNG (7.5 KB) does not fit, the first frame fails; 9000 and up: trajectory.csv, the
+  // full metrics.json, the MP4 (removed when cut) meet it.
+  for (const rlim_t limit : {rlim_t{5000}, rlim_t{9000}, rlim_t{40000}, rlim_t{150000}}) {
     const fs::path out = dir / ("out_" + std::to_string(limit));
     const int code = runLimited(s, out, limit, dir / "err.txt");
     const std::string err = readFile(dir / "err.txt");

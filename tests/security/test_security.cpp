@@ -25,6 +25,7 @@
 #include "os/process.hpp"
 #include "tests/common/run_files.hpp"
 #include "tests/common/shell.hpp"
+#include "tests/common/stop_bound.hpp"
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
@@ -494,6 +495,13 @@ struct Stopped {
   std::chrono::duration<double> took{};
 };
 
+// Issue 26: within 2 s (more in a sanitizer build, tests/common/stop_bound.hpp); the time is
+// printed for the record (docs/security.md lists the measured stop times).
+void expectStoppedInTime(const Stopped& s, const char* what) {
+  std::printf("stop time: %s %.3f s\n", what, s.took.count());
+  EXPECT_LT(s.took, formsim::test::kStopBound) << what << " took " << s.took.count() << " s to stop";
+}
+
 // Starts formsim with `args`, waits until `started` exists, sends `sig`, waits for the end.
 Stopped stopWhileRunning(const std::vector<std::string>& args, const fs::path& started, int sig) {
   const pid_t pid = ::fork();
@@ -531,7 +539,7 @@ TEST(Signals, ChallengeStopsAsAWholeAndMarksItsTable) {
     const Stopped s = stopWhileRunning({"challenge", "--scenarios", (dir / "challenge").string(), "--seeds", "20",
                                         "--jobs", "2", "--out", (dir / "out").string()},
                                        dir / "out/long/thesis_seed1/metrics.json", sig);
-    EXPECT_LT(s.took, 5s);
+    expectStoppedInTime(s, sig == SIGINT ? "challenge/SIGINT" : "challenge/SIGTERM");
     EXPECT_TRUE(WIFSIGNALED(s.status) && WTERMSIG(s.status) == sig) << s.status;
     const std::string table = readFile(dir / "out/CHALLENGE.md");
     EXPECT_NE(table.find("**Interrupted** by"), std::string::npos) << table;
@@ -545,7 +553,7 @@ TEST(Signals, ReproduceStopsAsAWholeAndDecidesNoClaim) {
   const Stopped s = stopWhileRunning({"reproduce", "--jobs", "1", "--challenge-seeds", "0", "--corner-starts", "2",
                                       "--out", (dir / "out").string()},
                                      dir / "out/fig4_2_graph_a/metrics.json", SIGTERM);
-  EXPECT_LT(s.took, 5s);
+  expectStoppedInTime(s, "reproduce/SIGTERM");
   EXPECT_TRUE(WIFSIGNALED(s.status) && WTERMSIG(s.status) == SIGTERM) << s.status;
   const std::string report = readFile(dir / "out/REPORT.md");
   EXPECT_NE(report.find("interrupted"), std::string::npos) << report;
@@ -559,7 +567,7 @@ TEST(Signals, SweepPassesTheSignalToItsWorkersAndLeavesNone) {
   const Stopped s = stopWhileRunning({"sweep", (dir / "long.yaml").string(), "--seeds", "6", "--jobs", "2", "--out",
                                       (dir / "out").string()},
                                      dir / "out/runs/0_seed1/metrics.json", SIGTERM);
-  EXPECT_LT(s.took, 7s);
+  expectStoppedInTime(s, "sweep/SIGTERM");
   EXPECT_TRUE(WIFSIGNALED(s.status) && WTERMSIG(s.status) == SIGTERM) << s.status;
   EXPECT_EQ(processesMentioning((dir / "out").string()), 0);
   EXPECT_EQ(statusOf(dir / "out/runs/0_seed1"), "interrupted");

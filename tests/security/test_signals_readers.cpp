@@ -20,6 +20,8 @@
 #include <thread>
 #include <vector>
 
+#include "tests/common/stop_bound.hpp"
+
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
@@ -160,9 +162,11 @@ Stopped stopWhile(const std::vector<std::string>& args, Ready ready, int sig, co
 
 void expectEndedBy(const Stopped& s, int sig) {
   EXPECT_TRUE(s.signalled) << "the command ended before the signal";
-  // Issue 26 asks for 2 s; the bound here is generous (a loaded CI machine), as the other
-  // Signals tests': what fails it is a command that goes on working, for minutes.
-  EXPECT_LT(s.took, 5s) << "it took " << s.took.count() << " s to stop";
+  // Issue 26: within 2 s (more in a sanitizer build, tests/common/stop_bound.hpp). The time
+  // is printed for the record (docs/security.md lists the measured stop times).
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::printf("stop time: %s/%s %.3f s\n", info->name(), sig == SIGINT ? "SIGINT" : "SIGTERM", s.took.count());
+  EXPECT_LT(s.took, formsim::test::kStopBound) << "it took " << s.took.count() << " s to stop";
   EXPECT_TRUE(WIFSIGNALED(s.status) && WTERMSIG(s.status) == sig)
       << "expected the end by signal " << sig << " (a shell shows " << 128 + sig << "), status " << s.status;
   for (const pid_t c : s.children) EXPECT_FALSE(alive(c)) << "child " << c << " still runs";
@@ -259,6 +263,41 @@ TEST_P(ReaderSignals, RunStopsDuringTheEscapeRoadMapBuild) {
   expectEndedBy(s, sig);
   const std::string metrics = readFile(out / "metrics.json");
   EXPECT_NE(metrics.find("\"status\": \"interrupted\""), std::string::npos) << metrics;
+}
+
+TEST_P(ReaderSignals, RunStopsInTheStepLoop) {
+  // A run of 50,000 s: signalled once it writes its trajectory, it ends the step loop at the
+  // next step, writes metrics.json as interrupted and ends by the signal.
+  const int sig = GetParam();
+  const fs::path dir = workDir(std::to_string(sig));
+  const fs::path scenario = dir / "long.yaml";
+  std::ofstream(scenario) << "name: long\nrobots: {count: 2, start: [[0, 0, 0], [0, 1, 0]]}\n"
+                             "formation: {shape: line, spacing: 1}\ncontroller: {type: potential}\n"
+                             "leader: {position: [1, 0]}\nsim: {dt: 0.05, duration: 50000}\n";
+  const fs::path out = dir / "out";
+  const Stopped s = stopWhile({"run", scenario.string(), "--out", out.string(), "--quiet"},
+                              [](pid_t p) { return hasOpen(p, "trajectory.csv"); }, sig);
+  expectEndedBy(s, sig);
+  EXPECT_NE(readFile(out / "metrics.json").find("\"status\": \"interrupted\""), std::string::npos);
+  EXPECT_EQ(temporaries(out), std::vector<std::string>{});
+}
+
+TEST_P(ReaderSignals, RerunStopsInTheStepLoop) {
+  // rerun of a long run's folder (itself interrupted: its resolved.yaml is whole from the start).
+  const int sig = GetParam();
+  const fs::path dir = workDir(std::to_string(sig));
+  const fs::path scenario = dir / "long.yaml";
+  std::ofstream(scenario) << "name: long\nrobots: {count: 2, start: [[0, 0, 0], [0, 1, 0]]}\n"
+                             "formation: {shape: line, spacing: 1}\ncontroller: {type: potential}\n"
+                             "leader: {position: [1, 0]}\nsim: {dt: 0.05, duration: 50000}\n";
+  const fs::path first = dir / "first", again = dir / "again";
+  stopWhile({"run", scenario.string(), "--out", first.string(), "--quiet"},
+            [](pid_t p) { return hasOpen(p, "trajectory.csv"); }, SIGINT);
+  ASSERT_TRUE(fs::exists(first / "resolved.yaml"));
+  const Stopped s = stopWhile({"rerun", first.string(), "--out", again.string(), "--quiet"},
+                              [](pid_t p) { return hasOpen(p, "trajectory.csv"); }, sig);
+  expectEndedBy(s, sig);
+  EXPECT_NE(readFile(again / "metrics.json").find("\"status\": \"interrupted\""), std::string::npos);
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, ReaderSignals, ::testing::Values(SIGINT, SIGTERM),

@@ -56,7 +56,7 @@ VideoEncoder::VideoEncoder(const os::Dir& folder, const std::string& name, int w
   std::snprintf(size, sizeof size, "%dx%d", width, height);
   std::snprintf(rate, sizeof rate, "%.6g", fps);
   const std::vector<std::string> args = {
-      "ffmpeg", "-nostdin", "-hide_banner", "-loglevel", "error", "-xerror", "-protocol_whitelist", "file,pipe",
+      "ffmpeg", "-nostdin", "-hide_banner", "-loglevel", "error", "-protocol_whitelist", "file,pipe",
       "-f", "rawvideo", "-pix_fmt", "rgba", "-s", size, "-r", rate, "-i", "pipe:0",
       "-c:v", "libx264", "-pix_fmt", "yuv420p", "-preset", "veryfast", "-crf", "20",
       "-movflags", "+faststart", "-f", "mp4", "-y", "file:/dev/fd/3"};
@@ -90,6 +90,23 @@ VideoEncoder::~VideoEncoder() {
     if (!stop().empty()) removeUnplayable();
   }
   if (dir_fd_ >= 0) ::close(dir_fd_);
+}
+
+bool VideoEncoder::hasIndex() const {
+  if (dir_fd_ < 0) return true;  // cannot look: as before
+  const int fd = ::openat(dir_fd_, name_.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return false;
+  // An MP4 is a row of boxes: a 4-byte big-endian size, then the type. +faststart writes
+  // "ftyp" first and "moov" (the index) right after it.
+  unsigned char head[8];
+  bool ok = false;
+  if (::pread(fd, head, 8, 0) == 8 && std::memcmp(head + 4, "ftyp", 4) == 0) {
+    const off_t next = (off_t{head[0]} << 24) | (off_t{head[1]} << 16) | (off_t{head[2]} << 8) | off_t{head[3]};
+    unsigned char box[8];
+    ok = ::pread(fd, box, 8, next) == 8 && std::memcmp(box + 4, "moov", 4) == 0;
+  }
+  ::close(fd);
+  return ok;
 }
 
 void VideoEncoder::removeUnplayable() {
@@ -147,7 +164,12 @@ std::string VideoEncoder::stop() {
     return "ffmpeg did not finish within " + std::to_string(static_cast<int>(kStopGraceSeconds)) +
            " s of the stop request and was killed (the MP4 is incomplete)";
   }
-  if (WIFEXITED(*status) && WEXITSTATUS(*status) == 0) return {};
+  if (WIFEXITED(*status) && WEXITSTATUS(*status) == 0) {
+    // ffmpeg 5 exits 0 after "Error writing trailer ...: File too large" (a full disk,
+    // ulimit -f): the file then lacks the index that +faststart puts after its first box.
+    if (!hasIndex()) return "ffmpeg ended, but the MP4 has no index (it was not finished): " + tail(stderr_text_);
+    return {};
+  }
   return os::describeStatus(*status) + ": " + tail(stderr_text_);
 }
 

@@ -17,13 +17,14 @@ namespace formsim {
 /// True when an executable named "ffmpeg" is found on PATH (os::findProgram).
 bool ffmpegAvailable();
 
-/// Runs `ffmpeg -nostdin -hide_banner -loglevel error -xerror -protocol_whitelist file,pipe -f rawvideo
+/// Runs `ffmpeg -nostdin -hide_banner -loglevel error -protocol_whitelist file,pipe -f rawvideo
 /// -pix_fmt rgba -s WxH -r FPS -i pipe:0 -c:v libx264 -pix_fmt yuv420p -preset veryfast -crf 20
 /// -movflags +faststart -f mp4 -y file:/dev/fd/3` in a process group of its own (a Ctrl-C to
 /// the terminal reaches formsim, which then ends the video cleanly) and writes each pushed
 /// frame to its standard input. The MP4 plays in browsers and presentation software (H.264,
-/// yuv420p, index at the front). -xerror: ffmpeg 5 exits 0 after "Error writing trailer ...:
-/// File too large" (a full disk, ulimit -f); with it the exit status says that the MP4 failed.
+/// yuv420p, index at the front). ffmpeg 5 exits 0 after "Error writing trailer ...: File too
+/// large" (a full disk, ulimit -f), so an exit status of 0 is checked against the file: its
+/// index must follow the first box, as +faststart writes it.
 class VideoEncoder {
  public:
   /// folder/name: the MP4 to write (created fresh: an old file or link there is replaced).
@@ -66,6 +67,8 @@ class VideoEncoder {
   /// Removes the MP4 after ffmpeg failed (a full disk, the file size limit): a cut MP4 has
   /// no index (+faststart writes it last) and must not stay under its final name.
   void removeUnplayable();
+  /// Whether the MP4 holds its index ("moov" right after "ftyp"): ffmpeg finished it.
+  bool hasIndex() const;
 
   std::string path_;  // for messages
   std::string name_;  // in the folder of dir_fd_
