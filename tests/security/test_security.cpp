@@ -425,7 +425,9 @@ TEST(Signals, InterruptWhileFfmpegBlocks) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!status) run.kill(SIGKILL);
   ASSERT_TRUE(status) << "the run ignored SIGINT while ffmpeg did not read";
-  EXPECT_LT(seconds, 10.0);
+  // ffmpeg's grace (VideoEncoder::kStopGraceSeconds, 1 s), then it is killed: within 2 s.
+  std::printf("stop time: run --video, ffmpeg not reading/SIGINT %.3f s\n", seconds);
+  EXPECT_LT(seconds, std::chrono::duration<double>(formsim::test::kStopBound).count());
   // Interrupted: the files are written, then formsim re-raises SIGINT (128 + 2 for a shell).
   EXPECT_EQ(formsim::os::exitCode(*status), 128 + SIGINT);
   EXPECT_EQ(statusOf(dir / "out"), "interrupted");
@@ -458,7 +460,9 @@ TEST(Signals, CtrlCToTheGroupLeavesAPlayableVideo) {
   const auto start = std::chrono::steady_clock::now();
   while (::waitpid(pid, &status, WNOHANG) == 0 && std::chrono::steady_clock::now() - start < 30s)
     std::this_thread::sleep_for(50ms);
-  EXPECT_LT(std::chrono::steady_clock::now() - start, 10s);
+  const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+  std::printf("stop time: run --video, Ctrl-C to the group/SIGINT %.3f s\n", took.count());
+  EXPECT_LT(took, formsim::test::kStopBound);
   // Ended by the re-raised SIGINT once the files and the video were finished.
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) << status;
   EXPECT_EQ(statusOf(dir / "out"), "interrupted");

@@ -165,7 +165,7 @@ void expectEndedBy(const Stopped& s, int sig) {
   // Issue 26: within 2 s (more in a sanitizer build, tests/common/stop_bound.hpp). The time
   // is printed for the record (docs/security.md lists the measured stop times).
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::printf("stop time: %s/%s %.3f s\n", info->name(), sig == SIGINT ? "SIGINT" : "SIGTERM", s.took.count());
+  std::printf("stop time: %s %.3f s\n", info->name(), s.took.count());
   EXPECT_LT(s.took, formsim::test::kStopBound) << "it took " << s.took.count() << " s to stop";
   EXPECT_TRUE(WIFSIGNALED(s.status) && WTERMSIG(s.status) == sig)
       << "expected the end by signal " << sig << " (a shell shows " << 128 + sig << "), status " << s.status;

@@ -254,6 +254,13 @@ bool checkExpectations(const ScenarioSpec& spec, const std::string& metrics_json
 }
 
 int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
+  // The stop session: the command's, when a command runs this (a stop request during an
+  // earlier run of the same command stops this one too), else this run's own. Held from the
+  // start: a SIGINT while the folder is claimed or its files are made is kept for the step
+  // loop (the run ends as "interrupted" at its first step), where the default action would
+  // end formsim with metrics.json saying "running".
+  g_interrupted_by.store(0);
+  std::optional<os::StopSignals> stop_signals(std::in_place);
   // Everything that can fail for reasons outside the physics fails here, before the output
   // folder is touched: a refused run leaves the disk as it was (tools/sim/preflight.hpp).
   checkRunEnvironment(spec, options.out_dir);
@@ -304,10 +311,6 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     return kExitRunFailed;
   }
 
-  // The stop session: the command's, when a command runs this (a stop request during an
-  // earlier run of the same command stops this one too), else this run's own.
-  g_interrupted_by.store(0);
-  std::optional<os::StopSignals> stop_signals(std::in_place);
   std::optional<Simulation> built;
   try {
     // Core's long computations (the escape road map's build, seconds with thousands of

@@ -56,8 +56,10 @@ class VideoEncoder {
   /// Frames sent so far.
   long frames() const { return frames_; }
 
-  /// How long ffmpeg may take to finish the file once formsim was asked to stop [s].
-  static constexpr double kStopGraceSeconds = 5.0;
+  /// How long ffmpeg may take to finish the file once formsim was asked to stop [s]. It
+  /// needs about 0.2 s at 1280x720 (x264 flushes its lookahead); 1 s keeps the whole stop
+  /// within issue 26's 2 s even for an ffmpeg that stopped reading.
+  static constexpr double kStopGraceSeconds = 1.0;
 
  private:
   // Closes stdin, waits for the child, joins the stderr reader; returns the failure
