@@ -5,7 +5,7 @@
 // both (tools/sim/csv_writer.cpp, tools/sim/run.cpp writeLastMetrics). At several limits, so
 // that the write that fails is a different file and a different step each time:
 //  - every CSV ends with a newline and holds whole rows (as many fields as its header) and
-//    whole steps (trajectory.csv: a row per robot for each time);
+//    whole steps (trajectory.csv: a row per robot for each time), and all end at one step;
 //  - metrics.json parses and says "failed", naming the file and the cause;
 //  - the exit code is 1 (a run that failed, docs/cli.md);
 //  - no temporary file stays, every PNG under frames/ is whole, and a video.mp4 that stays
@@ -113,6 +113,15 @@ std::string checkFolder(const fs::path& out, int robots, int code, const std::st
     const std::string t = rows[i].substr(0, rows[i].find(','));
     for (int r = 1; r < robots && i + r < rows.size(); ++r)
       EXPECT_EQ(rows[i + r].substr(0, rows[i + r].find(',')), t) << "a step of trajectory.csv is cut";
+  }
+  // Every file with rows at every recorded step ends at the same step: the readers refuse a
+  // folder whose leader.csv ends before its trajectory.csv.
+  auto lastTime = [](const std::vector<std::string>& r) { return r.empty() ? std::string() : r.back().substr(0, r.back().find(',')); };
+  const std::string t_end = lastTime(rows);
+  for (const char* name : {"leader.csv", "series.csv", "rays.csv"}) {
+    if (fs::exists(out / name)) {
+      EXPECT_EQ(lastTime(wholeRows(out / name)), t_end) << name << " ends at another step";
+    }
   }
   const std::string text = readFile(out / "metrics.json");
   nlohmann::json m;

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -45,6 +47,40 @@ TEST(CsvWriter, FullDiskIsAClearErrorNamingTheFile) {
     EXPECT_NE(m.find("/dev/full"), std::string::npos) << m;
     EXPECT_NE(m.find("No space left on device"), std::string::npos) << m;
   }
+}
+
+// A run that ends inside a step (an exception between two rows of one step): endAtLastStep
+// keeps the whole steps only, also the part of a step an earlier batch had already written.
+TEST(CsvWriter, EndAtLastStepKeepsWholeStepsOnly) {
+  const auto path = std::filesystem::temp_directory_path() / "formsim_test_csv_steps.csv";
+  auto text = [&] {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  {
+    CsvWriter w(path.string(), {"t", "robot"}, /*whole_steps=*/true);
+    for (int k = 0; k < 2; ++k) {
+      for (int r = 0; r < 3; ++r) w.field(k).field(r).endRow();
+      w.endStep();
+    }
+    w.field(2).field(0).endRow();  // step 2 begun, not ended
+    w.endAtLastStep();
+  }
+  EXPECT_EQ(text(), "t,robot\n0,0\n0,1\n0,2\n1,0\n1,1\n1,2\n");
+  {
+    // Steps of more than the 1 MiB batch: a batch written mid-step is cut back off the file.
+    CsvWriter w(path.string(), {"t", "x"}, /*whole_steps=*/true);
+    for (int i = 0; i < 100000; ++i) w.field(0).field(0.125 * i).endRow();
+    w.endStep();
+    for (int i = 0; i < 100000; ++i) w.field(1).field(0.125 * i).endRow();  // past a batch
+    w.endAtLastStep();
+  }
+  const std::string t = text();
+  ASSERT_FALSE(t.empty());
+  EXPECT_EQ(t.back(), '\n');
+  EXPECT_EQ(t.find("\n1,"), std::string::npos) << "rows of the unfinished step stayed";
+  EXPECT_EQ(std::count(t.begin(), t.end(), '\n'), 100001);
+  std::filesystem::remove(path);
 }
 
 TEST(AtomicFile, FailedWriteLeavesNoFileBehind) {

@@ -107,7 +107,34 @@ void CsvWriter::endRow() {
 void CsvWriter::endStep() {
   if (!whole_steps_) return;
   if (!row_start_) throw std::logic_error("CsvWriter::endStep inside a row of " + path_);
-  marks_.push_back(flushed_ + row_begin_);
+  if (marks_.empty()) marks_.resize(static_cast<std::size_t>(kMarkWindow));
+  marks_[static_cast<std::size_t>(mark_count_ % kMarkWindow)] = flushed_ + row_begin_;
+  ++mark_count_;
+}
+
+std::pair<std::int64_t, std::uint64_t> CsvWriter::lastStepWithin(std::uint64_t size) const {
+  // Binary search over the window: the marks are non-decreasing.
+  std::int64_t lo = std::max<std::int64_t>(0, mark_count_ - kMarkWindow), hi = mark_count_ - 1, found = -1;
+  auto at = [&](std::int64_t i) { return marks_[static_cast<std::size_t>(i % kMarkWindow)]; };
+  while (lo <= hi) {
+    const std::int64_t mid = lo + (hi - lo) / 2;
+    if (at(mid) <= size) {
+      found = mid;
+      lo = mid + 1;
+    } else {
+      hi = mid - 1;
+    }
+  }
+  return found < 0 ? std::pair<std::int64_t, std::uint64_t>{-1, 0} : std::pair{found, at(found)};
+}
+
+void CsvWriter::cutToSteps(std::int64_t steps) {
+  if (!whole_steps_ || !file_ || file_mark_ < 0 || steps >= file_mark_ || steps < 0) return;
+  if (mark_count_ - steps > kMarkWindow) return;  // older than the window: keep its own end
+  const std::uint64_t end = marks_[static_cast<std::size_t>(steps % kMarkWindow)];
+  if (::ftruncate(::fileno(file_), static_cast<off_t>(end)) != 0) return;
+  flushed_ = end;
+  file_mark_ = steps;
 }
 
 void CsvWriter::spill() {
@@ -130,11 +157,14 @@ void CsvWriter::spill() {
   if (used_ + kMaxField + 1 > buffer_.size()) buffer_.resize(2 * buffer_.size());
 }
 
-std::uint64_t CsvWriter::lastWholeEnd(std::uint64_t size, std::size_t written_now) const {
+std::uint64_t CsvWriter::lastWholeEnd(std::uint64_t size, std::size_t written_now) {
   if (whole_steps_) {
-    // marks_ are in order: the last one inside the file, else the last one written before.
-    const auto past = std::upper_bound(marks_.begin(), marks_.end(), size);
-    return past == marks_.begin() ? file_step_ : *(past - 1);
+    const auto [step, end] = lastStepWithin(size);
+    if (step >= 0) {
+      file_mark_ = step;
+      return end;
+    }
+    // The file's last whole step is older than the window (steps of a few bytes): whole rows.
   }
   // The newline that ends the last whole row of this write; before it, the file ended at a row.
   for (std::size_t i = written_now; i > 0; --i)
@@ -165,15 +195,9 @@ void CsvWriter::writeOut(std::size_t n) {
     const std::uint64_t end = lastWholeEnd(flushed_ + done, done);
     if (end < flushed_ + done) (void)::ftruncate(fd, static_cast<off_t>(end));  // a device (/dev/full) cannot be cut
     flushed_ = end;
-    marks_.clear();
     throw CsvWriteError(path_, err);
   }
   flushed_ += n;
-  const auto past = std::upper_bound(marks_.begin(), marks_.end(), flushed_);
-  if (past != marks_.begin()) {
-    file_step_ = *(past - 1);
-    marks_.erase(marks_.begin(), past);
-  }
 }
 
 void CsvWriter::flush() {
@@ -187,15 +211,16 @@ void CsvWriter::endAtLastStep() {
     flush();
     return;
   }
-  const std::uint64_t end = marks_.empty() ? file_step_ : marks_.back();
-  if (end > flushed_) writeOut(static_cast<std::size_t>(end - flushed_));
+  const std::int64_t last = mark_count_ - 1;
+  const std::uint64_t end = marks_[static_cast<std::size_t>(last % kMarkWindow)];
+  if (end > flushed_) writeOut(static_cast<std::size_t>(end - flushed_));  // a failure cuts back and throws
   // A step that spill() had already begun in the file is cut off too.
   if (end < flushed_ && ::ftruncate(::fileno(file_), static_cast<off_t>(end)) == 0) flushed_ = end;
+  file_mark_ = flushed_ == end ? last : -1;
   // The rest of the buffer belongs to the step that did not end: dropped.
   used_ = row_begin_ = 0;
   row_start_ = true;
-  marks_.clear();
-  file_step_ = flushed_;
+  failed_ = true;  // ended: nothing more is written (flush and close do nothing more)
 }
 
 void CsvWriter::close() {

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "os/dir.hpp"
@@ -62,8 +63,16 @@ class CsvWriter {
   void endAtLastStep();
   /// flush() and close; throws like flush().
   void close();
-  /// Whether a write failed (the file is cut back and nothing more is written).
+  /// Whether the writer has stopped: a write failed (the file is cut back), or
+  /// endAtLastStep() ended it; nothing more is written.
   bool failed() const { return failed_; }
+  /// After endAtLastStep() or a failed write (with whole_steps): how many steps the file
+  /// holds whole (the header not counted), else -1.
+  std::int64_t stepsInFile() const { return file_mark_ < 0 ? -1 : file_mark_; }
+  /// Cuts the ended file back to its first `steps` steps, so that all files of a run that
+  /// ended early end at the same step. Does nothing when it holds no more, or when that step
+  /// is older than the last 65,536 (then it keeps its own end).
+  void cutToSteps(std::int64_t steps);
   const std::string& path() const { return path_; }
 
  private:
@@ -73,13 +82,20 @@ class CsvWriter {
   /// Writes buffer_[0, n) to the file; on an error cuts the file back and throws CsvWriteError.
   void writeOut(std::size_t n);
   /// The end of the last whole row (or step) among the first `size` bytes of the file.
-  std::uint64_t lastWholeEnd(std::uint64_t size, std::size_t written_now) const;
+  std::uint64_t lastWholeEnd(std::uint64_t size, std::size_t written_now);
   std::string path_;
   bool whole_steps_ = false;
   bool failed_ = false;
-  std::uint64_t flushed_ = 0;    ///< bytes in the file (all of them whole rows, and with whole_steps whole steps except after spill)
-  std::uint64_t file_step_ = 0;  ///< the last step end at or before flushed_ (file offset)
-  std::vector<std::uint64_t> marks_;  ///< step ends past flushed_ (file offsets), in order
+  std::uint64_t flushed_ = 0;  ///< bytes in the file: whole rows (with whole_steps, a batch may end inside a step)
+  /// With whole_steps: where each of the last kMarkWindow steps ends in the file (file offsets,
+  /// non-decreasing), step i at marks_[i % kMarkWindow]; step 0 is the header.
+  static constexpr std::int64_t kMarkWindow = 1 << 16;
+  std::vector<std::uint64_t> marks_;
+  std::int64_t mark_count_ = 0;  ///< steps ended so far (the header counts as step 0)
+  std::int64_t file_mark_ = -1;  ///< after a cut: the last step the file holds whole
+  /// The last step that ends at or before `size` in the file, and its end; {-1, 0} if that
+  /// step is older than the window.
+  std::pair<std::int64_t, std::uint64_t> lastStepWithin(std::uint64_t size) const;
   std::FILE* file_ = nullptr;
   std::vector<char> buffer_;
   std::size_t used_ = 0;

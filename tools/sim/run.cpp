@@ -379,12 +379,12 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
       sim.advance();
       metrics.addContacts(sim);
     }
-    trajectory->close();
-    leader->close();
-    series->close();
-    if (sensed) sensed->close();
-    if (rays) rays->close();
-    if (places) places->close();
+    // Every file's last batch first, then the closes: a failed write finds every file open,
+    // so that all can be cut back to the same step (the catch below).
+    for (CsvWriter* w : {trajectory.get(), leader.get(), series.get(), sensed.get(), rays.get(), places.get()})
+      if (w) w->flush();
+    for (CsvWriter* w : {trajectory.get(), leader.get(), series.get(), sensed.get(), rays.get(), places.get()})
+      if (w) w->close();
     if (frames) frames->finish();
   } catch (const std::exception& e) {
     // A failure that follows a stop request (e.g. ffmpeg had to be killed) is the interrupt's.
@@ -394,13 +394,25 @@ int runScenario(const ScenarioSpec& spec, const RunOptions& options) {
     if (const auto* csv = dynamic_cast<const CsvWriteError*>(&e)) message = csvFailure(*csv, k);
     code = kExitRunFailed;
     // Keep what was computed up to this moment, in whole steps (a step cut short by the
-    // exception is dropped; a file whose write fails here is cut back by its writer).
-    for (CsvWriter* w : {trajectory.get(), leader.get(), series.get(), sensed.get(), rays.get(), places.get()}) {
+    // exception is dropped; a file whose write fails here is cut back by its writer), and
+    // every file to the same step: on a full disk one file can fail far behind the others
+    // (each writes its own 1 MiB batches), and the readers refuse a folder whose leader.csv
+    // ends before its trajectory.csv.
+    const std::vector<CsvWriter*> writers = {trajectory.get(), leader.get(), series.get(),
+                                             sensed.get(), rays.get(), places.get()};
+    std::int64_t common = -1;
+    for (CsvWriter* w : writers) {
+      if (!w) continue;
       try {
-        if (w) w->endAtLastStep();
+        w->endAtLastStep();
       } catch (...) {
       }
+      const std::int64_t held = w->stepsInFile();
+      if (held >= 0 && (common < 0 || held < common)) common = held;
     }
+    if (common >= 0)
+      for (CsvWriter* w : writers)
+        if (w) w->cutToSteps(common);
   }
   stop_signals.reset();
 
