@@ -25,6 +25,7 @@
 #include "os/process.hpp"
 #include "tests/common/run_files.hpp"
 #include "tests/common/shell.hpp"
+#include "tests/common/stop_bound.hpp"
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
@@ -424,7 +425,9 @@ TEST(Signals, InterruptWhileFfmpegBlocks) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!status) run.kill(SIGKILL);
   ASSERT_TRUE(status) << "the run ignored SIGINT while ffmpeg did not read";
-  EXPECT_LT(seconds, 10.0);
+  // ffmpeg's grace (VideoEncoder::kStopGraceSeconds, 1 s), then it is killed: within 2 s.
+  std::printf("stop time: run --video, ffmpeg not reading/SIGINT %.3f s\n", seconds);
+  EXPECT_LT(seconds, std::chrono::duration<double>(formsim::test::kStopBound).count());
   // Interrupted: the files are written, then formsim re-raises SIGINT (128 + 2 for a shell).
   EXPECT_EQ(formsim::os::exitCode(*status), 128 + SIGINT);
   EXPECT_EQ(statusOf(dir / "out"), "interrupted");
@@ -457,7 +460,9 @@ TEST(Signals, CtrlCToTheGroupLeavesAPlayableVideo) {
   const auto start = std::chrono::steady_clock::now();
   while (::waitpid(pid, &status, WNOHANG) == 0 && std::chrono::steady_clock::now() - start < 30s)
     std::this_thread::sleep_for(50ms);
-  EXPECT_LT(std::chrono::steady_clock::now() - start, 10s);
+  const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+  std::printf("stop time: run --video, Ctrl-C to the group/SIGINT %.3f s\n", took.count());
+  EXPECT_LT(took, formsim::test::kStopBound);
   // Ended by the re-raised SIGINT once the files and the video were finished.
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) << status;
   EXPECT_EQ(statusOf(dir / "out"), "interrupted");
@@ -493,6 +498,13 @@ struct Stopped {
   int status = 0;
   std::chrono::duration<double> took{};
 };
+
+// Issue 26: within 2 s (more in a sanitizer build, tests/common/stop_bound.hpp); the time is
+// printed for the record (docs/security.md lists the measured stop times).
+void expectStoppedInTime(const Stopped& s, const char* what) {
+  std::printf("stop time: %s %.3f s\n", what, s.took.count());
+  EXPECT_LT(s.took, formsim::test::kStopBound) << what << " took " << s.took.count() << " s to stop";
+}
 
 // Starts formsim with `args`, waits until `started` exists, sends `sig`, waits for the end.
 Stopped stopWhileRunning(const std::vector<std::string>& args, const fs::path& started, int sig) {
@@ -531,7 +543,7 @@ TEST(Signals, ChallengeStopsAsAWholeAndMarksItsTable) {
     const Stopped s = stopWhileRunning({"challenge", "--scenarios", (dir / "challenge").string(), "--seeds", "20",
                                         "--jobs", "2", "--out", (dir / "out").string()},
                                        dir / "out/long/thesis_seed1/metrics.json", sig);
-    EXPECT_LT(s.took, 5s);
+    expectStoppedInTime(s, sig == SIGINT ? "challenge/SIGINT" : "challenge/SIGTERM");
     EXPECT_TRUE(WIFSIGNALED(s.status) && WTERMSIG(s.status) == sig) << s.status;
     const std::string table = readFile(dir / "out/CHALLENGE.md");
     EXPECT_NE(table.find("**Interrupted** by"), std::string::npos) << table;
@@ -545,7 +557,7 @@ TEST(Signals, ReproduceStopsAsAWholeAndDecidesNoClaim) {
   const Stopped s = stopWhileRunning({"reproduce", "--jobs", "1", "--challenge-seeds", "0", "--corner-starts", "2",
                                       "--out", (dir / "out").string()},
                                      dir / "out/fig4_2_graph_a/metrics.json", SIGTERM);
-  EXPECT_LT(s.took, 5s);
+  expectStoppedInTime(s, "reproduce/SIGTERM");
   EXPECT_TRUE(WIFSIGNALED(s.status) && WTERMSIG(s.status) == SIGTERM) << s.status;
   const std::string report = readFile(dir / "out/REPORT.md");
   EXPECT_NE(report.find("interrupted"), std::string::npos) << report;
@@ -559,7 +571,7 @@ TEST(Signals, SweepPassesTheSignalToItsWorkersAndLeavesNone) {
   const Stopped s = stopWhileRunning({"sweep", (dir / "long.yaml").string(), "--seeds", "6", "--jobs", "2", "--out",
                                       (dir / "out").string()},
                                      dir / "out/runs/0_seed1/metrics.json", SIGTERM);
-  EXPECT_LT(s.took, 7s);
+  expectStoppedInTime(s, "sweep/SIGTERM");
   EXPECT_TRUE(WIFSIGNALED(s.status) && WTERMSIG(s.status) == SIGTERM) << s.status;
   EXPECT_EQ(processesMentioning((dir / "out").string()), 0);
   EXPECT_EQ(statusOf(dir / "out/runs/0_seed1"), "interrupted");

@@ -30,7 +30,7 @@ std::string tail(std::string t) {
 bool ffmpegAvailable() { return !os::findProgram("ffmpeg").empty(); }
 
 VideoEncoder::VideoEncoder(const os::Dir& folder, const std::string& name, int width, int height, double fps)
-    : path_(folder.pathOf(name)), width_(width), height_(height) {
+    : path_(folder.pathOf(name)), name_(name), width_(width), height_(height) {
   if (width <= 0 || height <= 0 || width % 2 != 0 || height % 2 != 0) {
     throw std::invalid_argument("video: width and height must be even and > 0 for yuv420p (got " +
                                 std::to_string(width) + "x" + std::to_string(height) + ")");
@@ -73,6 +73,9 @@ VideoEncoder::VideoEncoder(const os::Dir& folder, const std::string& name, int w
     throw std::runtime_error(std::string("video: ") + e.what());
   }
   ::close(out_fd);
+  // After the spawn, so that a low descriptor limit (ulimit -n) still lets ffmpeg start;
+  // without it a failed MP4 just stays (removeUnplayable).
+  dir_fd_ = ::fcntl(folder.fd(), F_DUPFD_CLOEXEC, 0);
   // A larger pipe (Linux: up to /proc/sys/fs/pipe-max-size, 1 MiB by default) means fewer
   // wake-ups per frame; the default 64 KiB is kept where that is refused.
   ::fcntl(child_.stdinFd(), F_SETPIPE_SZ, 1 << 20);
@@ -84,8 +87,30 @@ VideoEncoder::VideoEncoder(const os::Dir& folder, const std::string& name, int w
 VideoEncoder::~VideoEncoder() {
   if (!finished_) {
     finished_ = true;
-    stop();
+    if (!stop().empty()) removeUnplayable();
   }
+  if (dir_fd_ >= 0) ::close(dir_fd_);
+}
+
+bool VideoEncoder::hasIndex() const {
+  if (dir_fd_ < 0) return true;  // cannot look: as before
+  const int fd = ::openat(dir_fd_, name_.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return false;
+  // An MP4 is a row of boxes: a 4-byte big-endian size, then the type. +faststart writes
+  // "ftyp" first and "moov" (the index) right after it.
+  unsigned char head[8];
+  bool ok = false;
+  if (::pread(fd, head, 8, 0) == 8 && std::memcmp(head + 4, "ftyp", 4) == 0) {
+    const off_t next = (off_t{head[0]} << 24) | (off_t{head[1]} << 16) | (off_t{head[2]} << 8) | off_t{head[3]};
+    unsigned char box[8];
+    ok = ::pread(fd, box, 8, next) == 8 && std::memcmp(box + 4, "moov", 4) == 0;
+  }
+  ::close(fd);
+  return ok;
+}
+
+void VideoEncoder::removeUnplayable() {
+  if (dir_fd_ >= 0) ::unlinkat(dir_fd_, name_.c_str(), 0);
 }
 
 void VideoEncoder::push(const render::Image& frame) {
@@ -102,8 +127,9 @@ void VideoEncoder::push(const render::Image& frame) {
     finished_ = true;
     std::string why = stop();
     if (why.empty()) why = std::strerror(err);
+    removeUnplayable();
     throw std::runtime_error("video: ffmpeg stopped while writing " + path_ + " (frame " + std::to_string(frames_) +
-                             "): " + why);
+                             "): " + why + " (the unplayable file was removed)");
   }
   ++frames_;
 }
@@ -112,7 +138,10 @@ void VideoEncoder::finish() {
   if (finished_) return;
   finished_ = true;
   const std::string why = stop();
-  if (!why.empty()) throw std::runtime_error("video: ffmpeg failed writing " + path_ + ": " + why);
+  if (!why.empty()) {
+    removeUnplayable();
+    throw std::runtime_error("video: ffmpeg failed writing " + path_ + ": " + why + " (the unplayable file was removed)");
+  }
 }
 
 std::string VideoEncoder::stop() {
@@ -135,7 +164,12 @@ std::string VideoEncoder::stop() {
     return "ffmpeg did not finish within " + std::to_string(static_cast<int>(kStopGraceSeconds)) +
            " s of the stop request and was killed (the MP4 is incomplete)";
   }
-  if (WIFEXITED(*status) && WEXITSTATUS(*status) == 0) return {};
+  if (WIFEXITED(*status) && WEXITSTATUS(*status) == 0) {
+    // ffmpeg 5 exits 0 after "Error writing trailer ...: File too large" (a full disk,
+    // ulimit -f): the file then lacks the index that +faststart puts after its first box.
+    if (!hasIndex()) return "ffmpeg ended, but the MP4 has no index (it was not finished): " + tail(stderr_text_);
+    return {};
+  }
   return os::describeStatus(*status) + ": " + tail(stderr_text_);
 }
 

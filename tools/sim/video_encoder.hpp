@@ -22,7 +22,9 @@ bool ffmpegAvailable();
 /// -movflags +faststart -f mp4 -y file:/dev/fd/3` in a process group of its own (a Ctrl-C to
 /// the terminal reaches formsim, which then ends the video cleanly) and writes each pushed
 /// frame to its standard input. The MP4 plays in browsers and presentation software (H.264,
-/// yuv420p, index at the front).
+/// yuv420p, index at the front). ffmpeg 5 exits 0 after "Error writing trailer ...: File too
+/// large" (a full disk, ulimit -f), so an exit status of 0 is checked against the file: its
+/// index must follow the first box, as +faststart writes it.
 class VideoEncoder {
  public:
   /// folder/name: the MP4 to write (created fresh: an old file or link there is replaced).
@@ -45,7 +47,8 @@ class VideoEncoder {
   void push(const render::Image& frame);
 
   /// Closes the pipe and waits for ffmpeg to write the file; throws std::runtime_error with
-  /// the exit status and the tail of ffmpeg's error output if it failed. After a stop
+  /// the exit status and the tail of ffmpeg's error output if it failed (the unplayable MP4
+  /// is then removed, as after a failed push). After a stop
   /// request ffmpeg gets kStopGraceSeconds to finish, then it is killed (and that is an
   /// error). Calling it again does nothing.
   void finish();
@@ -53,15 +56,25 @@ class VideoEncoder {
   /// Frames sent so far.
   long frames() const { return frames_; }
 
-  /// How long ffmpeg may take to finish the file once formsim was asked to stop [s].
-  static constexpr double kStopGraceSeconds = 5.0;
+  /// How long ffmpeg may take to finish the file once formsim was asked to stop [s]. It
+  /// needs about 0.2 s at 1280x720 (x264 flushes its lookahead); 1 s keeps the whole stop
+  /// within issue 26's 2 s even for an ffmpeg that stopped reading.
+  static constexpr double kStopGraceSeconds = 1.0;
 
  private:
   // Closes stdin, waits for the child, joins the stderr reader; returns the failure
   // description, empty when ffmpeg exited with status 0.
   std::string stop();
 
+  /// Removes the MP4 after ffmpeg failed (a full disk, the file size limit): a cut MP4 has
+  /// no index (+faststart writes it last) and must not stay under its final name.
+  void removeUnplayable();
+  /// Whether the MP4 holds its index ("moov" right after "ftyp"): ffmpeg finished it.
+  bool hasIndex() const;
+
   std::string path_;  // for messages
+  std::string name_;  // in the folder of dir_fd_
+  int dir_fd_ = -1;   // the output folder (a duplicate), for removeUnplayable
   int width_, height_;
   os::Child child_;
   std::thread stderr_reader_;
