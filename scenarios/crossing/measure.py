@@ -2,7 +2,10 @@
 """The crossing table of docs/safety.md ("Crossing"): each crossing file with each law, against
 the same robots alone.
 
-    /usr/bin/python3 scenarios/crossing/measure.py FORMSIM OUT [FILE ...] [--laws a,b,...]
+    /usr/bin/python3 scenarios/crossing/measure.py FORMSIM OUT [FILE ...] [--laws a,b,...] [--escape]
+
+--escape runs the swarm with the escape layer on as well, its places given anew off
+(controller.escape.reassign_period=0), so that the robots must still cross.
 
 For each file and law it runs, with `--set controller.type=LAW`:
   - the swarm, for max(the file's duration, 3 x the lone time + 20 s);
@@ -58,7 +61,9 @@ def lone_scenario(spec, i, path):
 
 
 def main():
-    args = [a for a in sys.argv[1:] if not a.startswith("--laws")]
+    args = [a for a in sys.argv[1:] if not a.startswith("--laws") and a != "--escape"]
+    layers = (["controller.escape.enabled=true", "controller.escape.reassign_period=0"]
+              if "--escape" in sys.argv[1:] else [])
     laws = LAWS
     for a in sys.argv[1:]:
         if a.startswith("--laws"):
@@ -89,7 +94,7 @@ def main():
                 lone = max(lone, m["arrived_time"])
             duration = max(spec["sim"]["duration"], 3 * lone + 20)
             m, wall = run(formsim, path, os.path.join(out, f"{name}_{law}"),
-                          [f"controller.type={law}", f"sim.duration={duration:g}"])
+                          [f"controller.type={law}", f"sim.duration={duration:g}"] + layers)
             c = m["collisions"]
             t = m.get("arrived_time")
             ratio = f"{t / lone:.2f}" if t is not None and lone > 0 else "–"

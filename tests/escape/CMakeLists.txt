@@ -34,6 +34,30 @@ foreach(file IN LISTS challenge_files)
   add_test(NAME challenge.validate.${name} COMMAND formsim validate ${file})
   set_tests_properties(challenge.validate.${name} PROPERTIES LABELS challenge)
 endforeach()
+# The crossing files (issue 25, docs/safety.md "Crossing"): every file loads, the committed files
+# are scenarios/crossing/generate.py's output, and the two 16-robot crossings arrive with the
+# file's own law (potential) and zero contacts: their expect: claims, checked by formsim run
+# (exit 3 when one fails). The larger ones and the other laws: scenarios/crossing/measure.py.
+file(GLOB crossing_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/crossing/*.yaml)
+foreach(file IN LISTS crossing_files)
+  get_filename_component(name ${file} NAME_WE)
+  add_test(NAME crossing.validate.${name} COMMAND formsim validate ${file})
+  set_tests_properties(crossing.validate.${name} PROPERTIES LABELS crossing)
+endforeach()
+find_program(DEBIAN_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(DEBIAN_PYTHON3)
+  add_test(NAME crossing.generated
+           COMMAND ${CMAKE_COMMAND} -DPYTHON=${DEBIAN_PYTHON3} -DSCRIPT=${PROJECT_SOURCE_DIR}/scenarios/crossing/generate.py
+                   -DCOMMITTED=${PROJECT_SOURCE_DIR}/scenarios/crossing -DWORK=${CMAKE_CURRENT_BINARY_DIR}/crossing_generated
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_crossing_generated.cmake)
+  set_tests_properties(crossing.generated PROPERTIES LABELS crossing)
+endif()
+foreach(name swap16 grid_turn16)
+  add_test(NAME crossing.arrives.${name}
+           COMMAND formsim run ${PROJECT_SOURCE_DIR}/scenarios/crossing/${name}.yaml --quiet --force
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/crossing_${name})
+  set_tests_properties(crossing.arrives.${name} PROPERTIES LABELS crossing)
+endforeach()
 # ---- end of the escape layer --------------------------------------------------------------
 # One run per folder for `formsim challenge`: refused without --force, replaced with it.
 add_test(NAME challenge.one_run_per_folder
