@@ -33,7 +33,17 @@ Vec2 lpsiControl(const UnicycleState& F, double d, const UnicycleState& L, const
   const double B = l * (L.omega + g.alpha2 * wrap(psi_d - psi)) - L.v * std::sin(psi);
   const double v = A * std::cos(gamma) - B * std::sin(gamma);
   const double w = (A * std::sin(gamma) + B * std::cos(gamma)) / d;
-  return {std::clamp(v, -g.v_max, g.v_max), std::clamp(w, -g.omega_max, g.omega_max)};
+  // One factor for both speeds (not each clipped alone): (v, d ω) is the off-axis point's
+  // velocity in the follower's frame, ṗ_F = v e(θ_F) + d ω e⊥(θ_F), so a common factor keeps
+  // its direction, the one the law asks for, and only shortens it. Clipping each alone turns
+  // it toward the heading whenever |ω| saturates first (d ω_max = 0.6 m/s < v_max with the
+  // defaults): a robot facing 90° off its target then drives ahead along its heading, and
+  // against an obstacle the safety layer stops that forward push and with it the turn
+  // (docs/model.md §3a).
+  double s = 1.0;
+  if (std::abs(v) > g.v_max) s = g.v_max / std::abs(v);
+  if (s * std::abs(w) > g.omega_max) s = g.omega_max / std::abs(w);
+  return {s * v, s * w};
 }
 
 LeaderFollowerController::LeaderFollowerController(const LeaderFollowerGains& g) : gains_(g) {
@@ -47,9 +57,14 @@ Command LeaderFollowerController::control(const Observation& o) const {
   Vec2 r_d;
   if (j >= 0) {
     leader = o.swarm->state[static_cast<std::size_t>(j)];
+    // o_j as this robot is told it (its neighbour span), not the swarm's raw offset: a layer
+    // that rewrites the offsets (the escape layer's opening scales o_i and every o_j together)
+    // then moves r_d = o_i − o_j + L e(θ_L) consistently, so that the law's target
+    // q_L + r_d is the told place when the leader robot holds its own.
+    const auto k = static_cast<std::size_t>(std::find(o.neighbor_id.begin(), o.neighbor_id.end(), j) - o.neighbor_id.begin());
+    const Vec2 o_j = k < o.neighbor_offset_W.size() ? o.neighbor_offset_W[k] : o.swarm->offset_W[static_cast<std::size_t>(j)];
     // The leader's handle point is L ahead of its axle (its own L: the robots share one body).
-    r_d = o.offset_W - o.swarm->offset_W[static_cast<std::size_t>(j)] +
-          o.params.handle_length * Vec2(std::cos(leader.theta), std::sin(leader.theta));
+    r_d = o.offset_W - o_j + o.params.handle_length * Vec2(std::cos(leader.theta), std::sin(leader.theta));
   } else {
     // The virtual leader as a unicycle: heading of its velocity (the path's heading at rest).
     const Vec2& v = o.leader.v_WVL;

@@ -16,12 +16,17 @@
 // above (always invertible for d > 0):
 //   A = α1 (l_d − l) + v_L cos ψ,   B = l (ω_L + α2 (ψ_d − ψ)) − v_L sin ψ
 //   v_F = A cos γ − B sin γ,   ω_F = (A sin γ + B cos γ) / d,
-// then clipped to |v_F| ≤ v_max, |ω_F| ≤ omega_max. The speeds are tracked by the velocity loop
-// of core/controller.hpp (wheelInputFor).
+// then both scaled by one factor σ = min(1, v_max/|v_F|, omega_max/|ω_F|) so that |v_F| ≤ v_max
+// and |ω_F| ≤ omega_max. (v_F, d ω_F) is the off-axis point's velocity in the follower's frame,
+// so σ keeps its direction, the one toward the target, and only shortens it (docs/model.md §3a;
+// each speed clipped alone turned it toward the heading whenever ω saturated first). The speeds
+// are tracked by the velocity loop of core/controller.hpp (wheelInputFor).
 //
 // The desired (l_d, ψ_d) come from the formation's offsets: the follower's point belongs at its
 // place, the leader's handle at its own, so from the leader's axle r_d = o_F − o_L + L e(θ_L)
 // (world frame, e(θ) = (cos θ, sin θ)), and l_d = ‖r_d‖, ψ_d = atan2(r_d) − θ_L.
+// o_F and o_L are the offsets the robot is told (its own and its neighbour span's), so a layer
+// that rewrites them (the escape layer's opening) moves the target consistently.
 // Leader robot of F: the first j ∈ J_i with j < i (so the leader graph is a tree, no cycle);
 // a robot without one follows the virtual leader (q_VL, heading of v_VL, speed ‖v_VL‖, turn
 // rate (v × a)/‖v‖²) with r_d = o_F.
