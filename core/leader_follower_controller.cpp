@@ -47,7 +47,7 @@ Vec2 lpsiControl(const UnicycleState& F, double d, const UnicycleState& L, const
 }
 
 LeaderFollowerController::LeaderFollowerController(const LeaderFollowerGains& g) : gains_(g) {
-  for (double x : {g.alpha1, g.alpha2, g.v_max, g.omega_max})
+  for (double x : {g.alpha1, g.alpha2, g.v_max, g.omega_max, g.follow_radius})
     if (!(x > 0.0) || std::isinf(x)) throw std::invalid_argument("leader_follower gains must be finite and > 0");
 }
 
@@ -65,6 +65,15 @@ Command LeaderFollowerController::control(const Observation& o) const {
     const Vec2 o_j = k < o.neighbor_offset_W.size() ? o.neighbor_offset_W[k] : o.swarm->offset_W[static_cast<std::size_t>(j)];
     // The leader's handle point is L ahead of its axle (its own L: the robots share one body).
     r_d = o.offset_W - o_j + o.params.handle_length * Vec2(std::cos(leader.theta), std::sin(leader.theta));
+    // The leader robot's error e_j = h_j − (q_VL + o_j), passed on at most ρ = follow_radius
+    // (docs/model.md §3a): the leader robot stands in for the formation while it is near its
+    // place; a leader robot held far off (behind a tree, on a detour, in a clog) would pull
+    // its whole subtree after it, and a follower waiting next to it stands on its way. Moving
+    // the leader robot's axle by e_j − sat_ρ(e_j) sets the target q_L + r_d to
+    // q_VL + o_i + sat_ρ(e_j): continuous in e_j, Desai's law exactly while ‖e_j‖ ≤ ρ.
+    const Vec2 e_j = o.swarm->p_WH[static_cast<std::size_t>(j)] - (o.leader.p_WVL + o_j);
+    const double n = e_j.norm();
+    if (n > gains_.follow_radius) leader.p_WA -= e_j * (1.0 - gains_.follow_radius / n);
   } else {
     // The virtual leader as a unicycle: heading of its velocity (the path's heading at rest).
     const Vec2& v = o.leader.v_WVL;
@@ -91,6 +100,8 @@ ControllerInfo leaderFollowerControllerInfo() {
       ParamDecl::number("alpha2", "1/s", d.alpha2, pos, "bearing gain: psi' = alpha2 (psi_d - psi)"),
       ParamDecl::number("v_max", "m/s", d.v_max, pos, "bound on |v|"),
       ParamDecl::number("omega_max", "rad/s", d.omega_max, pos, "bound on |omega|"),
+      ParamDecl::number("follow_radius", "m", d.follow_radius, pos,
+                        "rho: a leader robot's error from its own place is passed on to its followers up to rho"),
   };
   info.make = [](const ParamValues& v) {
     LeaderFollowerGains g;
@@ -98,6 +109,7 @@ ControllerInfo leaderFollowerControllerInfo() {
     g.alpha2 = v.number("alpha2");
     g.v_max = v.number("v_max");
     g.omega_max = v.number("omega_max");
+    g.follow_radius = v.number("follow_radius");
     return std::make_shared<const LeaderFollowerController>(g);
   };
   return info;

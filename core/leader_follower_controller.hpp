@@ -27,6 +27,11 @@
 // (world frame, e(θ) = (cos θ, sin θ)), and l_d = ‖r_d‖, ψ_d = atan2(r_d) − θ_L.
 // o_F and o_L are the offsets the robot is told (its own and its neighbour span's), so a layer
 // that rewrites them (the escape layer's opening) moves the target consistently.
+// Beyond Desai: the leader robot's error from its own place, e_L = h_L − (q_VL + o_L), is passed
+// on at most ρ (`follow_radius`): the axle q_L used above is moved by e_L − sat_ρ(e_L),
+// sat_ρ(e) = e min(1, ρ/‖e‖), so the target q_L + r_d is q_VL + o_F + sat_ρ(e_L). With
+// ‖e_L‖ ≤ ρ this is the law above; a leader robot held far off no longer holds its subtree
+// (docs/model.md §3a).
 // Leader robot of F: the first j ∈ J_i with j < i (so the leader graph is a tree, no cycle);
 // a robot without one follows the virtual leader (q_VL, heading of v_VL, speed ‖v_VL‖, turn
 // rate (v × a)/‖v‖²) with r_d = o_F.
@@ -41,6 +46,9 @@ struct LeaderFollowerGains {
   double alpha2 = 1.0;     ///< bearing gain [1/s], > 0
   double v_max = 2.0;      ///< |v| bound [m/s], > 0
   double omega_max = 3.0;  ///< |ω| bound [rad/s], > 0
+  /// ρ [m], > 0: how much of its leader robot's error e_j = h_j − (q_VL + o_j) a follower
+  /// inherits (at most ρ, along e_j). A large ρ is Desai's law unchanged (docs/model.md §3a).
+  double follow_radius = 1.0;
 };
 
 /// The leader robot of robot obs.id: an index into obs.swarm, or −1 for the virtual leader.
