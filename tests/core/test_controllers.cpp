@@ -3,6 +3,7 @@
 // wheelInputFor, as Simulation does, but without Box2D.
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -206,6 +207,96 @@ TEST(LeaderFollower, AColumnFormsBehindAMovingLeaderOnTheIdealModel) {
   const IdealRun r = runIdeal(*law, column, chain, 0.4, 60.0, Vec2(-1.0, 0.8));
   // The off-axis point is the handle point (d = L), where the formation error is measured.
   EXPECT_LT(r.final_error, 1e-3);
+}
+
+TEST(LeaderFollower, SaturationShortensTheOffAxisPointsVelocityWithoutTurningIt) {
+  // Facing 90° off its target (follower at the origin heading +x, target 10 m to its left), the
+  // law asks for ω far beyond omega_max. (v, d ω) is the off-axis point's velocity in the
+  // follower's frame; one factor for both keeps the direction the unbounded law asks for
+  // (docs/model.md §3a). Clipping each speed alone gave (−0.2, 0.6) m/s, 0.3 rad toward the
+  // heading, which at a wall is a push into it.
+  UnicycleState follower, leader;
+  leader.p_WA = Vec2(0.0, 11.0);
+  leader.theta = std::numbers::pi / 2.0;
+  const Vec2 r_d(0.0, -1.0);  // 1 m behind the leader at rest: the target is (0, 10)
+  const double d = 0.2;
+  LeaderFollowerGains bounded, free;
+  free.v_max = free.omega_max = 1e9;
+  const Vec2 c = lpsiControl(follower, d, leader, r_d, bounded);
+  const Vec2 u = lpsiControl(follower, d, leader, r_d, free);
+  ASSERT_GT(std::abs(u.y()), bounded.omega_max);  // the case: ω saturates, v does not
+  EXPECT_NEAR(std::abs(c.y()), bounded.omega_max, 1e-12);
+  EXPECT_LE(std::abs(c.x()), bounded.v_max);
+  const Vec2 p_c(c.x(), d * c.y()), p_u(u.x(), d * u.y());  // ṗ_F in the follower's frame (θ = 0)
+  EXPECT_NEAR(p_c.x() * p_u.y() - p_c.y() * p_u.x(), 0.0, 1e-12 * p_u.norm());
+  EXPECT_GT(p_c.dot(p_u), 0.0);
+  EXPECT_GT(p_c.dot(Vec2(0.0, 10.0) - Vec2(d, 0.0)), 0.0);  // toward the target
+}
+
+// Robot 1 follows robot 0 (held at rest, off its place) on the ideal model; the virtual leader
+// rests at the origin heading +x. Returns robot 1's handle point after `duration`.
+Vec2 followHeldLeader(const LeaderFollowerGains& g, const Vec2& h0, const std::vector<Vec2>& told_offsets,
+                      const std::vector<Vec2>& raw_offsets, double duration) {
+  const double dt = 0.01;
+  RobotParams params;
+  const double L = params.handle_length;
+  std::vector<UnicycleState> states(2);
+  states[0].p_WA = h0 - Vec2(L, 0.0);
+  states[1].p_WA = Vec2(3.0, -4.0);
+  states[1].theta = 1.0;
+  const LeaderFollowerController law(g);
+  const std::vector<int> nbr = {0};
+  const std::vector<Vec2> no = {told_offsets[0]};
+  const std::vector<double> nd = {(told_offsets[1] - told_offsets[0]).norm()};
+  for (int k = 0; k < static_cast<int>(std::lround(duration / dt)); ++k) {
+    std::vector<Vec2> p(2), v(2);
+    for (std::size_t i = 0; i < 2; ++i) {
+      const HandleState h = handleState(states[i], L);
+      p[i] = h.p_WH;
+      v[i] = h.v_WH;
+    }
+    const SwarmView swarm{states, p, v, raw_offsets};
+    const std::vector<Vec2> np = {p[0]}, nv = {v[0]};
+    Observation obs;
+    obs.id = 1;
+    obs.dt = dt;
+    obs.state = states[1];
+    obs.handle = {p[1], v[1]};
+    obs.params = params;
+    obs.offset_W = told_offsets[1];
+    obs.place_W = told_offsets[1];
+    obs.neighbor_id = nbr;
+    obs.neighbor_p_WH = np;
+    obs.neighbor_v_WH = nv;
+    obs.neighbor_offset_W = no;
+    obs.neighbor_distance = nd;
+    obs.swarm = &swarm;
+    states[1] = rk4Step(states[1], params, wheelInputFor(law.control(obs), states[1], params, dt), dt);
+  }
+  return handleState(states[1], L).p_WH;
+}
+
+TEST(LeaderFollower, AFollowerInheritsAtMostFollowRadiusOfItsLeaderRobotsError) {
+  // Robot 0's place is the origin; it is held 5 m behind it. Robot 1's place is (0, −2).
+  const std::vector<Vec2> offsets = {{0.0, 0.0}, {0.0, -2.0}};
+  LeaderFollowerGains g;
+  ASSERT_EQ(g.follow_radius, 1.0);
+  // Desai's target would be h_0 + o_1 − o_0 = (−5, −2); with ρ = 1 m it is o_1 + ρ ê_0 = (−1, −2).
+  EXPECT_LT((followHeldLeader(g, Vec2(-5.0, 0.0), offsets, offsets, 60.0) - Vec2(-1.0, -2.0)).norm(), 1e-3);
+  // Within ρ the law is Desai's: 0.6 m of error is passed on whole.
+  EXPECT_LT((followHeldLeader(g, Vec2(-0.6, 0.0), offsets, offsets, 60.0) - Vec2(-0.6, -2.0)).norm(), 1e-3);
+  // A large ρ gives the leader robot's pose back unchanged.
+  g.follow_radius = 1e6;
+  EXPECT_LT((followHeldLeader(g, Vec2(-5.0, 0.0), offsets, offsets, 60.0) - Vec2(-5.0, -2.0)).norm(), 1e-3);
+}
+
+TEST(LeaderFollower, TheLeaderRobotsOffsetIsTheToldOne) {
+  // The escape layer's opening scales o_i and the neighbours' o_j by s (here 1.5) in the
+  // observation; the swarm's raw offsets stay. Leader robot on its told place: the follower
+  // goes to its told place s o_1 = (0, −3), not to h_0 + s o_1 − o_0.
+  const std::vector<Vec2> raw = {{1.0, 0.0}, {0.0, -2.0}};
+  const std::vector<Vec2> told = {{1.5, 0.0}, {0.0, -3.0}};
+  EXPECT_LT((followHeldLeader(LeaderFollowerGains{}, told[0], told, raw, 60.0) - told[1]).norm(), 1e-3);
 }
 
 }  // namespace
