@@ -6,6 +6,7 @@
 // the old rewrite (a leader at rest on w, zero offset, no neighbours) fails the first test for
 // leader_follower, which is why the rewrite exists.
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -148,11 +149,12 @@ TEST(EscapeGoal, ConsensusPullsAsFromItsPlaceAlone) {
 
 TEST(EscapeGoal, TheOldRewriteLeftLeaderFollowerWithoutATarget) {
   // The rewrite before: a leader at rest on w, zero offset, no neighbours. l–ψ's desired
-  // distance is then 0 and its bearing undefined (atan2(0, 0) − θ_L): for some headings the
-  // command pushes away from w. The new rewrite never does (first test).
+  // distance is then 0 and its bearing undefined (atan2(0, 0) − θ_L): the bearing term turns
+  // the command off w. The new rewrite aims it at w (first test).
   const auto law = builtin("leader_follower");
   Scene scene;
   int away = 0;
+  double worst = 0.0;  // the largest angle between the command and the way [rad]
   for (int k = 0; k < 16; ++k)
     for (const Vec2& way : {Vec2(3, 0), Vec2(-1, 4), Vec2(10, -2)}) {
     Observation o = scene.observation(Vec2(1, 2), 2.0 * M_PI * k / 16 + 0.1);
@@ -164,11 +166,18 @@ TEST(EscapeGoal, TheOldRewriteLeftLeaderFollowerWithoutATarget) {
     o.neighbor_id = {};
     o.neighbor_p_WH = o.neighbor_v_WH = o.neighbor_offset_W = {};
     o.neighbor_distance = {};
-    if (handleAcceleration(*law, o).dot(way) <= 0.0) ++away;
+    const Vec2 u = handleAcceleration(*law, o);
+    if (u.dot(way) <= 0.0) ++away;
+    worst = std::max(worst, std::acos(std::clamp(u.dot(way) / (u.norm() * way.norm()), -1.0, 1.0)));
   }
   // The bearing error is −atan2(h − w) whatever the leader's heading: B = l α2 (−φ) turns the
-  // command; with |ω| clipped to omega_max it points away from w for 14 of these 48 cases.
-  EXPECT_GE(away, 6);
+  // command from −A (toward w, A = −α1 l) by atan(B/|A|) = atan((α2/α1) |Δψ|), up to atan π ≈ 72°
+  // with the default gains. While each speed was clipped on its own, |ω| at omega_max turned it
+  // further, away from w in 14 of these 48 cases; one factor for both keeps that direction
+  // (docs/model.md §3a), so none points away now, but the command is still not aimed at w.
+  EXPECT_GT(worst, 0.5);
+  EXPECT_LT(worst, std::atan(M_PI) + 1e-9);
+  EXPECT_EQ(away, 0);
 }
 
 }  // namespace
