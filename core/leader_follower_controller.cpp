@@ -33,11 +33,21 @@ Vec2 lpsiControl(const UnicycleState& F, double d, const UnicycleState& L, const
   const double B = l * (L.omega + g.alpha2 * wrap(psi_d - psi)) - L.v * std::sin(psi);
   const double v = A * std::cos(gamma) - B * std::sin(gamma);
   const double w = (A * std::sin(gamma) + B * std::cos(gamma)) / d;
-  return {std::clamp(v, -g.v_max, g.v_max), std::clamp(w, -g.omega_max, g.omega_max)};
+  // One factor for both speeds (not each clipped alone): (v, d ω) is the off-axis point's
+  // velocity in the follower's frame, ṗ_F = v e(θ_F) + d ω e⊥(θ_F), so a common factor keeps
+  // its direction, the one the law asks for, and only shortens it. Clipping each alone turns
+  // it toward the heading whenever |ω| saturates first (d ω_max = 0.6 m/s < v_max with the
+  // defaults): a robot facing 90° off its target then drives ahead along its heading, and
+  // against an obstacle the safety layer stops that forward push and with it the turn
+  // (docs/model.md §3a).
+  double s = 1.0;
+  if (std::abs(v) > g.v_max) s = g.v_max / std::abs(v);
+  if (s * std::abs(w) > g.omega_max) s = g.omega_max / std::abs(w);
+  return {s * v, s * w};
 }
 
 LeaderFollowerController::LeaderFollowerController(const LeaderFollowerGains& g) : gains_(g) {
-  for (double x : {g.alpha1, g.alpha2, g.v_max, g.omega_max})
+  for (double x : {g.alpha1, g.alpha2, g.v_max, g.omega_max, g.follow_radius})
     if (!(x > 0.0) || std::isinf(x)) throw std::invalid_argument("leader_follower gains must be finite and > 0");
 }
 
@@ -47,9 +57,23 @@ Command LeaderFollowerController::control(const Observation& o) const {
   Vec2 r_d;
   if (j >= 0) {
     leader = o.swarm->state[static_cast<std::size_t>(j)];
+    // o_j as this robot is told it (its neighbour span), not the swarm's raw offset: a layer
+    // that rewrites the offsets (the escape layer's opening scales o_i and every o_j together)
+    // then moves r_d = o_i − o_j + L e(θ_L) consistently, so that the law's target
+    // q_L + r_d is the told place when the leader robot holds its own.
+    const auto k = static_cast<std::size_t>(std::find(o.neighbor_id.begin(), o.neighbor_id.end(), j) - o.neighbor_id.begin());
+    const Vec2 o_j = k < o.neighbor_offset_W.size() ? o.neighbor_offset_W[k] : o.swarm->offset_W[static_cast<std::size_t>(j)];
     // The leader's handle point is L ahead of its axle (its own L: the robots share one body).
-    r_d = o.offset_W - o.swarm->offset_W[static_cast<std::size_t>(j)] +
-          o.params.handle_length * Vec2(std::cos(leader.theta), std::sin(leader.theta));
+    r_d = o.offset_W - o_j + o.params.handle_length * Vec2(std::cos(leader.theta), std::sin(leader.theta));
+    // The leader robot's error e_j = h_j − (q_VL + o_j), passed on at most ρ = follow_radius
+    // (docs/model.md §3a): the leader robot stands in for the formation while it is near its
+    // place; a leader robot held far off (behind a tree, on a detour, in a clog) would pull
+    // its whole subtree after it, and a follower waiting next to it stands on its way. Moving
+    // the leader robot's axle by e_j − sat_ρ(e_j) sets the target q_L + r_d to
+    // q_VL + o_i + sat_ρ(e_j): continuous in e_j, Desai's law exactly while ‖e_j‖ ≤ ρ.
+    const Vec2 e_j = o.swarm->p_WH[static_cast<std::size_t>(j)] - (o.leader.p_WVL + o_j);
+    const double n = e_j.norm();
+    if (n > gains_.follow_radius) leader.p_WA -= e_j * (1.0 - gains_.follow_radius / n);
   } else {
     // The virtual leader as a unicycle: heading of its velocity (the path's heading at rest).
     const Vec2& v = o.leader.v_WVL;
@@ -76,6 +100,8 @@ ControllerInfo leaderFollowerControllerInfo() {
       ParamDecl::number("alpha2", "1/s", d.alpha2, pos, "bearing gain: psi' = alpha2 (psi_d - psi)"),
       ParamDecl::number("v_max", "m/s", d.v_max, pos, "bound on |v|"),
       ParamDecl::number("omega_max", "rad/s", d.omega_max, pos, "bound on |omega|"),
+      ParamDecl::number("follow_radius", "m", d.follow_radius, pos,
+                        "rho: a leader robot's error from its own place is passed on to its followers up to rho"),
   };
   info.make = [](const ParamValues& v) {
     LeaderFollowerGains g;
@@ -83,6 +109,7 @@ ControllerInfo leaderFollowerControllerInfo() {
     g.alpha2 = v.number("alpha2");
     g.v_max = v.number("v_max");
     g.omega_max = v.number("omega_max");
+    g.follow_radius = v.number("follow_radius");
     return std::make_shared<const LeaderFollowerController>(g);
   };
   return info;
