@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 
 namespace formsim {
@@ -51,9 +52,37 @@ Vec2 turnToSide(const CrossingConfig& config, const Vec2& d, const Vec2& v_WH, c
   const double rest = std::max(0.0, 1.0 - v_WH.norm() / kMinReceding);
   const double along = u.dot(d), least = rest * kMinWayShare * decel;
   if (along < least) u += (least - along) * d;
-  const double phi = (config.side == PassSide::Right ? -1.0 : 1.0) * W * config.max_turn;
+  // Beyond a quarter turn the command leads away from the place: only a robot at rest (held in
+  // a jam, where nothing but a step back and aside frees it) is turned so far. A moving robot
+  // turned back goes round the robots in its way for ever (a robot outside a ring that opens
+  // for it circled it: tests/escape/test_escape_open.cpp).
+  const double quarter = 0.5 * std::numbers::pi;
+  const double reach_turn = config.max_turn <= quarter ? config.max_turn : quarter + rest * (config.max_turn - quarter);
+  const double phi = (config.side == PassSide::Right ? -1.0 : 1.0) * W * reach_turn;
   const double c = std::cos(phi), s = std::sin(phi);
   return Vec2(c * u.x() - s * u.y(), s * u.x() + c * u.y());
+}
+
+Vec2 makeWay(const CrossingConfig& config, const Vec2& p_WH, double reach, std::span<const SafetyNeighbor> neighbors,
+             double margin, double decel) {
+  if (config.side == PassSide::Off) return Vec2::Zero();
+  const double on_the_line = config.side == PassSide::Right ? 1.0 : -1.0;  // j turns right: go to its left
+  Vec2 push = Vec2::Zero();
+  for (const SafetyNeighbor& j : neighbors) {
+    if (!j.has_place) continue;
+    const std::optional<Vec2> d = wayDirection(j.p_WH, j.place_W, j.reach);
+    if (!d) continue;
+    const Vec2 r = p_WH - j.p_WH;
+    if (!(r.dot(*d) > 0.0)) continue;
+    const double D = reach + j.reach + margin;
+    const double across = d->x() * r.y() - d->y() * r.x();  // > 0: i on j's left
+    if (!(std::abs(across) < D)) continue;
+    const double gap = std::max(0.0, r.norm() - D);
+    if (!(gap < config.lookahead)) continue;
+    const double s = across > 0.0 ? 1.0 : across < 0.0 ? -1.0 : on_the_line;
+    push += (1.0 - gap / config.lookahead) * (1.0 - std::abs(across) / D) * s * Vec2(-d->y(), d->x());
+  }
+  return kMakeWayShare * decel * push;
 }
 
 }  // namespace formsim

@@ -66,4 +66,18 @@ inline constexpr double kMinWayShare = 0.2;
 Vec2 turnToSide(const CrossingConfig& config, const Vec2& d, const Vec2& v_WH, const Vec2& u_nom, double W,
                 double decel);
 
+/// The share of `decel` with which a robot at its place steps out of another robot's way.
+inline constexpr double kMakeWayShare = 0.5;
+
+/// Δu [m/s²] for robot i at its place (within its reach of it): it steps out of the way of
+/// each robot j that is farther than its reach from its own place, when i stands ahead of j on
+/// the way to it (r = h_i − h_j, r·d_j > 0), within j's corridor (|d_j × r| < D_ij) and nearer
+/// than the lookahead (gap between protective disks, less the margin):
+///   kMakeWayShare · decel · Σ_j (1 − gap/ℓ)(1 − |d_j × r|/D_ij) s_j d_j⊥,
+/// d_j⊥ the left of d_j, s_j = +1 when i is on j's left (or on its line, as j itself turns to
+/// its right with pass_side right; mirrored for left), −1 on its right. Without it a place
+/// inside a formed block is reached only by squeezing between robots at their places.
+Vec2 makeWay(const CrossingConfig& config, const Vec2& p_WH, double reach, std::span<const SafetyNeighbor> neighbors,
+             double margin, double decel);
+
 }  // namespace formsim

@@ -11,6 +11,8 @@ struct SafetyNeighbor {
   Vec2 p_WH = Vec2::Zero();  ///< h_j [m]
   Vec2 v_WH = Vec2::Zero();  ///< ḣ_j [m/s]
   double reach = 0.0;        ///< r_j + L_j [m]: its protective disk around h_j
+  bool has_place = false;    ///< j steers to a place (for the passing rule's make-way, core/crossing_rule.hpp)
+  Vec2 place_W = Vec2::Zero();  ///< j's own place [m], when has_place
 };
 
 }  // namespace formsim

@@ -2,7 +2,7 @@
 # Written by scenarios/crossing/generate.py; do not edit by hand.
 name: cross_groups32
 seed: 1
-sim: {dt: 0.02, duration: 256}
+sim: {dt: 0.02, duration: 328}
 robot:
   radius: 0.2
   mass: 1.0

@@ -57,9 +57,9 @@ def write(folder, name, what, starts, places, neighbors="none"):
     n = len(starts)
     assert n == len(places)
     # Time enough for the slowest built-in law (potential, about 4 s per metre alone) to arrive
-    # at 3 times its lone time (the target is 2 times).
+    # at 4 times its lone time (the target is 2 times).
     way = max(math.hypot(px - x, py - y) for (x, y), (px, py) in zip(starts, places))
-    duration = int(math.ceil(40 + 12 * way))
+    duration = int(math.ceil(40 + 16 * way))
     lines = []
     for (x, y), (px, py) in zip(starts, places):
         heading = math.atan2(py - y, px - x) if (px, py) != (x, y) else 0.0

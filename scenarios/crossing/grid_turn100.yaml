@@ -2,7 +2,7 @@
 # Written by scenarios/crossing/generate.py; do not edit by hand.
 name: grid_turn100
 seed: 1
-sim: {dt: 0.02, duration: 270}
+sim: {dt: 0.02, duration: 346}
 robot:
   radius: 0.2
   mass: 1.0

@@ -2,7 +2,7 @@
 # Written by scenarios/crossing/generate.py; do not edit by hand.
 name: grid_turn16
 seed: 1
-sim: {dt: 0.02, duration: 117}
+sim: {dt: 0.02, duration: 142}
 robot:
   radius: 0.2
   mass: 1.0

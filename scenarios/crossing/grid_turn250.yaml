@@ -2,7 +2,7 @@
 # Written by scenarios/crossing/generate.py; do not edit by hand.
 name: grid_turn250
 seed: 1
-sim: {dt: 0.02, duration: 502}
+sim: {dt: 0.02, duration: 656}
 robot:
   radius: 0.2
   mass: 1.0

@@ -2,7 +2,7 @@
 # Written by scenarios/crossing/generate.py; do not edit by hand.
 name: swap16
 seed: 1
-sim: {dt: 0.02, duration: 160}
+sim: {dt: 0.02, duration: 200}
 robot:
   radius: 0.2
   mass: 1.0

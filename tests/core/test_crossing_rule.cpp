@@ -134,6 +134,38 @@ TEST(CrossingRule, ARobotHeldAtRestInItsLawsBalanceIsGivenAPullAlongItsWayToTurn
   EXPECT_EQ(turnToSide(c, d, Vec2::Zero(), Vec2(0.01, 0.02), 0.0, kDecel), Vec2(0.01, 0.02));
 }
 
+TEST(CrossingRule, OnlyARobotAtRestIsTurnedBeyondAQuarterTurn) {
+  const CrossingConfig c;  // 135°
+  ASSERT_GT(c.max_turn, std::numbers::pi / 2);
+  const Vec2 d(1.0, 0.0), u(1.0, 0.0);
+  EXPECT_NEAR(angleOf(u, turnToSide(c, d, Vec2::Zero(), u, 1.0, kDecel)), -c.max_turn, 1e-12);
+  // Moving (at kMinReceding or faster): at most a quarter turn, so the command never leads away
+  // from the place and the robot does not circle the robots in its way.
+  EXPECT_NEAR(angleOf(u, turnToSide(c, d, Vec2(0.3, 0.0), u, 1.0, kDecel)), -std::numbers::pi / 2, 1e-12);
+  EXPECT_NEAR(angleOf(u, turnToSide(c, d, Vec2(0.3, 0.0), u, 0.5, kDecel)), -std::numbers::pi / 4, 1e-12);
+}
+
+TEST(CrossingRule, ARobotAtItsPlaceStepsOutOfTheWayOfARobotThatMustPass) {
+  const CrossingConfig c;
+  // j at (−1, 0.1) going to (5, 0); i at the origin, at its place, slightly right of j's line.
+  SafetyNeighbor j{Vec2(-1, 0.1), Vec2::Zero(), kReach, true, Vec2(5, 0)};
+  const Vec2 aside = makeWay(c, Vec2::Zero(), kReach, std::span<const SafetyNeighbor>(&j, 1), kMargin, kDecel);
+  EXPECT_LT(aside.y(), 0.0);  // i is on j's right: it steps further right, out of the corridor
+  // Its size: kMakeWayShare · decel · (1 − gap/ℓ)(1 − |across|/D).
+  const Vec2 r = Vec2::Zero() - j.p_WH;
+  const Vec2 dj = (j.place_W - j.p_WH).normalized();
+  const double across = std::abs(dj.x() * r.y() - dj.y() * r.x());
+  const double expected = kMakeWayShare * kDecel * (1.0 - (r.norm() - 0.7) / c.lookahead) * (1.0 - across / 0.7);
+  EXPECT_NEAR(aside.norm(), expected, 1e-12);
+  // Not in the way (behind j, or beside its corridor), or j has no place: nothing.
+  SafetyNeighbor behind{Vec2(1, 0), Vec2::Zero(), kReach, true, Vec2(5, 0)};
+  EXPECT_EQ(makeWay(c, Vec2::Zero(), kReach, std::span<const SafetyNeighbor>(&behind, 1), kMargin, kDecel), Vec2::Zero());
+  SafetyNeighbor beside{Vec2(-1, 0.8), Vec2::Zero(), kReach, true, Vec2(5, 0.8)};
+  EXPECT_EQ(makeWay(c, Vec2::Zero(), kReach, std::span<const SafetyNeighbor>(&beside, 1), kMargin, kDecel), Vec2::Zero());
+  SafetyNeighbor no_place{Vec2(-1, 0.1), Vec2::Zero(), kReach, false, Vec2(5, 0)};
+  EXPECT_EQ(makeWay(c, Vec2::Zero(), kReach, std::span<const SafetyNeighbor>(&no_place, 1), kMargin, kDecel), Vec2::Zero());
+}
+
 TEST(CrossingRule, TheFiltersShareOfTheProgressTakenAway) {
   const Vec2 d(0.0, 1.0);
   EXPECT_DOUBLE_EQ(blockedByFilter(d, Vec2(0.3, 2.0), Vec2(5.0, 0.5)), 0.75);

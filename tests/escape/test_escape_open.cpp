@@ -68,8 +68,9 @@ TEST(EscapeOpen, ARobotOutsideARingReachesTheCentreOnlyWhenTheRingOpens) {
     const std::string what = std::to_string(g.n) + " places of radius " + std::to_string(g.radius);
     // Places by id throughout: the opening alone (reassignment solves this ring another way,
     // tests/escape/test_place_assignment.cpp).
+    // The passing rule off too (core/crossing_rule.hpp: its ring robots make way on their own).
     const std::vector<std::string> safe = {"controller.safety.enabled=true", "controller.escape.enabled=true",
-                                           "controller.escape.reassign_period=0"};
+                                           "controller.escape.reassign_period=0", "controller.safety.pass_side=off"};
     std::vector<std::string> closed = safe;
     closed.push_back("controller.escape.open_hold=0");
     // Never opened: the centre's robot stays outside the ring (at least a disk away).

@@ -162,11 +162,18 @@ TEST(PlaceAssignment, SwappedRobotsTakeEachOthersPlacesAtTheFirstStep) {
   EXPECT_LT(finalPlaceError(sim, &worst), 0.05);
   EXPECT_NEAR(sim.offsetsW()[0].x(), 4.0, 1e-12);
   EXPECT_NEAR(sim.offsetsW()[2].x(), -4.0, 1e-12);
-  // By id the two must pass the middle robot; at the end they have not both arrived.
-  const ClosedLoop by_id = runToEnd(lineScenario(), {"controller.escape.reassign_period=0"}, [](auto) {});
+  // By id the two must pass the middle robot: without the passing rule (core/crossing_rule.hpp)
+  // they have not both arrived at the end; with it (the default) every robot is on its place.
+  const ClosedLoop by_id =
+      runToEnd(lineScenario(), {"controller.escape.reassign_period=0", "controller.safety.pass_side=off"}, [](auto) {});
   EXPECT_EQ(by_id.sim->reassignments(), 0);
   EXPECT_EQ(std::vector<int>(by_id.sim->placeOf().begin(), by_id.sim->placeOf().end()), (std::vector<int>{0, 1, 2}));
   EXPECT_GT(finalPlaceError(*by_id.sim), 0.5);
+  const ClosedLoop passing = runToEnd(lineScenario(), {"controller.escape.reassign_period=0"}, [](auto) {});
+  EXPECT_EQ(passing.sim->reassignments(), 0);
+  double passing_worst = 0.0;
+  finalPlaceError(*passing.sim, &passing_worst);
+  EXPECT_LT(passing_worst, 0.1);
 }
 
 TEST(PlaceAssignment, TheLawSeesTheNeighboursOfThePlaceItHolds) {

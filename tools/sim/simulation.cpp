@@ -262,14 +262,17 @@ void Simulation::senseAndControl() {
       for (int i = begin; i < end; ++i) {
         observe(i, scratch, obs);
         if (escape_) escape_->adjust(obs, step_);
+        snapshot_[static_cast<std::size_t>(i)].target_W = obs.place_W;
         setCommand(i, law_->control(obs));
       }
     });
   } else {
     forEachChunk([this](int, int begin, int end) {
       for (int i = begin; i < end; ++i) {
-        observe(i, robot_scratch_[static_cast<std::size_t>(i)], batch_obs_[static_cast<std::size_t>(i)]);
-        if (escape_) escape_->adjust(batch_obs_[static_cast<std::size_t>(i)], step_);
+        const auto k = static_cast<std::size_t>(i);
+        observe(i, robot_scratch_[k], batch_obs_[k]);
+        if (escape_) escape_->adjust(batch_obs_[k], step_);
+        snapshot_[k].target_W = batch_obs_[k].place_W;
       }
     });
     law_->controlBatch(batch_obs_, batch_commands_);
@@ -340,25 +343,28 @@ void Simulation::filterCommand(int i, Scratch& scratch) {
   scratch.safety_neighbors.clear();
   for (int j : scratch.ids) {
     const auto m = static_cast<std::size_t>(j);
-    scratch.safety_neighbors.push_back({p_WH_[m], v_WH_[m], params_[m].radius + params_[m].handle_length});
+    scratch.safety_neighbors.push_back(
+        {p_WH_[m], v_WH_[m], params_[m].radius + params_[m].handle_length, pass_, snapshot_[m].target_W});
   }
   const SafetyRobot robot{snap.state, snap.handle, params_[k], spec_.robot.max_force, spec_.robot.max_torque,
                           spec_.robot.sensor.range};
   // Where paths cross, the law's command is first turned by the passing rule
   // (core/crossing_rule.hpp) toward the robot's side, as much as the robots ahead on the way
-  // to its own place (not a detour's: the escape layer's told place is the law's business)
-  // block it; when the robots' lines of the filter then still take away more of its progress
+  // to the place the law was told (its own, or the escape layer's) block it; when the robots' lines of the filter then still take away more of its progress
   // than that, it is turned by that share instead and filtered again. Both from this step's snapshot.
   const double reach = params_[k].radius + params_[k].handle_length;
-  const std::optional<Vec2> way = pass_ ? wayDirection(h, snap.place_W, reach) : std::nullopt;
+  const std::optional<Vec2> way = pass_ ? wayDirection(h, snap.target_W, reach) : std::nullopt;
   double W = way ? blockedAhead(config.pass, h, snap.handle.v_WH, reach, *way, scratch.safety_neighbors, config.margin)
                  : 0.0;
-  Vec2 u_sent = way ? turnToSide(config.pass, *way, snap.handle.v_WH, snap.u, W, config.decel) : snap.u;
+  // A robot at its place steps out of the way of the robots that need to pass through it.
+  const Vec2 aside = pass_ && !way ? makeWay(config.pass, h, reach, scratch.safety_neighbors, config.margin, config.decel)
+                                   : Vec2::Zero();
+  Vec2 u_sent = (way ? turnToSide(config.pass, *way, snap.handle.v_WH, snap.u, W, config.decel) : snap.u) + aside;
   SafetyResult r = filterHandleAcceleration(config, robot, u_sent, scratch.points, scratch.safety_neighbors,
                                             spec_.sim.dt, scratch.safety_planes, way ? &*way : nullptr);
   if (way && r.robots_blocked > W + kBlockedStep) {
     W = r.robots_blocked;
-    u_sent = turnToSide(config.pass, *way, snap.handle.v_WH, snap.u, W, config.decel);
+    u_sent = turnToSide(config.pass, *way, snap.handle.v_WH, snap.u, W, config.decel) + aside;
     r = filterHandleAcceleration(config, robot, u_sent, scratch.points, scratch.safety_neighbors, spec_.sim.dt,
                                  scratch.safety_planes);
   }

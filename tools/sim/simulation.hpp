@@ -57,6 +57,9 @@ struct RobotSnapshot {
   UnicycleState state;            ///< axle state read from the physics world
   HandleState handle;             ///< handle point h and ḣ (docs/model.md §1)
   Vec2 place_W = Vec2::Zero();    ///< q_VL + o_i in the world
+  /// The place the law was told in phase 2: place_W, or the escape layer's (a detour's
+  /// waypoint, an opened formation's scaled place); the passing rule's way leads there.
+  Vec2 target_W = Vec2::Zero();
   Command command;                ///< what the law commanded
   /// The handle acceleration [m/s²] the command asks for: the command itself for a handle
   /// acceleration, else M(θ)[F/m, T/J] + c of its wheel inputs (before motor limits).
