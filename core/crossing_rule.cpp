@@ -63,11 +63,11 @@ Vec2 turnToSide(const CrossingConfig& config, const Vec2& d, const Vec2& v_WH, c
   return Vec2(c * u.x() - s * u.y(), s * u.x() + c * u.y());
 }
 
-Vec2 makeWay(const CrossingConfig& config, const Vec2& p_WH, double reach, std::span<const SafetyNeighbor> neighbors,
-             double margin, double decel) {
-  if (config.side == PassSide::Off) return Vec2::Zero();
+MakeWay makeWay(const CrossingConfig& config, const Vec2& p_WH, double reach, std::span<const SafetyNeighbor> neighbors,
+                double margin, double decel) {
+  if (config.side == PassSide::Off) return {};
   const double on_the_line = config.side == PassSide::Right ? 1.0 : -1.0;  // j turns right: go to its left
-  Vec2 push = Vec2::Zero();
+  MakeWay out;
   for (const SafetyNeighbor& j : neighbors) {
     if (!j.has_place) continue;
     const std::optional<Vec2> d = wayDirection(j.p_WH, j.place_W, j.reach);
@@ -80,9 +80,13 @@ Vec2 makeWay(const CrossingConfig& config, const Vec2& p_WH, double reach, std::
     const double gap = std::max(0.0, r.norm() - D);
     if (!(gap < config.lookahead)) continue;
     const double s = across > 0.0 ? 1.0 : across < 0.0 ? -1.0 : on_the_line;
-    push += (1.0 - gap / config.lookahead) * (1.0 - std::abs(across) / D) * s * Vec2(-d->y(), d->x());
+    const double w = (1.0 - gap / config.lookahead) * (1.0 - std::abs(across) / D);
+    out.push += w * s * Vec2(-d->y(), d->x());
+    out.weight += w;
   }
-  return kMakeWayShare * decel * push;
+  out.push *= kMakeWayShare * decel;
+  out.weight = std::min(out.weight, 1.0);
+  return out;
 }
 
 }  // namespace formsim

@@ -76,8 +76,14 @@ inline constexpr double kMakeWayShare = 0.5;
 ///   kMakeWayShare · decel · Σ_j (1 − gap/ℓ)(1 − |d_j × r|/D_ij) s_j d_j⊥,
 /// d_j⊥ the left of d_j, s_j = +1 when i is on j's left (or on its line, as j itself turns to
 /// its right with pass_side right; mirrored for left), −1 on its right. Without it a place
-/// inside a formed block is reached only by squeezing between robots at their places.
-Vec2 makeWay(const CrossingConfig& config, const Vec2& p_WH, double reach, std::span<const SafetyNeighbor> neighbors,
-             double margin, double decel);
+/// inside a formed block is reached only by squeezing between robots at their places. The law's
+/// own command, which holds i on its place, is faded by (1 − weight) meanwhile (a law that holds
+/// its place hard, like consensus, would otherwise cancel the push).
+struct MakeWay {
+  Vec2 push = Vec2::Zero();  ///< Δu [m/s²] (above)
+  double weight = 0.0;       ///< min(1, Σ_j (1 − gap/ℓ)(1 − |d_j × r|/D_ij)): how much i stands in a way
+};
+MakeWay makeWay(const CrossingConfig& config, const Vec2& p_WH, double reach, std::span<const SafetyNeighbor> neighbors,
+                double margin, double decel);
 
 }  // namespace formsim

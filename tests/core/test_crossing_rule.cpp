@@ -149,7 +149,7 @@ TEST(CrossingRule, ARobotAtItsPlaceStepsOutOfTheWayOfARobotThatMustPass) {
   const CrossingConfig c;
   // j at (−1, 0.1) going to (5, 0); i at the origin, at its place, slightly right of j's line.
   SafetyNeighbor j{Vec2(-1, 0.1), Vec2::Zero(), kReach, true, Vec2(5, 0)};
-  const Vec2 aside = makeWay(c, Vec2::Zero(), kReach, std::span<const SafetyNeighbor>(&j, 1), kMargin, kDecel);
+  const Vec2 aside = makeWay(c, Vec2::Zero(), kReach, std::span<const SafetyNeighbor>(&j, 1), kMargin, kDecel).push;
   EXPECT_LT(aside.y(), 0.0);  // i is on j's right: it steps further right, out of the corridor
   // Its size: kMakeWayShare · decel · (1 − gap/ℓ)(1 − |across|/D).
   const Vec2 r = Vec2::Zero() - j.p_WH;
@@ -157,13 +157,15 @@ TEST(CrossingRule, ARobotAtItsPlaceStepsOutOfTheWayOfARobotThatMustPass) {
   const double across = std::abs(dj.x() * r.y() - dj.y() * r.x());
   const double expected = kMakeWayShare * kDecel * (1.0 - (r.norm() - 0.7) / c.lookahead) * (1.0 - across / 0.7);
   EXPECT_NEAR(aside.norm(), expected, 1e-12);
+  EXPECT_NEAR(makeWay(c, Vec2::Zero(), kReach, std::span<const SafetyNeighbor>(&j, 1), kMargin, kDecel).weight,
+              expected / (kMakeWayShare * kDecel), 1e-12);
   // Not in the way (behind j, or beside its corridor), or j has no place: nothing.
   SafetyNeighbor behind{Vec2(1, 0), Vec2::Zero(), kReach, true, Vec2(5, 0)};
-  EXPECT_EQ(makeWay(c, Vec2::Zero(), kReach, std::span<const SafetyNeighbor>(&behind, 1), kMargin, kDecel), Vec2::Zero());
+  EXPECT_EQ(makeWay(c, Vec2::Zero(), kReach, std::span<const SafetyNeighbor>(&behind, 1), kMargin, kDecel).push, Vec2::Zero());
   SafetyNeighbor beside{Vec2(-1, 0.8), Vec2::Zero(), kReach, true, Vec2(5, 0.8)};
-  EXPECT_EQ(makeWay(c, Vec2::Zero(), kReach, std::span<const SafetyNeighbor>(&beside, 1), kMargin, kDecel), Vec2::Zero());
+  EXPECT_EQ(makeWay(c, Vec2::Zero(), kReach, std::span<const SafetyNeighbor>(&beside, 1), kMargin, kDecel).push, Vec2::Zero());
   SafetyNeighbor no_place{Vec2(-1, 0.1), Vec2::Zero(), kReach, false, Vec2(5, 0)};
-  EXPECT_EQ(makeWay(c, Vec2::Zero(), kReach, std::span<const SafetyNeighbor>(&no_place, 1), kMargin, kDecel), Vec2::Zero());
+  EXPECT_EQ(makeWay(c, Vec2::Zero(), kReach, std::span<const SafetyNeighbor>(&no_place, 1), kMargin, kDecel).push, Vec2::Zero());
 }
 
 TEST(CrossingRule, TheFiltersShareOfTheProgressTakenAway) {

@@ -97,8 +97,12 @@ Simulation::Simulation(const ScenarioSpec& spec)
   grid_cell_ = std::max(1.0, law_->nearbyRadius() + spec.robot.params.handle_length);
   if (spec.controller.safety.enabled) ray_hits_.resize(n);
   if (spec.controller.safety.enabled && spec.controller.safety.memory > 0.0) memory_.resize(n);
+  // With the escape layer's places given anew (reassign_period > 0) no robot has to cross
+  // another's path to its place: the assignment already takes the crossings out, and the rule
+  // would only add turns to the escape layer's detours (docs/safety.md §6).
+  const EscapeConfig& escape = spec.controller.escape;
   pass_ = spec.controller.safety.enabled && spec.controller.safety.pass.side != PassSide::Off &&
-          spec.controller.formation == FormationKind::Places;
+          spec.controller.formation == FormationKind::Places && !(escape.enabled && escape.reassign_period > 0.0);
   if (spec.controller.escape.enabled) {
     escape_ = std::make_unique<EscapeLayer>(spec.controller.escape, spec.obstacles, spec.robot.params.radius, spec.count,
                                             spec.sim.dt);
@@ -357,14 +361,15 @@ void Simulation::filterCommand(int i, Scratch& scratch) {
   double W = way ? blockedAhead(config.pass, h, snap.handle.v_WH, reach, *way, scratch.safety_neighbors, config.margin)
                  : 0.0;
   // A robot at its place steps out of the way of the robots that need to pass through it.
-  const Vec2 aside = pass_ && !way ? makeWay(config.pass, h, reach, scratch.safety_neighbors, config.margin, config.decel)
-                                   : Vec2::Zero();
-  Vec2 u_sent = (way ? turnToSide(config.pass, *way, snap.handle.v_WH, snap.u, W, config.decel) : snap.u) + aside;
+  const MakeWay aside = pass_ && !way ? makeWay(config.pass, h, reach, scratch.safety_neighbors, config.margin, config.decel)
+                                      : MakeWay{};
+  Vec2 u_sent = way ? turnToSide(config.pass, *way, snap.handle.v_WH, snap.u, W, config.decel)
+                    : Vec2((1.0 - aside.weight) * snap.u + aside.push);
   SafetyResult r = filterHandleAcceleration(config, robot, u_sent, scratch.points, scratch.safety_neighbors,
                                             spec_.sim.dt, scratch.safety_planes, way ? &*way : nullptr);
   if (way && r.robots_blocked > W + kBlockedStep) {
     W = r.robots_blocked;
-    u_sent = turnToSide(config.pass, *way, snap.handle.v_WH, snap.u, W, config.decel) + aside;
+    u_sent = turnToSide(config.pass, *way, snap.handle.v_WH, snap.u, W, config.decel);
     r = filterHandleAcceleration(config, robot, u_sent, scratch.points, scratch.safety_neighbors, spec_.sim.dt,
                                  scratch.safety_planes);
   }

@@ -230,8 +230,9 @@ class Simulation {
   std::vector<std::vector<SensedObstacle>> sensed_;
   std::vector<std::vector<RayHitPoint>> ray_hits_;  ///< every ray's hit, for phase 2b (safety on only)
   std::vector<ObstacleMemory> memory_;  ///< each robot's remembered hits (controller.safety.memory > 0)
-  /// The passing rule runs (controller.safety.pass_side not off, and a law with places: a law
-  /// that aligns distances has no place to pass toward; core/crossing_rule.hpp).
+  /// The passing rule runs (controller.safety.pass_side not off, a law with places: a law that
+  /// aligns distances has no place to pass toward, and no places given anew by the escape
+  /// layer, which take the crossings out; core/crossing_rule.hpp).
   bool pass_ = false;
   SafetyStats safety_stats_;
   std::int64_t step_active_ = 0, step_infeasible_ = 0, step_guarded_ = 0;  ///< phase 2b's counts of the current step
