@@ -1,6 +1,8 @@
 #pragma once
 // File helpers shared by the tests that read what formsim wrote.
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -21,6 +23,15 @@ inline std::string readFile(const std::filesystem::path& path) {
 inline std::filesystem::path freshDir(const std::string& suite, const std::string& name) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("formsim_test_" + suite + "_" + name);
   std::filesystem::remove_all(dir);
+  return dir;
+}
+
+/// An empty folder for the running GoogleTest case: TempDir/AREA/<case name>_TAG, created.
+inline std::filesystem::path caseDir(const std::string& area, const std::string& tag) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / area /
+                                    (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" + tag);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
   return dir;
 }
 

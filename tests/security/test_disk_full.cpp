@@ -28,24 +28,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/common/files.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path workDir(const std::string& tag) {
-  const fs::path d = fs::path(::testing::TempDir()) / "formsim_disk_full" /
-                     (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" + tag);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path workDir(const std::string& tag) { return formsim::test::caseDir("formsim_disk_full", tag); }
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using formsim::test::readFile;
 
 /// `formsim run SCENARIO --out OUT --quiet` with every file it writes limited to `limit`
 /// bytes (SIGXFSZ ignored: the writes fail with EFBIG instead of killing it). Its stderr goes

@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/common/files.hpp"
 #include "tests/common/stop_bound.hpp"
 
 namespace fs = std::filesystem;
@@ -27,20 +28,15 @@ using namespace std::chrono_literals;
 
 namespace {
 
-fs::path workDir(const std::string& tag) {
-  const fs::path d = fs::path(::testing::TempDir()) / "formsim_signals_readers" /
-                     (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" + tag);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path workDir(const std::string& tag) { return formsim::test::caseDir("formsim_signals_readers", tag); }
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using formsim::test::readFile;
+
+// Two robots for 50,000 s: a run that is still in its step loop when the signal comes.
+constexpr const char* kLongRun =
+    "name: long\nrobots: {count: 2, start: [[0, 0, 0], [0, 1, 0]]}\n"
+    "formation: {shape: line, spacing: 1}\ncontroller: {type: potential}\n"
+    "leader: {position: [1, 0]}\nsim: {dt: 0.05, duration: 50000}\n";
 
 /// Runs formsim to its end (stdout and stderr to /dev/null); its exit code.
 int formsim(const std::vector<std::string>& args) {
@@ -271,9 +267,7 @@ TEST_P(ReaderSignals, RunStopsInTheStepLoop) {
   const int sig = GetParam();
   const fs::path dir = workDir(std::to_string(sig));
   const fs::path scenario = dir / "long.yaml";
-  std::ofstream(scenario) << "name: long\nrobots: {count: 2, start: [[0, 0, 0], [0, 1, 0]]}\n"
-                             "formation: {shape: line, spacing: 1}\ncontroller: {type: potential}\n"
-                             "leader: {position: [1, 0]}\nsim: {dt: 0.05, duration: 50000}\n";
+  std::ofstream(scenario) << kLongRun;
   const fs::path out = dir / "out";
   const Stopped s = stopWhile({"run", scenario.string(), "--out", out.string(), "--quiet"},
                               [](pid_t p) { return hasOpen(p, "trajectory.csv"); }, sig);
@@ -287,9 +281,7 @@ TEST_P(ReaderSignals, RerunStopsInTheStepLoop) {
   const int sig = GetParam();
   const fs::path dir = workDir(std::to_string(sig));
   const fs::path scenario = dir / "long.yaml";
-  std::ofstream(scenario) << "name: long\nrobots: {count: 2, start: [[0, 0, 0], [0, 1, 0]]}\n"
-                             "formation: {shape: line, spacing: 1}\ncontroller: {type: potential}\n"
-                             "leader: {position: [1, 0]}\nsim: {dt: 0.05, duration: 50000}\n";
+  std::ofstream(scenario) << kLongRun;
   const fs::path first = dir / "first", again = dir / "again";
   stopWhile({"run", scenario.string(), "--out", first.string(), "--quiet"},
             [](pid_t p) { return hasOpen(p, "trajectory.csv"); }, SIGINT);
