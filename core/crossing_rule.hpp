@@ -1,6 +1,6 @@
 #pragma once
 // Passing on the right: the symmetry-breaking rule of the safety layer where paths cross
-// (beyond the thesis; docs/safety.md, "Crossing").
+// (beyond the thesis; docs/safety.md §6).
 //
 // The braking lines of core/safety_filter.hpp only ever take speed out along the line between
 // two robots. Two robots that want to go through each other's place then stop face to face,
@@ -9,10 +9,10 @@
 // nominal handle acceleration u_nom to the robot's right (by default) while robots that do not
 // move away stand in its way:
 //
-//   u_pass = R(−φ) u_nom,   φ = φ_max · min(1, Σ_j c_j (1 − g_j / ℓ)),
+//   u_pass = R(−φ) u_nom,   φ = W φ_max,   W = min(1, Σ_j c_j (1 − g_j / ℓ))   (blockedAhead),
 //
 // over the robots j within the safety range with c_j = r̂·d > 0 (r = h_j − h, d the unit vector
-// from h to the robot's own place: 1 straight ahead, 0 beside), gap g_j = max(0, ‖r‖ − D_ij) < ℓ
+// from h to the place the law was told: 1 straight ahead, 0 beside), gap g_j = max(0, ‖r‖ − D_ij) < ℓ
 // (D_ij the sum of both protective disks and the margin, ℓ = `pass_lookahead`), and ḣ_j·r̂ below
 // max(ḣ·d / 2, v_min) (j does not move away). The turn keeps the command's size, so the law's
 // pull is sent round the robot in its way instead of into it, and the QP below still keeps every
@@ -21,7 +21,12 @@
 // to their own right and pass left side to left side; a ring that swaps sides circulates as a
 // roundabout before it packs. It depends on no robot order, no thread count and no draw. Robots
 // at their places (within their protective disk of it) are not turned: a formation that holds
-// its shape, or travels together, is left as the law commands it.
+// its shape, or travels together, is left as the law commands it. Refinements (turnToSide,
+// blockedByFilter, makeWay): a moving robot is turned at most 90° (turned back, it circled the
+// robots in its way); a robot at rest gets a small pull along d first (its law may hold it in
+// a balance with nothing to turn); the caller filters a second time with the share the robots'
+// lines took away when that is larger than W (a ring packs with its neighbours beside the
+// way); and a robot at its place steps out of the corridor of a robot that must pass.
 
 #include <optional>
 #include <span>
