@@ -1,7 +1,6 @@
 # Crossing (issue 25, docs/safety.md "Crossing"): two blocks of 16 robots (8 wide, 2 deep, 1.5 m) cross at right angles.
 # Written by scenarios/crossing/generate.py; do not edit by hand.
 name: cross_groups32
-seed: 1
 sim: {dt: 0.02, duration: 328}
 robot:
   radius: 0.2

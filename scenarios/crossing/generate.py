@@ -19,7 +19,6 @@ import sys
 HEADER = """# Crossing (issue 25, docs/safety.md "Crossing"): {what}
 # Written by scenarios/crossing/generate.py; do not edit by hand.
 name: {name}
-seed: 1
 sim: {{dt: 0.02, duration: {duration}}}
 robot:
   radius: 0.2

@@ -1,7 +1,6 @@
 # Crossing (issue 25, docs/safety.md "Crossing"): a 4 x 4 grid at 1.5 m turned in place by 180 degrees.
 # Written by scenarios/crossing/generate.py; do not edit by hand.
 name: grid_turn16
-seed: 1
 sim: {dt: 0.02, duration: 142}
 robot:
   radius: 0.2

@@ -1,7 +1,6 @@
 # Crossing (issue 25, docs/safety.md "Crossing"): a 10 x 10 grid at 1.5 m becomes a circle 50.929582 m across.
 # Written by scenarios/crossing/generate.py; do not edit by hand.
 name: shape_switch100
-seed: 1
 sim: {dt: 0.02, duration: 599}
 robot:
   radius: 0.2

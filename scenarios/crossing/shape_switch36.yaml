@@ -1,7 +1,6 @@
 # Crossing (issue 25, docs/safety.md "Crossing"): a 6 x 6 grid at 1.5 m becomes a circle 18.334649 m across.
 # Written by scenarios/crossing/generate.py; do not edit by hand.
 name: shape_switch36
-seed: 1
 sim: {dt: 0.02, duration: 270}
 robot:
   radius: 0.2

@@ -1,7 +1,6 @@
 # Crossing (issue 25, docs/safety.md "Crossing"): 16 robots on a circle 10 m across swap with their antipodes.
 # Written by scenarios/crossing/generate.py; do not edit by hand.
 name: swap16
-seed: 1
 sim: {dt: 0.02, duration: 200}
 robot:
   radius: 0.2

@@ -1,7 +1,6 @@
 # Crossing (issue 25, docs/safety.md "Crossing"): 250 robots on a circle 127.323954 m across swap with their antipodes.
 # Written by scenarios/crossing/generate.py; do not edit by hand.
 name: swap250
-seed: 1
 sim: {dt: 0.02, duration: 2078}
 robot:
   radius: 0.2

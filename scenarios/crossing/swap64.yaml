@@ -1,7 +1,6 @@
 # Crossing (issue 25, docs/safety.md "Crossing"): 64 robots on a circle 32.594932 m across swap with their antipodes.
 # Written by scenarios/crossing/generate.py; do not edit by hand.
 name: swap64
-seed: 1
 sim: {dt: 0.02, duration: 562}
 robot:
   radius: 0.2
