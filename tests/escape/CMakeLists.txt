@@ -27,23 +27,20 @@ target_include_directories(test_place_assignment PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_place_assignment PRIVATE FORMSIM_BIN="$<TARGET_FILE:formsim>")
 add_dependencies(test_place_assignment formsim)
 gtest_discover_tests(test_place_assignment PROPERTIES LABELS escape)
-# Every challenge file loads (formsim validate: exit 0); the 10-seed table is `formsim challenge`.
-file(GLOB challenge_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/challenge/*.yaml)
-foreach(file IN LISTS challenge_files)
-  get_filename_component(name ${file} NAME_WE)
-  add_test(NAME challenge.validate.${name} COMMAND formsim validate ${file})
-  set_tests_properties(challenge.validate.${name} PROPERTIES LABELS challenge)
+# Every challenge and crossing file loads (formsim validate: exit 0); the 10-seed table is
+# `formsim challenge`, the crossing table scenarios/crossing/measure.py.
+foreach(group challenge crossing)
+  file(GLOB files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/${group}/*.yaml)
+  foreach(file IN LISTS files)
+    get_filename_component(name ${file} NAME_WE)
+    add_test(NAME ${group}.validate.${name} COMMAND formsim validate ${file})
+    set_tests_properties(${group}.validate.${name} PROPERTIES LABELS ${group})
+  endforeach()
 endforeach()
-# The crossing files (issue 25, docs/safety.md "Crossing"): every file loads, the committed files
-# are scenarios/crossing/generate.py's output, and the two 16-robot crossings arrive with the
-# file's own law (potential) and zero contacts: their expect: claims, checked by formsim run
-# (exit 3 when one fails). The larger ones and the other laws: scenarios/crossing/measure.py.
-file(GLOB crossing_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/crossing/*.yaml)
-foreach(file IN LISTS crossing_files)
-  get_filename_component(name ${file} NAME_WE)
-  add_test(NAME crossing.validate.${name} COMMAND formsim validate ${file})
-  set_tests_properties(crossing.validate.${name} PROPERTIES LABELS crossing)
-endforeach()
+# The crossing files (issue 25, docs/safety.md §6): the committed files are
+# scenarios/crossing/generate.py's output, and the two 16-robot crossings arrive with the file's
+# own law (potential) and zero contacts: their expect: claims, checked by formsim run (exit 3
+# when one fails). The larger ones and the other laws: scenarios/crossing/measure.py.
 find_program(DEBIAN_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(DEBIAN_PYTHON3)
   add_test(NAME crossing.generated
